@@ -1,0 +1,19 @@
+# roadcalib_calib: the drive data model and loaders (calib/io); later the local map, stereo
+# analysis, costs, optimiser and the Calibrator pipeline.
+roadcalib_add_library(roadcalib_calib SOURCES
+  io/drive.cc
+  io/drive_summary.cc
+  io/key_value_file.cc
+  io/kitti_common.cc
+  io/kitti_odometry.cc
+  io/kitti_raw.cc
+  io/lidar_scan.cc
+  io/load_drive.cc
+  io/native_drive.cc
+  io/pcd_scan.cc
+  io/scan_file.cc
+  io/trajectory.cc
+)
+target_link_libraries(roadcalib_calib
+  PUBLIC roadcalib_render Eigen3::Eigen opencv_core
+  PRIVATE opencv_imgcodecs yaml-cpp pcl_common pcl_io)

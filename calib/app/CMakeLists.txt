@@ -1,0 +1,12 @@
+# The `roadcalib` executable: the one place that depends on every library.
+configure_file(roadcalib_version.h.in ${CMAKE_CURRENT_BINARY_DIR}/roadcalib_version.h @ONLY)
+add_executable(roadcalib
+  main.cc
+  drive_options.cc
+  info_command.cc
+  terminal_progress.cc
+)
+target_include_directories(roadcalib PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+roadcalib_target_options(roadcalib)
+target_link_libraries(roadcalib PRIVATE roadcalib_report roadcalib_calib CLI11::CLI11 fmt::fmt)
+set_target_properties(roadcalib PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,36 @@
+#include "calib/app/drive_options.h"
+
+#include "calib/io/load_drive.h"
+
+namespace roadcalib::app {
+
+void AddDriveArguments(CLI::App* command, DriveArguments* arguments) {
+  command->add_option("DRIVE", arguments->folder,
+                      "drive folder: native (drive.yaml), KITTI raw *_sync, or a KITTI odometry "
+                      "sequences/NN")
+      ->required();
+  command->add_option("--format", arguments->format, "auto | native | kitti-raw | kitti-odometry")
+      ->capture_default_str();
+  command->add_option("--camera", arguments->camera,
+                      "calibrated camera: KITTI 0-3, native 0 (manifest camera) or 1 (its partner)")
+      ->capture_default_str();
+  command->add_option("--frames", arguments->frames,
+                      "frame numbers A:B (B excluded, either may be left out)");
+  command->add_option("--lidar-azimuth", arguments->lidar_azimuth,
+                      "keep LiDAR points whose azimuth (degrees, LiDAR frame) runs counter-"
+                      "clockwise from MIN to MAX, e.g. 90:270 for the rear half");
+  command->add_option("--poses", arguments->poses, "KITTI odometry: the poses file (poses/NN.txt)");
+}
+
+Drive LoadDriveFromArguments(const DriveArguments& arguments) {
+  DriveLoadOptions options;
+  options.camera = arguments.camera;
+  if (!arguments.frames.empty()) options.frames = FrameRange::Parse(arguments.frames);
+  if (!arguments.lidar_azimuth.empty()) {
+    options.lidar_azimuth_deg = AzimuthRange::Parse(arguments.lidar_azimuth);
+  }
+  options.poses_file = arguments.poses;
+  return LoadDrive(arguments.folder, options, ParseDriveFormat(arguments.format));
+}
+
+}  // namespace roadcalib::app

@@ -1,0 +1,26 @@
+// The loader options every `roadcalib` subcommand that reads a drive accepts.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "calib/io/drive.h"
+
+namespace roadcalib::app {
+
+struct DriveArguments {
+  std::string folder;
+  std::string format = "auto";
+  int camera = 0;
+  std::string frames;         // "A:B", empty for all
+  std::string lidar_azimuth;  // "MIN:MAX", empty for no crop
+  std::string poses;          // KITTI odometry poses file
+};
+
+// Adds DRIVE and --format, --camera, --frames, --lidar-azimuth, --poses to `command`.
+void AddDriveArguments(CLI::App* command, DriveArguments* arguments);
+
+// Loads the drive the arguments describe; throws InputError or std::invalid_argument.
+Drive LoadDriveFromArguments(const DriveArguments& arguments);
+
+}  // namespace roadcalib::app

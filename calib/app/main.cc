@@ -1,0 +1,34 @@
+// The `roadcalib` command: parses arguments, wires the libraries, prints progress and results.
+// Bad input ends with a message naming the file and exit status 2.
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+
+#include <cstdio>
+#include <exception>
+#include <stdexcept>
+
+#include "calib/app/info_command.h"
+#include "calib/io/input_error.h"
+#include "roadcalib_version.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"roadcalib: calibrate a stereo camera against non-overlapping LiDARs from the road"};
+  app.set_version_flag("--version", std::string("roadcalib ") + roadcalib::kVersion);
+  app.require_subcommand(1);
+  roadcalib::app::AddInfoCommand(&app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    return app.exit(error);
+  } catch (const roadcalib::InputError& error) {
+    fmt::print(stderr, "roadcalib: error: {}\n", error.what());
+    return 2;
+  } catch (const std::invalid_argument& error) {
+    fmt::print(stderr, "roadcalib: error: {}\n", error.what());
+    return 2;
+  } catch (const std::exception& error) {
+    fmt::print(stderr, "roadcalib: internal error: {}\n", error.what());
+    return 1;
+  }
+  return 0;
+}

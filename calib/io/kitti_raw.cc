@@ -1,0 +1,196 @@
+#include "calib/io/kitti_raw.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "calib/io/input_error.h"
+#include "calib/io/key_value_file.h"
+#include "calib/io/kitti_common.h"
+#include "render/geometry/rigid_transform.h"
+
+namespace roadcalib {
+namespace {
+
+constexpr int kNameDigits = 10;
+constexpr double kEarthRadiusM = 6378137.0;  // the devkit's Mercator radius
+
+// Days from 1970-01-01 to the given civil date (proleptic Gregorian).
+long DaysFromCivil(long year, long month, long day) {
+  year -= month <= 2 ? 1 : 0;
+  const long era = (year >= 0 ? year : year - 399) / 400;
+  const long year_of_era = year - era * 400;
+  const long day_of_year = (153 * (month + (month > 2 ? -3 : 9)) + 2) / 5 + day - 1;
+  const long day_of_era = year_of_era * 365 + year_of_era / 4 - year_of_era / 100 + day_of_year;
+  return era * 146097 + day_of_era - 719468;
+}
+
+std::vector<double> ReadTimestamps(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file, "timestamps file is missing or unreadable");
+  std::vector<double> times;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    double t = 0.0;
+    if (!ParseKittiTimestamp(line, &t)) {
+      throw InputError(file, "line " + std::to_string(times.size() + 1) + " ('" + line +
+                                 "') is not a timestamp YYYY-MM-DD HH:MM:SS.fff");
+    }
+    if (!times.empty() && !(t > times.back())) {
+      throw InputError(file, "timestamps out of order at line " + std::to_string(times.size() + 1));
+    }
+    times.push_back(t);
+  }
+  return times;
+}
+
+Eigen::Isometry3d RigidFromKeys(const KeyValueFile& calib) {
+  Eigen::Matrix4d matrix = Eigen::Matrix4d::Identity();
+  matrix.topLeftCorner<3, 3>() = calib.Matrix("R", 3, 3);
+  matrix.topRightCorner<3, 1>() = calib.Matrix("T", 3, 1);
+  Eigen::Isometry3d T;
+  if (!TryMakeIsometry(matrix, &T)) throw InputError(calib.file(), "R is not a rotation matrix");
+  return T;
+}
+
+// One OXTS sample as a pose in the Mercator frame of the devkit (x east, y north, z up).
+Eigen::Isometry3d OxtsPose(const std::filesystem::path& file, double mercator_scale,
+                           double* latitude_deg) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file, "OXTS file is missing or unreadable");
+  double lat = 0, lon = 0, alt = 0, roll = 0, pitch = 0, yaw = 0;
+  if (!(in >> lat >> lon >> alt >> roll >> pitch >> yaw)) {
+    throw InputError(file, "expected lat lon alt roll pitch yaw as the first six numbers");
+  }
+  if (latitude_deg) *latitude_deg = lat;
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() << mercator_scale * lon * M_PI * kEarthRadiusM / 180.0,
+      mercator_scale * kEarthRadiusM * std::log(std::tan((90.0 + lat) * M_PI / 360.0)), alt;
+  T.linear() = RotationFromRpy(roll, pitch, yaw);
+  return T;
+}
+
+}  // namespace
+
+bool ParseKittiTimestamp(const std::string& text, double* seconds) {
+  int year = 0, month = 0, day = 0, hour = 0, minute = 0;
+  double second = 0.0;
+  int consumed = 0;
+  if (std::sscanf(text.c_str(), "%d-%d-%d %d:%d:%lf%n", &year, &month, &day, &hour, &minute,
+                  &second, &consumed) != 6) {
+    return false;
+  }
+  if (text.find_first_not_of(" \t\r", static_cast<std::size_t>(consumed)) != std::string::npos ||
+      month < 1 || month > 12 || day < 1 || day > 31 || hour > 23 || minute > 59 ||
+      !(second >= 0.0 && second < 61.0)) {
+    return false;
+  }
+  *seconds = static_cast<double>(DaysFromCivil(year, month, day)) * 86400.0 + hour * 3600.0 +
+             minute * 60.0 + second;
+  return true;
+}
+
+bool IsKittiRawDrive(const std::filesystem::path& folder) {
+  return std::filesystem::is_directory(folder / "oxts") &&
+         std::filesystem::is_directory(folder / "velodyne_points");
+}
+
+Drive LoadKittiRawDrive(const std::filesystem::path& drive_folder,
+                        const DriveLoadOptions& options) {
+  namespace fs = std::filesystem;
+  if (!fs::is_directory(drive_folder)) throw InputError(drive_folder, "drive folder does not exist");
+  const fs::path date_folder = drive_folder.parent_path();
+  const KeyValueFile cam_to_cam = KeyValueFile::Read(date_folder / "calib_cam_to_cam.txt");
+  const KeyValueFile velo_to_cam = KeyValueFile::Read(date_folder / "calib_velo_to_cam.txt");
+  const KeyValueFile imu_to_velo = KeyValueFile::Read(date_folder / "calib_imu_to_velo.txt");
+
+  KittiProjections P;
+  for (int i = 0; i < 4; ++i) {
+    P[static_cast<std::size_t>(i)] = cam_to_cam.Matrix("P_rect_0" + std::to_string(i), 3, 4);
+  }
+  KittiCameraChoice choice = ChooseKittiCamera(P, options.camera, 0, 0, cam_to_cam.file());
+  const Eigen::MatrixXd size = cam_to_cam.Matrix("S_rect_0" + std::to_string(choice.camera), 1, 2);
+  choice.stereo.camera.width = static_cast<int>(size(0, 0));
+  choice.stereo.camera.height = static_cast<int>(size(0, 1));
+  Eigen::Matrix4d rect = Eigen::Matrix4d::Identity();
+  rect.topLeftCorner<3, 3>() = cam_to_cam.Matrix("R_rect_00", 3, 3);
+  Eigen::Isometry3d R_rect_00;
+  if (!TryMakeIsometry(rect, &R_rect_00)) {
+    throw InputError(cam_to_cam.file(), "R_rect_00 is not a rotation matrix");
+  }
+  const Eigen::Isometry3d T_cam0_velo = RigidFromKeys(velo_to_cam);
+  const Eigen::Isometry3d T_velo_imu = RigidFromKeys(imu_to_velo);
+
+  Drive drive;
+  drive.name = drive_folder.filename().string();
+  drive.source = drive_folder;
+  drive.format = DriveFormat::kKittiRaw;
+  drive.camera_name = "cam" + std::to_string(choice.camera);
+  drive.partner_name = "cam" + std::to_string(choice.partner);
+  drive.stereo = choice.stereo;
+  drive.lidars.push_back({"velodyne", T_velo_imu.inverse()});
+  drive.ground_truth_T_cam_vehicle = choice.T_cam_rect0 * R_rect_00 * T_cam0_velo * T_velo_imu;
+  drive.initial_T_cam_vehicle = *drive.ground_truth_T_cam_vehicle;
+  drive.initial_guess_source = "KITTI calibration (the ground truth; perturb it to test)";
+  drive.lidar_azimuth_deg = options.lidar_azimuth_deg;
+
+  const fs::path image_dir = drive_folder / ("image_0" + std::to_string(choice.camera));
+  const fs::path partner_dir = drive_folder / ("image_0" + std::to_string(choice.partner));
+  // The cameras are triggered together, so one clock serves every camera: image_00's when the
+  // drive has it (the stereo-consistency check then sees the same poses for both cameras).
+  const fs::path clock_file = fs::exists(drive_folder / "image_00" / "timestamps.txt")
+                                  ? drive_folder / "image_00" / "timestamps.txt"
+                                  : image_dir / "timestamps.txt";
+  const std::vector<double> frame_times = ReadTimestamps(clock_file);
+  const fs::path oxts_times_file = drive_folder / "oxts" / "timestamps.txt";
+  if (ReadTimestamps(oxts_times_file).size() != frame_times.size()) {
+    throw InputError(oxts_times_file, "lists a different number of samples than " +
+                                          clock_file.string() +
+                                          ": not a sync drive");
+  }
+
+  std::vector<double> pose_times;
+  std::vector<Eigen::Isometry3d> poses;
+  double mercator_scale = 0.0;
+  Eigen::Isometry3d T_mercator_world = Eigen::Isometry3d::Identity();
+  for (std::size_t i = 0; i < frame_times.size(); ++i) {
+    const int number = static_cast<int>(i);
+    const std::string name = KittiFrameName(number, kNameDigits);
+    const fs::path oxts_file = drive_folder / "oxts" / "data" / (name + ".txt");
+    if (fs::exists(oxts_file)) {
+      if (poses.empty()) {
+        double latitude_deg = 0.0;
+        OxtsPose(oxts_file, 1.0, &latitude_deg);
+        mercator_scale = std::cos(latitude_deg * M_PI / 180.0);
+        T_mercator_world = OxtsPose(oxts_file, mercator_scale, nullptr);
+      }
+      pose_times.push_back(frame_times[i]);
+      poses.push_back(T_mercator_world.inverse() * OxtsPose(oxts_file, mercator_scale, nullptr));
+    }
+    const fs::path image = image_dir / "data" / (name + ".png");
+    if (fs::exists(image)) {
+      const fs::path partner = partner_dir / "data" / (name + ".png");
+      if (!fs::exists(partner)) throw InputError(partner, "stereo partner image is missing");
+      drive.frames.push_back({number, frame_times[i], image, partner});
+    }
+    const fs::path scan = drive_folder / "velodyne_points" / "data" / (name + ".bin");
+    if (fs::exists(scan)) {
+      drive.scans.push_back({number, 0, frame_times[i], scan, ScanFileFormat::kBinXyzi});
+    }
+  }
+  drive.trajectory_file = drive_folder / "oxts" / "data";
+  try {
+    drive.trajectory = Trajectory(std::move(pose_times), std::move(poses));
+  } catch (const std::invalid_argument& error) {
+    throw InputError(drive.trajectory_file, error.what());
+  }
+  if (options.frames) SelectFrames(*options.frames, &drive);
+  ValidateDrive(drive);
+  drive.LoadImage(drive.frames.front());  // the image size must match the calibration's
+  return drive;
+}
+
+}  // namespace roadcalib

@@ -1,0 +1,41 @@
+// One LiDAR scan in the LiDAR's own frame, and the azimuth crop that turns a 360-degree LiDAR
+// into a sensor that never sees what the camera sees.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace roadcalib {
+
+struct LidarScan {
+  std::vector<Eigen::Vector3f> points_lidar;  // metres, frame lidar_i
+  std::vector<float> intensity;               // sensor units (KITTI: reflectance 0..1)
+  // Time of each point relative to the scan's timestamp, seconds; empty when the drive has none.
+  std::vector<float> time_offset_s;
+
+  std::size_t size() const { return points_lidar.size(); }
+  bool HasPointTime() const { return !time_offset_s.empty(); }
+  // Keeps the points for which keep[i] is true, in order.
+  void Filter(const std::vector<bool>& keep);
+};
+
+// Azimuths atan2(y, x) in the LiDAR frame, in degrees, kept when they lie on the arc that runs
+// counter-clockwise from min_deg to max_deg: 90:270 keeps the rear half of a LiDAR whose x axis
+// points forward, -45:45 the front quarter, 150:-150 the 60 degrees behind it (the arc may wrap
+// through +-180), -180:180 everything.
+struct AzimuthRange {
+  double min_deg = -180.0;
+  double max_deg = 180.0;
+
+  bool Contains(double azimuth_deg) const;
+  // Parses "MIN:MAX" (degrees); throws std::invalid_argument naming the text when malformed.
+  static AzimuthRange Parse(const std::string& text);
+  std::string ToString() const;
+};
+
+// Removes from `scan` the points whose azimuth lies outside `range`.
+void CropAzimuth(const AzimuthRange& range, LidarScan* scan);
+
+}  // namespace roadcalib

@@ -1,0 +1,62 @@
+// roadcalib's own drive folder (docs/drive-format.md): a YAML manifest drive.yaml, a poses file
+// (timestamp tx ty tz qx qy qz qw per line: T_world_vehicle), a frame list, a scan list, scans
+// as float32 .bin or PCD, and PNG images. The simulator writes it; any drive can be converted.
+#pragma once
+
+#include <filesystem>
+#include <opencv2/core/mat.hpp>
+#include <vector>
+
+#include "calib/io/drive.h"
+#include "calib/io/drive_load_options.h"
+#include "render/common/progress.h"
+
+namespace roadcalib {
+
+inline constexpr const char* kNativeManifestName = "drive.yaml";
+
+bool IsNativeDrive(const std::filesystem::path& folder);
+
+// Loads a native drive; options.camera 1 makes the manifest camera's partner the calibrated one.
+Drive LoadNativeDrive(const std::filesystem::path& folder, const DriveLoadOptions& options);
+
+// Writes a native drive folder incrementally. Everything goes into FOLDER.partial first and
+// Finish() renames it to FOLDER, so a run that fails or is interrupted never leaves a folder
+// that looks complete; the destructor removes an unfinished FOLDER.partial.
+class NativeDriveWriter {
+ public:
+  // Takes the name, cameras, LiDARs, initial guess and ground truth of `description` (its frames,
+  // scans and trajectory are ignored). An existing FOLDER is replaced only when `overwrite`.
+  NativeDriveWriter(std::filesystem::path folder, const Drive& description, bool overwrite = false);
+  ~NativeDriveWriter();
+  NativeDriveWriter(const NativeDriveWriter&) = delete;
+  NativeDriveWriter& operator=(const NativeDriveWriter&) = delete;
+
+  // Images must match the camera model's size (8-bit grey or BGR).
+  void AddFrame(int frame_index, double timestamp_s, const cv::Mat& image,
+                const cv::Mat& partner_image);
+  // Scans are written as .bin, with a fifth float when they have per-point time (all scans of
+  // one LiDAR must agree), or as PCD when `pcd` is set.
+  void AddScan(std::size_t lidar_index, double timestamp_s, const LidarScan& scan, bool pcd = false);
+  void SetTrajectory(const Trajectory& trajectory);
+  // Writes the manifest and lists, then moves the folder into place. Returns its path.
+  std::filesystem::path Finish();
+
+ private:
+  std::filesystem::path folder_;
+  std::filesystem::path staging_;
+  Drive description_;
+  bool overwrite_ = false;
+  bool finished_ = false;
+  std::vector<int> lidar_point_time_;  // -1 unknown, 0 no, 1 yes
+  std::vector<std::string> frame_lines_;
+  std::vector<std::string> scan_lines_;
+  std::size_t scan_count_ = 0;
+};
+
+// Converts a loaded drive (frame range and azimuth crop applied) into a native folder.
+std::filesystem::path WriteNativeDrive(const Drive& drive, const std::filesystem::path& folder,
+                                       bool overwrite = false,
+                                       const ProgressCallback& progress = nullptr);
+
+}  // namespace roadcalib

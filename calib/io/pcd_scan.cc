@@ -1,0 +1,115 @@
+#include "calib/io/pcd_scan.h"
+
+#include <pcl/PCLPointCloud2.h>
+#include <pcl/io/pcd_io.h>
+
+#include <cstring>
+#include <string>
+
+#include "calib/io/input_error.h"
+
+namespace roadcalib {
+namespace {
+
+// Reads a float32 field of point `index`; the field must have been checked to be FLOAT32.
+float FieldValue(const pcl::PCLPointCloud2& cloud, const pcl::PCLPointField& field,
+                 std::size_t index) {
+  float value = 0.0F;
+  const std::size_t row = index / cloud.width;
+  const std::size_t col = index % cloud.width;
+  std::memcpy(&value, &cloud.data[row * cloud.row_step + col * cloud.point_step + field.offset],
+              sizeof(float));
+  return value;
+}
+
+const pcl::PCLPointField* FindFloatField(const pcl::PCLPointCloud2& cloud, const std::string& name,
+                                         const std::filesystem::path& file) {
+  for (const auto& field : cloud.fields) {
+    if (field.name != name) continue;
+    if (field.datatype != pcl::PCLPointField::FLOAT32 || field.count != 1) {
+      throw InputError(file, "field '" + name + "' must be a single float32");
+    }
+    return &field;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+LidarScan ReadPcdScan(const std::filesystem::path& file) {
+  if (!std::filesystem::is_regular_file(file)) {
+    throw InputError(file, "scan file is missing or unreadable");
+  }
+  pcl::PCLPointCloud2 cloud;
+  pcl::PCDReader reader;
+  // PCL's read() crashes on a file without a valid header, so the header is checked first.
+  Eigen::Vector4f origin;
+  Eigen::Quaternionf orientation;
+  int version = 0;
+  int binary = 0;
+  unsigned int data_offset = 0;
+  if (reader.readHeader(file.string(), cloud, origin, orientation, version, binary, data_offset) !=
+          0 ||
+      cloud.fields.empty()) {
+    throw InputError(file, "not a PCD file (no valid header with FIELDS)");
+  }
+  if (static_cast<std::size_t>(cloud.width) * cloud.height == 0) {
+    throw InputError(file, "PCD holds no points");
+  }
+  if (reader.read(file.string(), cloud) != 0) {
+    throw InputError(file, "not a readable PCD file (data malformed or truncated)");
+  }
+  const pcl::PCLPointField* fields[3] = {FindFloatField(cloud, "x", file),
+                                         FindFloatField(cloud, "y", file),
+                                         FindFloatField(cloud, "z", file)};
+  const pcl::PCLPointField* intensity = FindFloatField(cloud, "intensity", file);
+  const pcl::PCLPointField* time = FindFloatField(cloud, "t", file);
+  if (!fields[0] || !fields[1] || !fields[2] || !intensity) {
+    throw InputError(file, "PCD must have float32 fields x, y, z and intensity");
+  }
+  const std::size_t count = static_cast<std::size_t>(cloud.width) * cloud.height;
+  LidarScan scan;
+  scan.points_lidar.resize(count);
+  scan.intensity.resize(count);
+  if (time) scan.time_offset_s.resize(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    scan.points_lidar[i] = Eigen::Vector3f(FieldValue(cloud, *fields[0], i),
+                                           FieldValue(cloud, *fields[1], i),
+                                           FieldValue(cloud, *fields[2], i));
+    scan.intensity[i] = FieldValue(cloud, *intensity, i);
+    if (time) scan.time_offset_s[i] = FieldValue(cloud, *time, i);
+  }
+  return scan;
+}
+
+void WritePcdScan(const LidarScan& scan, const std::filesystem::path& file) {
+  pcl::PCLPointCloud2 cloud;
+  const char* names[] = {"x", "y", "z", "intensity", "t"};
+  const int field_count = scan.HasPointTime() ? 5 : 4;
+  for (int f = 0; f < field_count; ++f) {
+    pcl::PCLPointField field;
+    field.name = names[f];
+    field.offset = static_cast<pcl::uindex_t>(f * sizeof(float));
+    field.datatype = pcl::PCLPointField::FLOAT32;
+    field.count = 1;
+    cloud.fields.push_back(field);
+  }
+  cloud.width = static_cast<pcl::uindex_t>(scan.size());
+  cloud.height = 1;
+  cloud.point_step = static_cast<pcl::uindex_t>(field_count * sizeof(float));
+  cloud.row_step = cloud.point_step * cloud.width;
+  cloud.is_dense = true;
+  cloud.data.resize(cloud.row_step);
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    float values[5] = {scan.points_lidar[i].x(), scan.points_lidar[i].y(),
+                       scan.points_lidar[i].z(), scan.intensity[i],
+                       scan.HasPointTime() ? scan.time_offset_s[i] : 0.0F};
+    std::memcpy(&cloud.data[i * cloud.point_step], values, cloud.point_step);
+  }
+  pcl::PCDWriter writer;
+  if (writer.writeBinary(file.string(), cloud) != 0) {
+    throw InputError(file, "could not write the PCD scan");
+  }
+}
+
+}  // namespace roadcalib

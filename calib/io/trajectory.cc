@@ -1,0 +1,72 @@
+#include "calib/io/trajectory.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "render/geometry/rigid_transform.h"
+
+namespace roadcalib {
+
+Trajectory::Trajectory(std::vector<double> times_s, std::vector<Eigen::Isometry3d> T_world_vehicle)
+    : times_s_(std::move(times_s)), T_world_vehicle_(std::move(T_world_vehicle)) {
+  if (times_s_.size() != T_world_vehicle_.size()) {
+    throw std::invalid_argument("trajectory has " + std::to_string(times_s_.size()) +
+                                " times but " + std::to_string(T_world_vehicle_.size()) +
+                                " poses");
+  }
+  for (std::size_t i = 0; i < times_s_.size(); ++i) {
+    if (!std::isfinite(times_s_[i])) {
+      throw std::invalid_argument("pose " + std::to_string(i) + " has a non-finite time");
+    }
+    if (i > 0 && !(times_s_[i] > times_s_[i - 1])) {
+      std::ostringstream message;
+      message.precision(15);
+      message << "timestamps out of order: pose " << i << " at " << times_s_[i]
+              << " s does not come after pose " << i - 1 << " at " << times_s_[i - 1] << " s";
+      throw std::invalid_argument(message.str());
+    }
+  }
+}
+
+bool Trajectory::Covers(double t_s) const {
+  return !empty() && t_s >= times_s_.front() && t_s <= times_s_.back();
+}
+
+Eigen::Isometry3d Trajectory::T_world_vehicle(double t_s) const {
+  if (!Covers(t_s)) {
+    std::ostringstream message;
+    message.precision(15);
+    if (empty()) {
+      message << "no poses to interpolate at " << t_s << " s";
+    } else {
+      message << "time " << t_s << " s lies outside the poses (" << StartTime() << " to "
+              << EndTime() << " s)";
+    }
+    throw std::out_of_range(message.str());
+  }
+  const auto upper = std::upper_bound(times_s_.begin(), times_s_.end(), t_s);
+  if (upper == times_s_.end()) return T_world_vehicle_.back();
+  const std::size_t i1 = static_cast<std::size_t>(upper - times_s_.begin());
+  const std::size_t i0 = i1 - 1;
+  const double s = (t_s - times_s_[i0]) / (times_s_[i1] - times_s_[i0]);
+  return Interpolate(T_world_vehicle_[i0], T_world_vehicle_[i1], s);
+}
+
+double Trajectory::PathLengthM(double t0_s, double t1_s) const {
+  if (empty() || t1_s <= t0_s) return 0.0;
+  const double start = std::max(t0_s, StartTime());
+  const double end = std::min(t1_s, EndTime());
+  if (end <= start) return 0.0;
+  double length = 0.0;
+  Eigen::Vector3d previous = T_world_vehicle(start).translation();
+  for (std::size_t i = 0; i < times_s_.size(); ++i) {
+    if (times_s_[i] <= start || times_s_[i] >= end) continue;
+    length += (T_world_vehicle_[i].translation() - previous).norm();
+    previous = T_world_vehicle_[i].translation();
+  }
+  return length + (T_world_vehicle(end).translation() - previous).norm();
+}
+
+}  // namespace roadcalib

@@ -1,0 +1,38 @@
+// The vehicle trajectory T_world_vehicle(t): time-stamped poses from odometry, interpolated on
+// SE(3) (slerp + lerp) at any time inside them. Asking outside them is an error, not an
+// extrapolation: the local map (paper eq. 2) must not be built from invented poses.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <vector>
+
+namespace roadcalib {
+
+class Trajectory {
+ public:
+  Trajectory() = default;
+  // times_s must be finite and strictly increasing; throws std::invalid_argument (with the index
+  // of the first offending sample) otherwise, or when the sizes differ.
+  Trajectory(std::vector<double> times_s, std::vector<Eigen::Isometry3d> T_world_vehicle);
+
+  bool empty() const { return times_s_.empty(); }
+  std::size_t size() const { return times_s_.size(); }
+  double StartTime() const { return times_s_.front(); }
+  double EndTime() const { return times_s_.back(); }
+  bool Covers(double t_s) const;
+
+  // The pose at time t_s; throws std::out_of_range when t_s lies outside [StartTime, EndTime].
+  Eigen::Isometry3d T_world_vehicle(double t_s) const;
+
+  // Length of the path driven between t0_s and t1_s (clamped to the trajectory), metres.
+  double PathLengthM(double t0_s, double t1_s) const;
+
+  const std::vector<double>& times_s() const { return times_s_; }
+  const std::vector<Eigen::Isometry3d>& poses() const { return T_world_vehicle_; }
+
+ private:
+  std::vector<double> times_s_;
+  std::vector<Eigen::Isometry3d> T_world_vehicle_;
+};
+
+}  // namespace roadcalib

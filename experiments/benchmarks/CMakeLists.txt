@@ -1,0 +1,6 @@
+# Google Benchmark programs: they measure and report, they never pass or fail.
+add_executable(io_benchmark io_benchmark.cc)
+roadcalib_target_options(io_benchmark)
+target_compile_definitions(io_benchmark PRIVATE
+  ROADCALIB_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+target_link_libraries(io_benchmark PRIVATE roadcalib_calib benchmark::benchmark)

@@ -1,0 +1,40 @@
+# GoogleTest suites mirroring the source folders, one program per library, run by ctest.
+include(GoogleTest)
+
+add_library(roadcalib_test_support STATIC gtest_main.cc test_support.cc)
+target_include_directories(roadcalib_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(roadcalib_test_support PUBLIC
+  ROADCALIB_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+  ROADCALIB_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test_output")
+roadcalib_target_options(roadcalib_test_support)
+target_link_libraries(roadcalib_test_support PUBLIC roadcalib_render GTest::gtest Eigen3::Eigen)
+
+function(roadcalib_add_test_program name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  roadcalib_target_options(${name})
+  target_link_libraries(${name} PRIVATE roadcalib_test_support ${ARG_LIBRARIES})
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+roadcalib_add_test_program(render_tests
+  SOURCES render/rigid_transform_test.cc render/pinhole_camera_test.cc
+  LIBRARIES roadcalib_render)
+
+roadcalib_add_test_program(calib_io_tests
+  SOURCES
+    calib/io/trajectory_test.cc
+    calib/io/lidar_scan_test.cc
+    calib/io/scan_file_test.cc
+    calib/io/kitti_raw_test.cc
+    calib/io/kitti_odometry_test.cc
+    calib/io/native_drive_test.cc
+    calib/io/bad_input_test.cc
+    calib/io/drive_fixtures.cc
+  LIBRARIES roadcalib_calib roadcalib_report opencv_imgcodecs opencv_imgproc)
+
+roadcalib_add_test_program(app_tests
+  SOURCES app/info_command_test.cc
+  LIBRARIES roadcalib_calib)
+target_compile_definitions(app_tests PRIVATE ROADCALIB_EXECUTABLE="$<TARGET_FILE:roadcalib>")
+add_dependencies(app_tests roadcalib)

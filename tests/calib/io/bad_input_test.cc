@@ -1,0 +1,178 @@
+// Bad input of every kind a loader meets gets an InputError whose message names the file and
+// says what is wrong.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+#include "calib/io/input_error.h"
+#include "calib/io/load_drive.h"
+#include "calib/io/native_drive.h"
+#include "tests/calib/io/drive_fixtures.h"
+#include "tests/test_support.h"
+
+namespace roadcalib {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string ReadText(const fs::path& file) {
+  std::ifstream in(file);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+void WriteText(const fs::path& file, const std::string& text) { std::ofstream(file) << text; }
+
+// Replaces the first occurrence of `from` in `file` by `to`; the test fails if it is absent.
+void EditFile(const fs::path& file, const std::string& from, const std::string& to) {
+  std::string text = ReadText(file);
+  const auto at = text.find(from);
+  ASSERT_NE(at, std::string::npos) << from << " not in " << file;
+  text.replace(at, from.size(), to);
+  WriteText(file, text);
+}
+
+// Runs `load` and checks that it throws an InputError whose message holds every fragment.
+template <typename Load>
+void ExpectInputError(Load load, const std::vector<std::string>& fragments) {
+  try {
+    load();
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& error) {
+    const std::string message = error.what();
+    for (const std::string& fragment : fragments) {
+      EXPECT_NE(message.find(fragment), std::string::npos)
+          << "message '" << message << "' lacks '" << fragment << "'";
+    }
+  }
+}
+
+Drive Load(const fs::path& folder) { return LoadDrive(folder, DriveLoadOptions{}); }
+
+TEST(BadInput, MissingFolder) {
+  ExpectInputError([] { Load("/no/such/drive"); }, {"/no/such/drive", "does not exist"});
+}
+
+TEST(BadInput, FolderThatIsNoDrive) {
+  const auto dir = test::ScratchDir("bad_not_a_drive");
+  ExpectInputError([&] { Load(dir); }, {dir.string(), "not a drive"});
+}
+
+TEST(BadInput, TruncatedKittiScan) {
+  const auto drive_dir = test::MakeKittiRawCopy("bad_truncated_scan", "0002", 2);
+  const fs::path scan = drive_dir / "velodyne_points/data/0000000001.bin";
+  fs::resize_file(scan, fs::file_size(scan) - 6);
+  const Drive drive = Load(drive_dir);  // scans are read lazily
+  ExpectInputError([&] { drive.LoadScan(drive.scans[1]); },
+                   {"0000000001.bin", "truncated", "16-byte"});
+}
+
+TEST(BadInput, CalibrationWithAMissingKey) {
+  const auto drive_dir = test::MakeKittiRawCopy("bad_missing_key", "0002", 2);
+  EditFile(drive_dir.parent_path() / "calib_cam_to_cam.txt", "P_rect_00:", "P_wrong_00:");
+  ExpectInputError([&] { Load(drive_dir); }, {"calib_cam_to_cam.txt", "missing key 'P_rect_00'"});
+}
+
+TEST(BadInput, CalibrationWithTooFewNumbers) {
+  const auto drive_dir = test::MakeKittiRawCopy("bad_short_key", "0002", 2);
+  EditFile(drive_dir.parent_path() / "calib_velo_to_cam.txt", "T: -4.069766e-03", "T:");
+  ExpectInputError([&] { Load(drive_dir); }, {"calib_velo_to_cam.txt", "'T'", "expected 3"});
+}
+
+TEST(BadInput, CalibrationRotationThatIsNoRotation) {
+  const auto drive_dir = test::MakeKittiRawCopy("bad_rotation", "0002", 2);
+  EditFile(drive_dir.parent_path() / "calib_imu_to_velo.txt", "R: 9.999976e-01", "R: 1.9999976e+00");
+  ExpectInputError([&] { Load(drive_dir); }, {"calib_imu_to_velo.txt", "not a rotation"});
+}
+
+TEST(BadInput, ImageOfTheWrongSize) {
+  const auto drive_dir = test::MakeKittiRawCopy("bad_image_size", "0002", 2);
+  cv::imwrite((drive_dir / "image_00/data/0000000000.png").string(),
+              cv::Mat(480, 640, CV_8U, cv::Scalar(128)));
+  ExpectInputError([&] { Load(drive_dir); }, {"0000000000.png", "640x480", "1242x375"});
+}
+
+TEST(BadInput, TimestampsOutOfOrder) {
+  const auto drive_dir = test::MakeKittiRawCopy("bad_timestamps", "0002", 2);
+  const fs::path file = drive_dir / "image_00/timestamps.txt";
+  std::istringstream lines(ReadText(file));
+  std::string first, second, rest;
+  std::getline(lines, first);
+  std::getline(lines, second);
+  rest.assign(std::istreambuf_iterator<char>(lines), {});
+  WriteText(file, second + "\n" + first + "\n" + rest);
+  ExpectInputError([&] { Load(drive_dir); }, {"image_00/timestamps.txt", "out of order"});
+}
+
+TEST(BadInput, PosesThatDoNotCoverAScan) {
+  const auto drive_dir = test::MakeKittiRawCopy("bad_pose_cover", "0002", 3);
+  fs::remove(drive_dir / "oxts/data/0000000000.txt");
+  ExpectInputError([&] { Load(drive_dir); }, {"oxts", "do not cover", "0000000000"});
+}
+
+TEST(BadInput, NativePosesThatDoNotCoverAScan) {
+  const auto folder = test::MakeSyntheticNativeDrive("bad_native_cover", 3);
+  // Keep the header and the first 20 poses (0.2 s): the last frame and its scans fall outside.
+  std::istringstream lines(ReadText(folder / "poses.txt"));
+  std::string kept, line;
+  for (int i = 0; i < 21 && std::getline(lines, line); ++i) kept += line + "\n";
+  WriteText(folder / "poses.txt", kept);
+  ExpectInputError([&] { Load(folder); }, {"poses.txt", "do not cover"});
+}
+
+TEST(BadInput, NativePosesOutOfOrder) {
+  const auto folder = test::MakeSyntheticNativeDrive("bad_native_pose_order", 2);
+  EditFile(folder / "poses.txt", "999.96", "999.99");  // the second pose now follows the third
+  ExpectInputError([&] { Load(folder); }, {"poses.txt", "out of order"});
+}
+
+TEST(BadInput, NativeManifestFieldMissingOrMistyped) {
+  const auto folder = test::MakeSyntheticNativeDrive("bad_native_manifest", 2);
+  const fs::path manifest = folder / kNativeManifestName;
+  const std::string original = ReadText(manifest);
+  EditFile(manifest, "fx:", "focal:");
+  ExpectInputError([&] { Load(folder); }, {"drive.yaml", "missing field 'camera.fx'"});
+  WriteText(manifest, original);
+  EditFile(manifest, "width: 64", "width: wide");
+  ExpectInputError([&] { Load(folder); }, {"drive.yaml", "field 'camera.width'", "number"});
+  WriteText(manifest, original);
+  EditFile(manifest, "roadcalib_drive: 1", "roadcalib_drive: 7");
+  ExpectInputError([&] { Load(folder); }, {"drive.yaml", "version 7"});
+  WriteText(manifest, original);
+  EditFile(manifest, "name: cam_left", "name: [cam_left");
+  ExpectInputError([&] { Load(folder); }, {"drive.yaml", "not valid YAML"});
+}
+
+TEST(BadInput, NativeListedFileMissing) {
+  const auto folder = test::MakeSyntheticNativeDrive("bad_native_missing_scan", 2);
+  fs::remove(folder / "scans/lidar_left/000002.bin");
+  ExpectInputError([&] { Load(folder); }, {"000002.bin", "scans.txt", "missing"});
+}
+
+TEST(BadInput, NativeImageOfTheWrongSize) {
+  const auto folder = test::MakeSyntheticNativeDrive("bad_native_image", 2);
+  cv::imwrite((folder / "images/cam_left/000000.png").string(), cv::Mat(10, 10, CV_8U));
+  ExpectInputError([&] { Load(folder); }, {"000000.png", "10x10", "64x48"});
+}
+
+TEST(BadInput, FrameRangeWithNoFrame) {
+  DriveLoadOptions options;
+  options.frames = FrameRange::Parse("100:200");
+  ExpectInputError([&] { LoadDrive(test::KittiRawDrive("0002"), options); },
+                   {"no frame", "100:200"});
+  EXPECT_THROW(FrameRange::Parse("5:2"), std::invalid_argument);
+  EXPECT_THROW(FrameRange::Parse("x:2"), std::invalid_argument);
+  EXPECT_THROW(FrameRange::Parse("7"), std::invalid_argument);
+}
+
+TEST(BadInput, KittiCameraThatDoesNotExist) {
+  DriveLoadOptions options;
+  options.camera = 5;
+  ExpectInputError([&] { LoadDrive(test::KittiRawDrive("0002"), options); },
+                   {"camera 5", "0 to 3"});
+}
+
+}  // namespace
+}  // namespace roadcalib
