@@ -1,7 +1,8 @@
-# roadcalib_render: camera models and geometry conventions (later: the map as an Embree scene,
-# the renderers and the simulator in render/sim).
+# roadcalib_render: geometry conventions, camera models, Embree scenes and the renderers of the
+# map into a camera.
 roadcalib_add_library(roadcalib_render SOURCES
   geometry/rigid_transform.cc
   camera/pinhole_camera.cc
+  embree/embree_device.cc
 )
-target_link_libraries(roadcalib_render PUBLIC Eigen3::Eigen)
+target_link_libraries(roadcalib_render PUBLIC Eigen3::Eigen PRIVATE embree TBB::tbb)

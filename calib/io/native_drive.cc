@@ -360,6 +360,18 @@ void NativeDriveWriter::AddScan(std::size_t lidar_index, double timestamp_s, con
   scan_lines_.push_back(FormatTimestamp(timestamp_s) + " " + lidar.name + " " + path);
 }
 
+void NativeDriveWriter::AddTruthImage(const std::string& kind, int frame_index,
+                                      const cv::Mat& image) {
+  const fs::path folder = staging_ / "truth" / kind;
+  fs::create_directories(folder);
+  const fs::path file = folder / (KittiFrameName(frame_index, 6) + ".png");
+  if (!cv::imwrite(file.string(), image)) throw InputError(file, "could not write the image");
+}
+
+fs::path TruthImagePath(const Drive& drive, const std::string& kind, int frame_index) {
+  return drive.source / "truth" / kind / (KittiFrameName(frame_index, 6) + ".png");
+}
+
 void NativeDriveWriter::SetTrajectory(const Trajectory& trajectory) {
   description_.trajectory = trajectory;
 }

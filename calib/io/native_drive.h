@@ -39,6 +39,9 @@ class NativeDriveWriter {
   // one LiDAR must agree), or as PCD when `pcd` is set.
   void AddScan(std::size_t lidar_index, double timestamp_s, const LidarScan& scan, bool pcd = false);
   void SetTrajectory(const Trajectory& trajectory);
+  // Optional per-frame truth that only a simulator knows (for example kind "road_mask": 8-bit,
+  // 255 on road), written as truth/KIND/NNNNNN.png; loaders ignore it, TruthImagePath finds it.
+  void AddTruthImage(const std::string& kind, int frame_index, const cv::Mat& image);
   // Writes the manifest and lists, then moves the folder into place. Returns its path.
   std::filesystem::path Finish();
 
@@ -53,6 +56,9 @@ class NativeDriveWriter {
   std::vector<std::string> scan_lines_;
   std::size_t scan_count_ = 0;
 };
+
+// Where a native drive keeps truth image KIND of a frame (it may not exist).
+std::filesystem::path TruthImagePath(const Drive& drive, const std::string& kind, int frame_index);
 
 // Converts a loaded drive (frame range and azimuth crop applied) into a native folder.
 std::filesystem::path WriteNativeDrive(const Drive& drive, const std::filesystem::path& folder,

@@ -4,6 +4,7 @@
 
 #include <fstream>
 #include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "calib/io/input_error.h"
 #include "calib/io/kitti_raw.h"
@@ -135,6 +136,25 @@ TEST(NativeDrive, ManifestAcceptsXyzRpyTransforms) {
   ASSERT_TRUE(after.ground_truth_T_cam_vehicle);
   EXPECT_TRUE(test::PosesNear(FromXyzRpy(v), *after.ground_truth_T_cam_vehicle, 1e-12, 1e-12));
   EXPECT_TRUE(test::PosesNear(before.initial_T_cam_vehicle, after.initial_T_cam_vehicle, 1e-12, 1e-12));
+}
+
+TEST(NativeDriveWriter, TruthImagesLandBesideTheDrive) {
+  const Drive description = LoadNativeDrive(test::MakeSyntheticNativeDrive("native_truth_desc", 1),
+                                            DriveLoadOptions{});
+  const auto dir = test::ScratchDir("native_truth");
+  NativeDriveWriter writer(dir / "drive", description);
+  writer.AddFrame(4, 1000.0, cv::Mat(48, 64, CV_8U, cv::Scalar(1)), cv::Mat(48, 64, CV_8U));
+  writer.AddTruthImage("road_mask", 4, cv::Mat(48, 64, CV_8U, cv::Scalar(255)));
+  writer.SetTrajectory(description.trajectory);
+  LidarScan scan;
+  scan.points_lidar.emplace_back(1.0F, 2.0F, 3.0F);
+  scan.intensity.push_back(0.5F);
+  writer.AddScan(0, 1000.0, scan);
+  writer.Finish();
+  const Drive drive = LoadNativeDrive(dir / "drive", DriveLoadOptions{});
+  const cv::Mat mask = cv::imread(TruthImagePath(drive, "road_mask", 4).string(), cv::IMREAD_UNCHANGED);
+  ASSERT_FALSE(mask.empty());
+  EXPECT_EQ(cv::countNonZero(mask), 48 * 64);
 }
 
 TEST(NativeDriveWriter, AnUnfinishedWriteLeavesNothingBehind) {
