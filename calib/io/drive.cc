@@ -109,14 +109,7 @@ void SelectFrames(const FrameRange& range, Drive* drive) {
   if (kept.empty()) {
     throw InputError(drive->source, "no frame of the drive lies in the range " + range.ToString());
   }
-  const double t0 = kept.front().timestamp_s;
-  const double t1 = kept.back().timestamp_s;
-  std::vector<ScanRecord> scans;
-  for (const ScanRecord& scan : drive->scans) {
-    if (scan.timestamp_s >= t0 && scan.timestamp_s <= t1) scans.push_back(scan);
-  }
   drive->frames = std::move(kept);
-  drive->scans = std::move(scans);
 }
 
 void ValidateDrive(const Drive& drive) {

@@ -86,8 +86,9 @@ struct FrameRange {
   std::string ToString() const;
 };
 
-// Keeps the frames inside `range` and the scans taken between the first and the last kept
-// frame; throws InputError (naming the drive folder) when no frame is left.
+// Keeps the frames inside `range`; throws InputError (naming the drive folder) when none is
+// left. Scans are all kept: the road an image sees is mapped by scans taken before and after it,
+// and the local map picks them by distance (calib/map).
 void SelectFrames(const FrameRange& range, Drive* drive);
 
 // Checks what every loader must guarantee: at least one frame and one scan, frames in time

@@ -61,7 +61,7 @@ TEST(InfoCommand, FrameRangeAndRightCamera) {
   const CommandResult result =
       RunRoadcalib("info " + test::KittiRawDrive("0002").string() + " --frames 3:6 --camera 1");
   ASSERT_EQ(result.exit_code, 0) << result.output;
-  ExpectContains(result, "3 stereo frames (numbers 3 to 5), 3 scans");
+  ExpectContains(result, "3 stereo frames (numbers 3 to 5), 10 scans");
   ExpectContains(result, "partner cam0 on the left");
 }
 

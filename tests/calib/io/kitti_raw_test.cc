@@ -85,15 +85,15 @@ TEST(KittiRaw, RightCameraIsACameraOfItsOwn) {
   EXPECT_LT(RotationAngle(T_right_left), 1e-12);
 }
 
-TEST(KittiRaw, FrameRangeKeepsFramesAndTheirScans) {
+TEST(KittiRaw, FrameRangeKeepsFramesButEveryScan) {
   DriveLoadOptions options;
   options.frames = FrameRange::Parse("2:5");
   const Drive drive = LoadKittiRawDrive(test::KittiRawDrive("0002"), options);
   ASSERT_EQ(drive.frames.size(), 3u);
   EXPECT_EQ(drive.frames.front().frame_index, 2);
   EXPECT_EQ(drive.frames.back().frame_index, 4);
-  ASSERT_EQ(drive.scans.size(), 3u);
-  EXPECT_EQ(drive.scans.front().frame_index, 2);
+  // The map of frame 2 needs the scans taken after frame 4 too.
+  EXPECT_EQ(drive.scans.size(), 10u);
 }
 
 TEST(KittiRaw, AzimuthCropKeepsOnlyTheRearHalf) {
