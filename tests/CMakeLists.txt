@@ -17,9 +17,19 @@ function(roadcalib_add_test_program name)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# Maps of simple geometry with analytic images, shared by the renderer tests and benchmarks.
+add_library(roadcalib_synthetic_map STATIC render/synthetic_map.cc)
+target_include_directories(roadcalib_synthetic_map PUBLIC ${PROJECT_SOURCE_DIR})
+roadcalib_target_options(roadcalib_synthetic_map)
+target_link_libraries(roadcalib_synthetic_map PUBLIC roadcalib_render)
+
 roadcalib_add_test_program(render_tests
-  SOURCES render/rigid_transform_test.cc render/pinhole_camera_test.cc
-  LIBRARIES roadcalib_render)
+  SOURCES
+    render/rigid_transform_test.cc
+    render/pinhole_camera_test.cc
+    render/disc_raycaster_test.cc
+    render/splat_renderer_test.cc
+  LIBRARIES roadcalib_render roadcalib_synthetic_map opencv_core)
 
 roadcalib_add_test_program(calib_io_tests
   SOURCES

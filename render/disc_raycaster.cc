@@ -1,0 +1,114 @@
+#include "render/disc_raycaster.h"
+
+#include <embree3/rtcore.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <limits>
+#include <stdexcept>
+
+namespace roadcalib {
+
+struct DiscRaycaster::Impl {
+  const EmbreeDevice* device = nullptr;
+  const PointMap* map = nullptr;
+  RTCScene scene = nullptr;
+  ~Impl() {
+    if (scene) rtcReleaseScene(scene);
+  }
+};
+
+DiscRaycaster::DiscRaycaster(const EmbreeDevice& device, const PointMap& map)
+    : impl_(std::make_unique<Impl>()) {
+  if (const std::string problem = map.Problem(); !problem.empty()) {
+    throw std::invalid_argument("DiscRaycaster: " + problem);
+  }
+  impl_->device = &device;
+  impl_->map = &map;
+  auto rtc_device = static_cast<RTCDevice>(device.handle());
+  impl_->scene = rtcNewScene(rtc_device);
+  rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_MEDIUM);
+  if (!map.empty()) {
+    RTCGeometry geometry = rtcNewGeometry(rtc_device, RTC_GEOMETRY_TYPE_ORIENTED_DISC_POINT);
+    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
+        geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), map.size()));
+    auto* normals = static_cast<float*>(rtcSetNewGeometryBuffer(
+        geometry, RTC_BUFFER_TYPE_NORMAL, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), map.size()));
+    device.ThrowIfError("allocating the disc buffers of " + std::to_string(map.size()) + " points");
+    for (std::size_t i = 0; i < map.size(); ++i) {
+      const Eigen::Vector3f& p = map.points_world[i];
+      const Eigen::Vector3f& n = map.normals_world[i];
+      vertices[4 * i + 0] = p.x();
+      vertices[4 * i + 1] = p.y();
+      vertices[4 * i + 2] = p.z();
+      vertices[4 * i + 3] = map.radius_m[i];
+      normals[3 * i + 0] = n.x();
+      normals[3 * i + 1] = n.y();
+      normals[3 * i + 2] = n.z();
+    }
+    rtcCommitGeometry(geometry);
+    rtcAttachGeometry(impl_->scene, geometry);
+    rtcReleaseGeometry(geometry);
+  }
+  rtcCommitScene(impl_->scene);
+  device.ThrowIfError("building the BVH of the map");
+}
+
+DiscRaycaster::~DiscRaycaster() = default;
+
+RenderedView DiscRaycaster::Render(const PinholeCamera& camera, const Eigen::Isometry3d& T_cam_world,
+                                   const RenderOptions& options) const {
+  if (!options.Check()) throw std::invalid_argument("DiscRaycaster::Render: invalid options");
+  const PinholeCamera scaled = camera.Scaled(options.scale);
+  RenderedView view = MakeEmptyView(scaled.width, scaled.height);
+  const cv::Mat region = ScaledRegion(options, scaled);
+  const Eigen::Isometry3d T_world_cam = T_cam_world.inverse();
+  const Eigen::Matrix3f R_world_cam = T_world_cam.rotation().cast<float>();
+  const Eigen::Vector3f origin = T_world_cam.translation().cast<float>();
+  const PointMap& map = *impl_->map;
+  RTCScene scene = impl_->scene;
+
+  tbb::parallel_for(tbb::blocked_range<int>(0, scaled.height), [&](const tbb::blocked_range<int>& rows) {
+    EnableEmbreeFloatMode();
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    for (int v = rows.begin(); v < rows.end(); ++v) {
+      const std::uint8_t* mask_row = region.empty() ? nullptr : region.ptr<std::uint8_t>(v);
+      float* intensity = view.intensity.ptr<float>(v);
+      float* depth = view.depth_m.ptr<float>(v);
+      std::uint8_t* valid = view.valid.ptr<std::uint8_t>(v);
+      std::int32_t* index = view.point_index.ptr<std::int32_t>(v);
+      for (int u = 0; u < scaled.width; ++u) {
+        if (mask_row && mask_row[u] == 0) continue;
+        // Direction with unit z in the camera, so the hit distance t is the depth z.
+        const Eigen::Vector3f d_cam(static_cast<float>((u - scaled.cx) / scaled.fx),
+                                    static_cast<float>((v - scaled.cy) / scaled.fy), 1.0F);
+        const Eigen::Vector3f d_world = R_world_cam * d_cam;
+        RTCRayHit hit;
+        hit.ray.org_x = origin.x();
+        hit.ray.org_y = origin.y();
+        hit.ray.org_z = origin.z();
+        hit.ray.dir_x = d_world.x();
+        hit.ray.dir_y = d_world.y();
+        hit.ray.dir_z = d_world.z();
+        hit.ray.tnear = static_cast<float>(options.min_depth_m);
+        hit.ray.tfar = static_cast<float>(options.max_depth_m);
+        hit.ray.time = 0.0F;
+        hit.ray.mask = std::numeric_limits<unsigned>::max();
+        hit.ray.id = 0;
+        hit.ray.flags = 0;
+        hit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        hit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+        rtcIntersect1(scene, &context, &hit);
+        if (hit.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
+        intensity[u] = map.intensity[hit.hit.primID];
+        depth[u] = hit.ray.tfar;
+        valid[u] = 255;
+        index[u] = static_cast<std::int32_t>(hit.hit.primID);
+      }
+    }
+  });
+  return view;
+}
+
+}  // namespace roadcalib

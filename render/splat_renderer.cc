@@ -1,0 +1,162 @@
+#include "render/splat_renderer.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+
+namespace roadcalib {
+namespace {
+
+constexpr std::uint64_t kEmpty = std::numeric_limits<std::uint64_t>::max();
+
+// Depth and point index in one word whose order is (depth, index): positive floats order like
+// their bit patterns.
+std::uint64_t PackDepthIndex(float depth, std::uint32_t index) {
+  std::uint32_t bits = 0;
+  std::memcpy(&bits, &depth, sizeof(bits));
+  return (static_cast<std::uint64_t>(bits) << 32) | index;
+}
+
+float UnpackDepth(std::uint64_t key) {
+  const auto bits = static_cast<std::uint32_t>(key >> 32);
+  float depth = 0.0F;
+  std::memcpy(&depth, &bits, sizeof(depth));
+  return depth;
+}
+
+void AtomicMin(std::atomic<std::uint64_t>& cell, std::uint64_t key) {
+  std::uint64_t current = cell.load(std::memory_order_relaxed);
+  while (key < current && !cell.compare_exchange_weak(current, key, std::memory_order_relaxed)) {
+  }
+}
+
+// Two unit vectors spanning the plane orthogonal to n.
+void PlaneBasis(const Eigen::Vector3f& n, Eigen::Vector3f* a, Eigen::Vector3f* b) {
+  const Eigen::Vector3f helper =
+      std::abs(n.x()) < 0.9F ? Eigen::Vector3f::UnitX() : Eigen::Vector3f::UnitY();
+  *a = n.cross(helper).normalized();
+  *b = n.cross(*a);
+}
+
+}  // namespace
+
+SplatRenderer::SplatRenderer(const PointMap& map, SplatOptions options)
+    : map_(&map), options_(options) {
+  if (!options_.Check()) throw std::invalid_argument("SplatRenderer: invalid options");
+}
+
+void SplatRenderer::SetVisiblePoints(std::vector<std::uint32_t> indices) {
+  visible_ = std::move(indices);
+  all_points_ = false;
+}
+
+std::size_t SplatRenderer::VisibleCount() const {
+  return all_points_ ? map_->size() : visible_.size();
+}
+
+RenderedView SplatRenderer::Render(const PinholeCamera& camera, const Eigen::Isometry3d& T_cam_world,
+                                   const RenderOptions& options) const {
+  if (!options.Check()) throw std::invalid_argument("SplatRenderer::Render: invalid options");
+  const PinholeCamera scaled = camera.Scaled(options.scale);
+  const int width = scaled.width;
+  const int height = scaled.height;
+  const cv::Mat region = ScaledRegion(options, scaled);
+  const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  std::unique_ptr<std::atomic<std::uint64_t>[]> zbuffer(new std::atomic<std::uint64_t>[pixels]);
+  for (std::size_t i = 0; i < pixels; ++i) zbuffer[i].store(kEmpty, std::memory_order_relaxed);
+
+  const Eigen::Matrix3f R = T_cam_world.rotation().cast<float>();
+  const Eigen::Vector3f t = T_cam_world.translation().cast<float>();
+  const float fx = static_cast<float>(scaled.fx), fy = static_cast<float>(scaled.fy);
+  const float cx = static_cast<float>(scaled.cx), cy = static_cast<float>(scaled.cy);
+  const float min_depth = static_cast<float>(options.min_depth_m);
+  const float max_depth = static_cast<float>(options.max_depth_m);
+  const float max_half = static_cast<float>(options_.max_half_extent_px * options.scale);
+  const float blur2 = static_cast<float>(options_.blur_px * options_.blur_px);
+  const PointMap& map = *map_;
+  const std::size_t count = VisibleCount();
+
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 4096),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t k = range.begin(); k < range.end(); ++k) {
+      const std::uint32_t index = all_points_ ? static_cast<std::uint32_t>(k) : visible_[k];
+      const Eigen::Vector3f p = R * map.points_world[index] + t;
+      const float z = p.z();
+      if (!(z >= min_depth && z <= max_depth)) continue;
+      const float inv_z = 1.0F / z;
+      const float u0 = fx * p.x() * inv_z + cx;
+      const float v0 = fy * p.y() * inv_z + cy;
+      // Rows of the projection's Jacobian at p, and the disc's axes in the camera frame:
+      // the disc {p + r (cos t a + sin t b)} projects to the ellipse M [cos t, sin t]^T.
+      const Eigen::Vector3f Ju(fx * inv_z, 0.0F, -fx * p.x() * inv_z * inv_z);
+      const Eigen::Vector3f Jv(0.0F, fy * inv_z, -fy * p.y() * inv_z * inv_z);
+      const Eigen::Vector3f n_cam = R * map.normals_world[index];
+      Eigen::Vector3f a, b;
+      PlaneBasis(n_cam, &a, &b);
+      const float r = map.radius_m[index];
+      Eigen::Matrix2f M;
+      M << r * Ju.dot(a), r * Ju.dot(b), r * Jv.dot(a), r * Jv.dot(b);
+      // Pixels x with (x - c)^T S^-1 (x - c) <= 1, S = M M^T + blur^2 I.
+      Eigen::Matrix2f S = M * M.transpose();
+      S(0, 0) += blur2;
+      S(1, 1) += blur2;
+      const float half_u = std::min(std::sqrt(S(0, 0)), max_half);
+      const float half_v = std::min(std::sqrt(S(1, 1)), max_half);
+      const Eigen::Matrix2f Q = S.inverse();
+      const int u_begin = std::max(0, static_cast<int>(std::ceil(u0 - half_u)));
+      const int u_end = std::min(width - 1, static_cast<int>(std::floor(u0 + half_u)));
+      const int v_begin = std::max(0, static_cast<int>(std::ceil(v0 - half_v)));
+      const int v_end = std::min(height - 1, static_cast<int>(std::floor(v0 + half_v)));
+      if (u_begin > u_end || v_begin > v_end) continue;
+      // Each pixel gets the depth where its ray meets the disc's plane, as the ray caster does:
+      // with d = ((u - cx) / fx, (v - cy) / fy, 1), depth = (n . p) / (n . d).
+      const float n_dot_p = n_cam.dot(p);
+      for (int v = v_begin; v <= v_end; ++v) {
+        const std::uint8_t* mask_row = region.empty() ? nullptr : region.ptr<std::uint8_t>(v);
+        const float dv = static_cast<float>(v) - v0;
+        const float ray_y = (static_cast<float>(v) - cy) / fy;
+        for (int u = u_begin; u <= u_end; ++u) {
+          if (mask_row && mask_row[u] == 0) continue;
+          const float du = static_cast<float>(u) - u0;
+          if (Q(0, 0) * du * du + 2.0F * Q(0, 1) * du * dv + Q(1, 1) * dv * dv > 1.0F) continue;
+          const float n_dot_d =
+              n_cam.x() * (static_cast<float>(u) - cx) / fx + n_cam.y() * ray_y + n_cam.z();
+          float depth = std::abs(n_dot_d) > 1e-6F ? n_dot_p / n_dot_d : z;
+          depth = std::clamp(depth, z - r, z + r);  // edge-on discs: stay on the disc
+          AtomicMin(zbuffer[static_cast<std::size_t>(v) * width + u], PackDepthIndex(depth, index));
+        }
+      }
+    }
+  });
+
+  RenderedView view = MakeEmptyView(width, height);
+  tbb::parallel_for(tbb::blocked_range<int>(0, height), [&](const tbb::blocked_range<int>& rows) {
+    for (int v = rows.begin(); v < rows.end(); ++v) {
+      float* intensity = view.intensity.ptr<float>(v);
+      float* depth = view.depth_m.ptr<float>(v);
+      std::uint8_t* valid = view.valid.ptr<std::uint8_t>(v);
+      std::int32_t* index = view.point_index.ptr<std::int32_t>(v);
+      for (int u = 0; u < width; ++u) {
+        const std::uint64_t key =
+            zbuffer[static_cast<std::size_t>(v) * width + u].load(std::memory_order_relaxed);
+        if (key == kEmpty) continue;
+        const auto point = static_cast<std::uint32_t>(key & 0xffffffffU);
+        intensity[u] = map.intensity[point];
+        depth[u] = UnpackDepth(key);
+        valid[u] = 255;
+        index[u] = static_cast<std::int32_t>(point);
+      }
+    }
+  });
+  return view;
+}
+
+}  // namespace roadcalib

@@ -1,0 +1,134 @@
+#include "render/splat_renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/core.hpp>
+
+#include "render/disc_raycaster.h"
+#include "render/visibility.h"
+#include "tests/render/synthetic_map.h"
+
+namespace roadcalib {
+namespace {
+
+// How far a splat render is from the ray-cast reference.
+struct Agreement {
+  double valid_iou = 0.0;
+  double mean_intensity_error = 0.0;  // over pixels valid in both
+  double depth_within_2pct = 0.0;     // fraction of pixels valid in both
+};
+
+Agreement Compare(const RenderedView& reference, const RenderedView& splat) {
+  Agreement a;
+  cv::Mat both, either;
+  cv::bitwise_and(reference.valid, splat.valid, both);
+  cv::bitwise_or(reference.valid, splat.valid, either);
+  a.valid_iou = static_cast<double>(cv::countNonZero(both)) / cv::countNonZero(either);
+  double error = 0.0;
+  int depth_ok = 0;
+  const int n = cv::countNonZero(both);
+  for (int v = 0; v < both.rows; ++v) {
+    for (int u = 0; u < both.cols; ++u) {
+      if (!both.at<uchar>(v, u)) continue;
+      error += std::abs(reference.intensity.at<float>(v, u) - splat.intensity.at<float>(v, u));
+      const float d = reference.depth_m.at<float>(v, u);
+      if (std::abs(splat.depth_m.at<float>(v, u) - d) < 0.02F * d) ++depth_ok;
+    }
+  }
+  a.mean_intensity_error = error / n;
+  a.depth_within_2pct = static_cast<double>(depth_ok) / n;
+  return a;
+}
+
+class SplatAgainstRaycast : public testing::Test {
+ protected:
+  void SetUp() override {
+    scene_.wall = true;
+    map_ = scene_.Build();
+    raycaster_ = std::make_unique<DiscRaycaster>(device_, map_);
+  }
+  test::StripedRoad scene_;
+  PointMap map_;
+  EmbreeDevice device_;
+  std::unique_ptr<DiscRaycaster> raycaster_;
+  PinholeCamera camera_ = test::SmallCamera();
+};
+
+TEST_F(SplatAgainstRaycast, SameValidPixelsAndIntensities) {
+  const Eigen::Isometry3d T_cam_world = test::RoadCameraPose_T_cam_world(8.0);
+  for (double scale : {1.0, 0.5}) {
+    RenderOptions options;
+    options.scale = scale;
+    const RenderedView reference = raycaster_->Render(camera_, T_cam_world, options);
+    SplatRenderer all_points(map_);
+    const Agreement a = Compare(reference, all_points.Render(camera_, T_cam_world, options));
+    // Measured 0.998 / 0.016 / 0.998 at full scale, 0.996 / 0.035 / 0.963 at half scale, where a
+    // pixel spans several discs far away and the two renderers may sample different ones.
+    EXPECT_GT(a.valid_iou, 0.99) << "scale " << scale;
+    EXPECT_LT(a.mean_intensity_error, 0.04) << "scale " << scale;
+    EXPECT_GT(a.depth_within_2pct, 0.95) << "scale " << scale;
+  }
+}
+
+TEST_F(SplatAgainstRaycast, VisibleSetFromTheRaycasterServesNearbyPoses) {
+  // As the optimiser uses it: the points visible near the pose, splats at full and half scale.
+  const Eigen::Isometry3d T_cam_world = test::RoadCameraPose_T_cam_world(8.0);
+  SplatRenderer splat(map_);
+  splat.SetVisiblePoints(FindVisiblePoints(*raycaster_, map_, camera_, T_cam_world));
+  EXPECT_LT(splat.VisibleCount(), map_.size() * 3 / 4);  // the road hidden by the wall is gone
+  // At the pose itself and 1 degree / 5 cm away the visible set still reproduces the reference.
+  Eigen::Isometry3d moved = T_cam_world;
+  moved.prerotate(Eigen::AngleAxisd(M_PI / 180.0, Eigen::Vector3d::UnitY()));
+  moved.pretranslate(Eigen::Vector3d(0.05, 0.0, 0.0));
+  for (double scale : {1.0, 0.5}) {
+    RenderOptions options;
+    options.scale = scale;
+    for (const Eigen::Isometry3d& pose : {T_cam_world, moved}) {
+      const Agreement a =
+          Compare(raycaster_->Render(camera_, pose, options), splat.Render(camera_, pose, options));
+      EXPECT_GT(a.valid_iou, 0.99) << "scale " << scale;
+      EXPECT_LT(a.mean_intensity_error, 0.05) << "scale " << scale;  // aliasing far away
+    }
+  }
+}
+
+TEST_F(SplatAgainstRaycast, WallOccludesTheRoadInTheSplatToo) {
+  const Eigen::Isometry3d T_cam_world = test::RoadCameraPose_T_cam_world(5.0);
+  const RenderedView splat = SplatRenderer(map_).Render(camera_, T_cam_world, RenderOptions{});
+  int wall_pixels = 0, wall_shown = 0;
+  for (int v = 0; v < camera_.height; ++v) {
+    for (int u = 0; u < camera_.width; ++u) {
+      const auto hit = test::TraceAnalytic(scene_, camera_, T_cam_world, u, v);
+      if (!hit || !hit->on_wall) continue;
+      ++wall_pixels;
+      if (splat.valid.at<uchar>(v, u) && splat.intensity.at<float>(v, u) == scene_.wall_intensity) {
+        ++wall_shown;
+      }
+    }
+  }
+  ASSERT_GT(wall_pixels, 1000);
+  EXPECT_GT(wall_shown, 0.95 * wall_pixels);
+}
+
+TEST_F(SplatAgainstRaycast, RendersOnlyInsideTheRegion) {
+  const Eigen::Isometry3d T_cam_world = test::RoadCameraPose_T_cam_world(8.0);
+  RenderOptions options;
+  options.region = cv::Mat::zeros(camera_.height, camera_.width, CV_8U);
+  options.region(cv::Rect(0, 90, 320, 50)).setTo(255);
+  const RenderedView view = SplatRenderer(map_).Render(camera_, T_cam_world, options);
+  EXPECT_EQ(cv::countNonZero(view.valid(cv::Rect(0, 0, 320, 90))), 0);
+  EXPECT_GT(cv::countNonZero(view.valid(cv::Rect(0, 90, 320, 50))), 0.95 * 320 * 50);
+}
+
+TEST_F(SplatAgainstRaycast, ResultDoesNotDependOnTheThreadSchedule) {
+  const Eigen::Isometry3d T_cam_world = test::RoadCameraPose_T_cam_world(8.0);
+  const SplatRenderer splat(map_);
+  const RenderedView a = splat.Render(camera_, T_cam_world, RenderOptions{});
+  for (int run = 0; run < 3; ++run) {
+    const RenderedView b = splat.Render(camera_, T_cam_world, RenderOptions{});
+    ASSERT_EQ(cv::norm(a.point_index, b.point_index, cv::NORM_INF), 0.0);
+  }
+}
+
+}  // namespace
+}  // namespace roadcalib
