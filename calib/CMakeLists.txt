@@ -1,5 +1,5 @@
-# roadcalib_calib: the drive data model and loaders (calib/io); later the local map, stereo
-# analysis, costs, optimiser and the Calibrator pipeline.
+# roadcalib_calib: the drive data model and loaders (calib/io), the local map (calib/map); later
+# stereo analysis, costs, optimiser and the Calibrator pipeline.
 roadcalib_add_library(roadcalib_calib SOURCES
   io/drive.cc
   io/drive_summary.cc
@@ -13,7 +13,9 @@ roadcalib_add_library(roadcalib_calib SOURCES
   io/pcd_scan.cc
   io/scan_file.cc
   io/trajectory.cc
+  map/local_map.cc
+  map/surface_discs.cc
 )
 target_link_libraries(roadcalib_calib
   PUBLIC roadcalib_render Eigen3::Eigen opencv_core
-  PRIVATE opencv_imgcodecs yaml-cpp pcl_common pcl_io)
+  PRIVATE opencv_imgcodecs yaml-cpp pcl_common pcl_io TBB::tbb)

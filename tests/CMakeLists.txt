@@ -43,6 +43,10 @@ roadcalib_add_test_program(calib_io_tests
     calib/io/drive_fixtures.cc
   LIBRARIES roadcalib_calib roadcalib_report opencv_imgcodecs opencv_imgproc)
 
+roadcalib_add_test_program(calib_map_tests
+  SOURCES calib/map/local_map_test.cc calib/map/surface_discs_test.cc
+  LIBRARIES roadcalib_calib opencv_core)
+
 roadcalib_add_test_program(app_tests
   SOURCES app/info_command_test.cc
   LIBRARIES roadcalib_calib)

@@ -28,6 +28,11 @@ Trajectory::Trajectory(std::vector<double> times_s, std::vector<Eigen::Isometry3
       throw std::invalid_argument(message.str());
     }
   }
+  distance_m_.resize(times_s_.size(), 0.0);
+  for (std::size_t i = 1; i < times_s_.size(); ++i) {
+    distance_m_[i] = distance_m_[i - 1] +
+                     (T_world_vehicle_[i].translation() - T_world_vehicle_[i - 1].translation()).norm();
+  }
 }
 
 bool Trajectory::Covers(double t_s) const {
@@ -54,19 +59,19 @@ Eigen::Isometry3d Trajectory::T_world_vehicle(double t_s) const {
   return Interpolate(T_world_vehicle_[i0], T_world_vehicle_[i1], s);
 }
 
+double Trajectory::DistanceAtM(double t_s) const {
+  if (empty() || t_s <= times_s_.front()) return 0.0;
+  if (t_s >= times_s_.back()) return distance_m_.back();
+  const auto upper = std::upper_bound(times_s_.begin(), times_s_.end(), t_s);
+  const std::size_t i1 = static_cast<std::size_t>(upper - times_s_.begin());
+  const std::size_t i0 = i1 - 1;
+  const double s = (t_s - times_s_[i0]) / (times_s_[i1] - times_s_[i0]);
+  return distance_m_[i0] + s * (distance_m_[i1] - distance_m_[i0]);
+}
+
 double Trajectory::PathLengthM(double t0_s, double t1_s) const {
-  if (empty() || t1_s <= t0_s) return 0.0;
-  const double start = std::max(t0_s, StartTime());
-  const double end = std::min(t1_s, EndTime());
-  if (end <= start) return 0.0;
-  double length = 0.0;
-  Eigen::Vector3d previous = T_world_vehicle(start).translation();
-  for (std::size_t i = 0; i < times_s_.size(); ++i) {
-    if (times_s_[i] <= start || times_s_[i] >= end) continue;
-    length += (T_world_vehicle_[i].translation() - previous).norm();
-    previous = T_world_vehicle_[i].translation();
-  }
-  return length + (T_world_vehicle(end).translation() - previous).norm();
+  if (t1_s <= t0_s) return 0.0;
+  return DistanceAtM(t1_s) - DistanceAtM(t0_s);
 }
 
 }  // namespace roadcalib

@@ -26,6 +26,9 @@ class Trajectory {
 
   // Length of the path driven between t0_s and t1_s (clamped to the trajectory), metres.
   double PathLengthM(double t0_s, double t1_s) const;
+  // Distance driven from the first pose to time t_s (clamped to the trajectory), metres; the
+  // path between samples is the straight segment, as interpolation makes it.
+  double DistanceAtM(double t_s) const;
 
   const std::vector<double>& times_s() const { return times_s_; }
   const std::vector<Eigen::Isometry3d>& poses() const { return T_world_vehicle_; }
@@ -33,6 +36,7 @@ class Trajectory {
  private:
   std::vector<double> times_s_;
   std::vector<Eigen::Isometry3d> T_world_vehicle_;
+  std::vector<double> distance_m_;  // DistanceAtM at each sample
 };
 
 }  // namespace roadcalib

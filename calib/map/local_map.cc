@@ -1,0 +1,197 @@
+#include "calib/map/local_map.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <stdexcept>
+#include <unordered_map>
+
+#include "calib/map/voxel_key.h"
+
+namespace roadcalib {
+namespace {
+
+// One scan's points in the world frame (eq. 1-2: p_world = T_world_vehicle(t) T_vehicle_lidar p).
+struct WorldPoints {
+  std::vector<Eigen::Vector3f> points;
+  std::vector<float> intensity;
+  std::size_t read = 0;
+};
+
+WorldPoints AccumulateScan(const Drive& drive, const ScanRecord& record,
+                           const LocalMapOptions& options) {
+  const LidarScan scan = drive.LoadScan(record);
+  const Eigen::Isometry3d T_vehicle_lidar = drive.lidars[record.lidar_index].T_vehicle_lidar;
+  const Eigen::Isometry3d T_world_lidar =
+      drive.trajectory.T_world_vehicle(record.timestamp_s) * T_vehicle_lidar;
+  const bool deskew = options.deskew && scan.HasPointTime();
+  // De-skewing: poses on a 0.5 ms grid over the scan (5 mm at 10 m/s), not one per point.
+  constexpr double kPoseStepS = 5e-4;
+  std::unordered_map<long, Eigen::Isometry3d> pose_cache;
+  const float min_range2 = static_cast<float>(options.min_range_m * options.min_range_m);
+  const float max_range2 = static_cast<float>(options.max_range_m * options.max_range_m);
+  WorldPoints out;
+  out.read = scan.size();
+  out.points.reserve(scan.size());
+  out.intensity.reserve(scan.size());
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    const Eigen::Vector3f& p = scan.points_lidar[i];
+    const float range2 = p.squaredNorm();
+    if (range2 < min_range2 || range2 > max_range2) continue;
+    const Eigen::Isometry3d* T = &T_world_lidar;
+    if (deskew) {
+      const long step = std::lround(scan.time_offset_s[i] / kPoseStepS);
+      auto found = pose_cache.find(step);
+      if (found == pose_cache.end()) {
+        found = pose_cache
+                    .emplace(step, drive.trajectory.T_world_vehicle(record.timestamp_s +
+                                                                    step * kPoseStepS) *
+                                       T_vehicle_lidar)
+                    .first;
+      }
+      T = &found->second;
+    }
+    out.points.push_back((*T * p.cast<double>()).cast<float>());
+    out.intensity.push_back(scan.intensity[i]);
+  }
+  return out;
+}
+
+// The value below which `fraction` of the values lie.
+float Percentile(std::vector<float> values, double fraction) {
+  if (values.empty()) return 0.0F;
+  const auto k = static_cast<std::size_t>(fraction * static_cast<double>(values.size() - 1));
+  std::nth_element(values.begin(), values.begin() + static_cast<long>(k), values.end());
+  return values[k];
+}
+
+// One averaged point per voxel, in order of first appearance (deterministic).
+void VoxelDownsample(double voxel_m, std::vector<Eigen::Vector3f>* points,
+                     std::vector<float>* intensity, std::vector<std::uint8_t>* lidar) {
+  const float inverse = static_cast<float>(1.0 / voxel_m);
+  std::unordered_map<std::uint64_t, std::size_t> slot;
+  std::vector<Eigen::Vector3d> sum;
+  std::vector<double> intensity_sum;
+  std::vector<int> count;
+  std::vector<std::uint8_t> first_lidar;
+  for (std::size_t i = 0; i < points->size(); ++i) {
+    const auto [it, inserted] =
+        slot.emplace(VoxelKey(VoxelCell((*points)[i], inverse)), sum.size());
+    if (inserted) {
+      sum.emplace_back(Eigen::Vector3d::Zero());
+      intensity_sum.push_back(0.0);
+      count.push_back(0);
+      first_lidar.push_back((*lidar)[i]);
+    }
+    sum[it->second] += (*points)[i].cast<double>();
+    intensity_sum[it->second] += (*intensity)[i];
+    ++count[it->second];
+  }
+  points->resize(sum.size());
+  intensity->resize(sum.size());
+  for (std::size_t k = 0; k < sum.size(); ++k) {
+    (*points)[k] = (sum[k] / count[k]).cast<float>();
+    (*intensity)[k] = static_cast<float>(intensity_sum[k] / count[k]);
+  }
+  *lidar = std::move(first_lidar);
+}
+
+}  // namespace
+
+bool LocalMapOptions::Check() const {
+  return window_behind_m >= 0 && window_ahead_m >= 0 && min_range_m >= 0 &&
+         max_range_m > min_range_m && voxel_m >= 0 && discs.Check();
+}
+
+LocalMap BuildLocalMap(const Drive& drive, const std::vector<double>& image_times_s,
+                       const LocalMapOptions& options, const ProgressCallback& progress) {
+  if (!options.Check()) throw std::invalid_argument("BuildLocalMap: invalid options");
+  if (image_times_s.empty()) throw std::invalid_argument("BuildLocalMap: no image times");
+  LocalMap result;
+
+  // Which scans: those taken where the vehicle was within the window of some image.
+  std::vector<std::pair<double, double>> windows;
+  for (const double t : image_times_s) {
+    const double s = drive.trajectory.DistanceAtM(t);
+    windows.emplace_back(s - options.window_behind_m, s + options.window_ahead_m);
+  }
+  result.window_start_m = windows.front().first;
+  result.window_end_m = windows.front().second;
+  for (const auto& [start, end] : windows) {
+    result.window_start_m = std::min(result.window_start_m, start);
+    result.window_end_m = std::max(result.window_end_m, end);
+  }
+  std::vector<const ScanRecord*> scans;
+  for (const ScanRecord& scan : drive.scans) {
+    const double s = drive.trajectory.DistanceAtM(scan.timestamp_s);
+    const bool inside = std::any_of(windows.begin(), windows.end(), [s](const auto& w) {
+      return s >= w.first && s <= w.second;
+    });
+    if (inside) scans.push_back(&scan);
+  }
+  result.scans_used = scans.size();
+
+  // Accumulate (eq. 1-3), in parallel, kept in scan order.
+  std::vector<WorldPoints> per_scan(scans.size());
+  std::atomic<std::size_t> done{0};
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, scans.size(), 1),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t k = range.begin(); k < range.end(); ++k) {
+      per_scan[k] = AccumulateScan(drive, *scans[k], options);
+      ReportProgress(progress, "accumulating scans", ++done, scans.size());
+    }
+  });
+  std::vector<Eigen::Vector3f> points;
+  std::vector<float> intensity;
+  std::vector<std::uint8_t> lidar;
+  std::size_t total = 0;
+  for (const WorldPoints& w : per_scan) total += w.points.size();
+  points.reserve(total);
+  intensity.reserve(total);
+  lidar.reserve(total);
+  for (std::size_t k = 0; k < scans.size(); ++k) {
+    WorldPoints& w = per_scan[k];
+    result.points_read += w.read;
+    points.insert(points.end(), w.points.begin(), w.points.end());
+    intensity.insert(intensity.end(), w.intensity.begin(), w.intensity.end());
+    lidar.insert(lidar.end(), w.points.size(), static_cast<std::uint8_t>(scans[k]->lidar_index));
+    w = WorldPoints{};
+  }
+
+  // Two LiDARs rarely agree on their intensity scale: map each one's 1st..99th percentile to 0..1.
+  result.intensity_scales.assign(drive.lidars.size(), LidarIntensityScale{});
+  if (options.normalise_intensity) {
+    for (std::size_t l = 0; l < drive.lidars.size(); ++l) {
+      std::vector<float> values;
+      for (std::size_t i = 0; i < intensity.size(); ++i) {
+        if (lidar[i] == l) values.push_back(intensity[i]);
+      }
+      LidarIntensityScale& scale = result.intensity_scales[l];
+      scale.low = Percentile(values, 0.01);
+      scale.high = Percentile(values, 0.99);
+      if (!(scale.high > scale.low)) scale.high = scale.low + 1.0F;
+    }
+    for (std::size_t i = 0; i < intensity.size(); ++i) {
+      const LidarIntensityScale& scale = result.intensity_scales[lidar[i]];
+      intensity[i] = std::clamp((intensity[i] - scale.low) / (scale.high - scale.low), 0.0F, 1.0F);
+    }
+  }
+  if (options.voxel_m > 0.0) VoxelDownsample(options.voxel_m, &points, &intensity, &lidar);
+
+  ReportProgress(progress, "estimating normals", 0, 1);
+  std::vector<Eigen::Vector3f> normals;
+  std::vector<float> radii;
+  EstimateSurfaceDiscs(points, options.discs, &normals, &radii);
+  ReportProgress(progress, "estimating normals", 1, 1);
+  result.points.points_world = std::move(points);
+  result.points.normals_world = std::move(normals);
+  result.points.radius_m = std::move(radii);
+  result.points.intensity = std::move(intensity);
+  result.points.lidar_index = std::move(lidar);
+  return result;
+}
+
+}  // namespace roadcalib

@@ -1,0 +1,130 @@
+#include "calib/map/local_map.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "calib/io/kitti_raw.h"
+#include "calib/io/native_drive.h"
+#include "render/geometry/rigid_transform.h"
+#include "tests/test_support.h"
+
+namespace roadcalib {
+namespace {
+
+std::vector<double> FrameTimes(const Drive& drive, std::initializer_list<std::size_t> frames) {
+  std::vector<double> times;
+  for (std::size_t f : frames) times.push_back(drive.frames.at(f).timestamp_s);
+  return times;
+}
+
+TEST(LocalMap, KittiRoadLiesUnderTheImuAndHasVerticalNormals) {
+  const Drive drive = LoadKittiRawDrive(test::KittiRawDrive("0002"), DriveLoadOptions{});
+  const LocalMap map = BuildLocalMap(drive, FrameTimes(drive, {0}), LocalMapOptions{});
+  EXPECT_EQ(map.scans_used, 10u);
+  ASSERT_TRUE(map.points.Problem().empty()) << map.points.Problem();
+  // Road points: within 4 m of the vehicle's path in the first 8 m, below the IMU. The OXTS unit
+  // sits about 0.93 m above the road in KITTI's rig (velodyne 1.73 m, IMU 0.80 m below it).
+  std::vector<float> road_z;
+  int vertical = 0;
+  for (std::size_t i = 0; i < map.points.size(); ++i) {
+    const Eigen::Vector3f& p = map.points.points_world[i];
+    if (p.x() < 2.0F || p.x() > 8.0F || std::abs(p.y()) > 4.0F || p.z() > -0.5F) continue;
+    road_z.push_back(p.z());
+    if (std::abs(map.points.normals_world[i].z()) > 0.95F) ++vertical;
+  }
+  ASSERT_GT(road_z.size(), 5000u);
+  std::nth_element(road_z.begin(), road_z.begin() + road_z.size() / 2, road_z.end());
+  EXPECT_NEAR(road_z[road_z.size() / 2], -0.93F, 0.08F);
+  EXPECT_GT(vertical, 0.9 * road_z.size());
+  // Intensities are normalised to 0..1.
+  EXPECT_EQ(*std::max_element(map.points.intensity.begin(), map.points.intensity.end()), 1.0F);
+  EXPECT_EQ(*std::min_element(map.points.intensity.begin(), map.points.intensity.end()), 0.0F);
+}
+
+TEST(LocalMap, WindowSelectsScansByDistanceAroundTheImages) {
+  const Drive drive = LoadKittiRawDrive(test::KittiRawDrive("0009"), DriveLoadOptions{});
+  LocalMapOptions options;
+  options.window_behind_m = 0.0;
+  options.window_ahead_m = 5.0;
+  const LocalMap map = BuildLocalMap(drive, FrameTimes(drive, {10}), options);
+  const double s10 = drive.trajectory.DistanceAtM(drive.frames[10].timestamp_s);
+  std::size_t expected = 0;
+  for (const ScanRecord& scan : drive.scans) {
+    const double s = drive.trajectory.DistanceAtM(scan.timestamp_s);
+    if (s >= s10 && s <= s10 + 5.0) ++expected;
+  }
+  EXPECT_GT(expected, 2u);
+  EXPECT_LT(expected, drive.scans.size() / 2);
+  EXPECT_EQ(map.scans_used, expected);
+  EXPECT_NEAR(map.window_end_m - map.window_start_m, 5.0, 1e-9);
+  // Two images: the union of both windows.
+  const LocalMap two = BuildLocalMap(drive, FrameTimes(drive, {10, 40}), options);
+  EXPECT_GT(two.scans_used, map.scans_used);
+}
+
+TEST(LocalMap, VoxelDownsamplingKeepsOnePointPerVoxel) {
+  DriveLoadOptions load;
+  const Drive drive = LoadKittiRawDrive(test::KittiRawDrive("0002"), load);
+  LocalMapOptions options;
+  const LocalMap full = BuildLocalMap(drive, FrameTimes(drive, {0}), options);
+  options.voxel_m = 0.1;
+  const LocalMap thin = BuildLocalMap(drive, FrameTimes(drive, {0}), options);
+  EXPECT_LT(thin.points.size(), full.points.size() / 2);
+  EXPECT_EQ(thin.points_read, full.points_read);
+  // Deterministic despite the parallel accumulation.
+  const LocalMap again = BuildLocalMap(drive, FrameTimes(drive, {0}), options);
+  EXPECT_EQ(again.points.points_world, thin.points.points_world);
+}
+
+// A drive moving at 10 m/s along x whose LiDAR sees one fixed world point at 100 instants of a
+// scan: de-skewed, all its returns land on that point.
+TEST(LocalMap, DeskewingUsesEachPointsOwnTime) {
+  Drive description;
+  description.name = "deskew";
+  description.camera_name = "cam";
+  description.partner_name = "cam_right";
+  description.stereo.camera = PinholeCamera{64, 48, 50, 50, 31.5, 23.5};
+  description.stereo.partner_x_m = 0.5;
+  description.lidars = {{"lidar", Eigen::Isometry3d::Identity()}};
+  const auto folder = test::ScratchDir("local_map_deskew") / "drive";
+  NativeDriveWriter writer(folder, description);
+  std::vector<double> times;
+  std::vector<Eigen::Isometry3d> poses;
+  for (int i = 0; i <= 100; ++i) {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.translation().x() = 0.1 * i;  // 10 m/s at 100 Hz
+    times.push_back(0.01 * i);
+    poses.push_back(T);
+  }
+  const Trajectory trajectory(times, poses);
+  writer.SetTrajectory(trajectory);
+  const Eigen::Vector3d p_world(20.0, 5.0, 0.0);
+  LidarScan scan;
+  for (int k = 0; k < 100; ++k) {
+    const double dt = 0.001 * k;
+    scan.points_lidar.push_back((trajectory.T_world_vehicle(0.3 + dt).inverse() * p_world).cast<float>());
+    scan.intensity.push_back(1.0F);
+    scan.time_offset_s.push_back(static_cast<float>(dt));
+  }
+  writer.AddScan(0, 0.3, scan);
+  writer.AddFrame(0, 0.3, cv::Mat(48, 64, CV_8U, cv::Scalar(0)), cv::Mat(48, 64, CV_8U, cv::Scalar(0)));
+  const Drive drive = LoadNativeDrive(writer.Finish(), DriveLoadOptions{});
+
+  LocalMapOptions options;
+  const LocalMap deskewed = BuildLocalMap(drive, {0.3}, options);
+  ASSERT_EQ(deskewed.points.size(), 100u);
+  for (const Eigen::Vector3f& p : deskewed.points.points_world) {
+    EXPECT_LT((p.cast<double>() - p_world).norm(), 0.003);  // the 0.5 ms pose grid: 2.5 mm
+  }
+  options.deskew = false;
+  const LocalMap skewed = BuildLocalMap(drive, {0.3}, options);
+  double worst = 0.0;
+  for (const Eigen::Vector3f& p : skewed.points.points_world) {
+    worst = std::max(worst, (p.cast<double>() - p_world).norm());
+  }
+  EXPECT_NEAR(worst, 0.99, 0.01);  // 99 ms at 10 m/s
+}
+
+}  // namespace
+}  // namespace roadcalib
