@@ -16,6 +16,7 @@ include(Dependencies)
 # Dependencies point one way: render <- calib <- report <- calib/app.
 add_subdirectory(render)
 add_subdirectory(calib)
+add_subdirectory(render/sim)
 add_subdirectory(report)
 add_subdirectory(calib/app)
 

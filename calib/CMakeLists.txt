@@ -3,6 +3,7 @@
 roadcalib_add_library(roadcalib_calib SOURCES
   io/drive.cc
   io/drive_summary.cc
+  io/extrinsic_file.cc
   io/key_value_file.cc
   io/kitti_common.cc
   io/kitti_odometry.cc
@@ -13,6 +14,7 @@ roadcalib_add_library(roadcalib_calib SOURCES
   io/pcd_scan.cc
   io/scan_file.cc
   io/trajectory.cc
+  io/yaml_field.cc
   map/local_map.cc
   map/surface_discs.cc
 )

@@ -47,8 +47,26 @@ roadcalib_add_test_program(calib_map_tests
   SOURCES calib/map/local_map_test.cc calib/map/surface_discs_test.cc
   LIBRARIES roadcalib_calib opencv_core)
 
+roadcalib_add_test_program(report_tests
+  SOURCES report/qa_report_test.cc
+  LIBRARIES roadcalib_report roadcalib_calib opencv_imgcodecs opencv_imgproc)
+
 roadcalib_add_test_program(app_tests
   SOURCES app/info_command_test.cc
   LIBRARIES roadcalib_calib)
 target_compile_definitions(app_tests PRIVATE ROADCALIB_EXECUTABLE="$<TARGET_FILE:roadcalib>")
 add_dependencies(app_tests roadcalib)
+
+roadcalib_add_test_program(sim_tests
+  SOURCES
+    render/sim/scene_description_test.cc
+    render/sim/materials_test.cc
+    render/sim/lidar_model_test.cc
+    render/sim/vehicle_path_test.cc
+    render/sim/simulate_test.cc
+    render/sim/simulate_command_test.cc
+    render/sim/sim_test_drive.cc
+  LIBRARIES roadcalib_sim roadcalib_calib opencv_imgcodecs opencv_imgproc)
+target_compile_definitions(sim_tests PRIVATE ROADCALIB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             ROADCALIB_EXECUTABLE="$<TARGET_FILE:roadcalib>")
+add_dependencies(sim_tests roadcalib)

@@ -8,6 +8,8 @@
 #include <stdexcept>
 
 #include "calib/app/info_command.h"
+#include "calib/app/qa_command.h"
+#include "calib/app/simulate_command.h"
 #include "calib/io/input_error.h"
 #include "roadcalib_version.h"
 
@@ -16,6 +18,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("roadcalib ") + roadcalib::kVersion);
   app.require_subcommand(1);
   roadcalib::app::AddInfoCommand(&app);
+  roadcalib::app::AddQaCommand(&app);
+  roadcalib::app::AddSimulateCommand(&app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

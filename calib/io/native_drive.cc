@@ -10,6 +10,7 @@
 
 #include "calib/io/input_error.h"
 #include "calib/io/kitti_common.h"
+#include "calib/io/yaml_field.h"
 #include "render/geometry/rigid_transform.h"
 
 namespace roadcalib {
@@ -18,64 +19,6 @@ namespace {
 namespace fs = std::filesystem;
 constexpr int kFormatVersion = 1;
 constexpr double kRadToDeg = 180.0 / M_PI;
-
-// A manifest node with the dotted name of where it sits, so every error names its field.
-struct Field {
-  YAML::Node node;
-  std::string name;
-  const fs::path* file;
-
-  [[noreturn]] void Fail(const std::string& problem) const {
-    throw InputError(*file, "field '" + name + "': " + problem);
-  }
-  bool Has(const std::string& key) const { return node.IsMap() && node[key].IsDefined(); }
-  Field operator[](const std::string& key) const {
-    if (!node.IsMap() || !node[key].IsDefined()) {
-      throw InputError(*file, "missing field '" + (name.empty() ? key : name + "." + key) + "'");
-    }
-    return {node[key], name.empty() ? key : name + "." + key, file};
-  }
-  Field operator[](std::size_t index) const {
-    return {node[index], name + "[" + std::to_string(index) + "]", file};
-  }
-  template <typename T>
-  T As(const char* expected) const {
-    try {
-      return node.as<T>();
-    } catch (const YAML::Exception&) {
-      Fail(std::string("expected ") + expected);
-    }
-  }
-  double Number() const { return As<double>("a number"); }
-  std::string Text() const { return As<std::string>("a string"); }
-  std::vector<double> Numbers(std::size_t count) const {
-    if (!node.IsSequence() || node.size() != count) {
-      Fail("expected a list of " + std::to_string(count) + " numbers");
-    }
-    std::vector<double> values;
-    for (std::size_t i = 0; i < count; ++i) values.push_back((*this)[i].Number());
-    return values;
-  }
-  // A transform written as {matrix: [16 numbers, row-major]} or {xyz_m: [3], rpy_deg: [3]}.
-  Eigen::Isometry3d Transform() const {
-    if (Has("matrix")) {
-      const std::vector<double> v = (*this)["matrix"].Numbers(16);
-      Eigen::Matrix4d matrix;
-      for (int k = 0; k < 16; ++k) matrix(k / 4, k % 4) = v[static_cast<std::size_t>(k)];
-      Eigen::Isometry3d T;
-      if (!TryMakeIsometry(matrix, &T)) Fail("matrix is not a rigid transform");
-      return T;
-    }
-    if (Has("xyz_m") && Has("rpy_deg")) {
-      const std::vector<double> xyz = (*this)["xyz_m"].Numbers(3);
-      const std::vector<double> rpy = (*this)["rpy_deg"].Numbers(3);
-      Vector6d v;
-      v << xyz[0], xyz[1], xyz[2], rpy[0] / kRadToDeg, rpy[1] / kRadToDeg, rpy[2] / kRadToDeg;
-      return FromXyzRpy(v);
-    }
-    Fail("expected a transform {matrix: [16 numbers]} or {xyz_m: [3], rpy_deg: [3]}");
-  }
-};
 
 std::string FormatDouble(double value) {
   char text[64];
@@ -168,15 +111,8 @@ bool IsNativeDrive(const fs::path& folder) {
 Drive LoadNativeDrive(const fs::path& folder, const DriveLoadOptions& options) {
   if (!fs::is_directory(folder)) throw InputError(folder, "drive folder does not exist");
   const fs::path manifest_file = folder / kNativeManifestName;
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(manifest_file.string());
-  } catch (const YAML::BadFile&) {
-    throw InputError(manifest_file, "manifest is missing or unreadable");
-  } catch (const YAML::Exception& error) {
-    throw InputError(manifest_file, std::string("not valid YAML: ") + error.what());
-  }
-  const Field manifest{root, "", &manifest_file};
+  if (!fs::is_regular_file(manifest_file)) throw InputError(manifest_file, "manifest is missing");
+  const YamlField manifest = YamlField::Load(manifest_file);
   if (const int version = static_cast<int>(manifest["roadcalib_drive"].Number());
       version != kFormatVersion) {
     manifest["roadcalib_drive"].Fail("format version " + std::to_string(version) +
@@ -188,7 +124,7 @@ Drive LoadNativeDrive(const fs::path& folder, const DriveLoadOptions& options) {
   drive.source = folder;
   drive.format = DriveFormat::kNative;
   drive.name = manifest["name"].Text();
-  const Field camera = manifest["camera"];
+  const YamlField camera = manifest["camera"];
   drive.camera_name = camera["name"].Text();
   PinholeCamera& model = drive.stereo.camera;
   model.width = static_cast<int>(camera["width"].Number());
@@ -202,14 +138,14 @@ Drive LoadNativeDrive(const fs::path& folder, const DriveLoadOptions& options) {
   drive.stereo.partner_x_m = camera["partner"]["x_m"].Number();
   if (drive.stereo.partner_x_m == 0.0) camera["partner"]["x_m"].Fail("baseline must not be 0");
 
-  const Field lidars = manifest["lidars"];
-  if (!lidars.node.IsSequence() || lidars.node.size() == 0) lidars.Fail("expected a list of LiDARs");
+  const YamlField lidars = manifest["lidars"];
+  if (!lidars.IsList() || lidars.size() == 0) lidars.Fail("expected a list of LiDARs");
   std::map<std::string, std::size_t> lidar_index;
   std::vector<bool> point_time;
-  for (std::size_t i = 0; i < lidars.node.size(); ++i) {
-    const Field lidar = lidars[i];
+  for (std::size_t i = 0; i < lidars.size(); ++i) {
+    const YamlField lidar = lidars[i];
     drive.lidars.push_back({lidar["name"].Text(), lidar["T_vehicle_lidar"].Transform()});
-    point_time.push_back(lidar.Has("point_time") && lidar["point_time"].As<bool>("true or false"));
+    point_time.push_back(lidar.Has("point_time") && lidar["point_time"].Flag());
     if (!lidar_index.emplace(drive.lidars.back().name, i).second) {
       lidar["name"].Fail("LiDAR name '" + drive.lidars.back().name + "' is used twice");
     }
@@ -366,6 +302,12 @@ void NativeDriveWriter::AddTruthImage(const std::string& kind, int frame_index,
   fs::create_directories(folder);
   const fs::path file = folder / (KittiFrameName(frame_index, 6) + ".png");
   if (!cv::imwrite(file.string(), image)) throw InputError(file, "could not write the image");
+}
+
+void NativeDriveWriter::AddSideFile(const std::string& name, const std::string& text) {
+  std::ofstream file(staging_ / name, std::ios::trunc);
+  file << text;
+  if (!file) throw InputError(staging_ / name, "could not write");
 }
 
 fs::path TruthImagePath(const Drive& drive, const std::string& kind, int frame_index) {

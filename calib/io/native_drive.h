@@ -42,6 +42,8 @@ class NativeDriveWriter {
   // Optional per-frame truth that only a simulator knows (for example kind "road_mask": 8-bit,
   // 255 on road), written as truth/KIND/NNNNNN.png; loaders ignore it, TruthImagePath finds it.
   void AddTruthImage(const std::string& kind, int frame_index, const cv::Mat& image);
+  // A text file beside the manifest (for example how the drive was made); loaders ignore it.
+  void AddSideFile(const std::string& name, const std::string& text);
   // Writes the manifest and lists, then moves the folder into place. Returns its path.
   std::filesystem::path Finish();
 

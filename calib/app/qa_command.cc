@@ -1,0 +1,81 @@
+#include "calib/app/qa_command.h"
+
+#include <fmt/core.h>
+
+#include <memory>
+#include <stdexcept>
+
+#include "calib/app/drive_options.h"
+#include "calib/app/terminal_progress.h"
+#include "calib/io/extrinsic_file.h"
+#include "calib/io/input_error.h"
+#include "report/qa_report.h"
+
+namespace roadcalib::app {
+namespace {
+
+struct QaArguments {
+  DriveArguments drive;
+  std::string extrinsic_file;
+  bool ground_truth = false;
+  bool initial = false;
+  std::string out;
+  QaOptions options;
+};
+
+void RunQa(const QaArguments& arguments) {
+  const Drive drive = LoadDriveFromArguments(arguments.drive);
+  Eigen::Isometry3d T_cam_vehicle;
+  std::string label;
+  if (!arguments.extrinsic_file.empty()) {
+    T_cam_vehicle = ReadExtrinsicFile(arguments.extrinsic_file);
+    label = "from " + arguments.extrinsic_file;
+  } else if (arguments.initial || (!arguments.ground_truth && !drive.ground_truth_T_cam_vehicle)) {
+    T_cam_vehicle = drive.initial_T_cam_vehicle;
+    label = "initial guess (" + drive.initial_guess_source + ")";
+  } else {
+    if (!drive.ground_truth_T_cam_vehicle) {
+      throw InputError(drive.source, "the drive has no ground truth (use --initial or --extrinsic)");
+    }
+    T_cam_vehicle = *drive.ground_truth_T_cam_vehicle;
+    label = "ground truth";
+  }
+  TerminalProgress progress;
+  const QaResult result =
+      WriteQaReport(drive, T_cam_vehicle, label, arguments.options, arguments.out, progress.Callback());
+  progress.Finish();
+  fmt::print("qa: {} frames rendered with the {}, map of {} points from {} scans\n",
+             result.frames.size(), label, result.map_points, result.scans_used);
+  fmt::print("wrote {}\n", result.index_html.string());
+}
+
+}  // namespace
+
+void AddQaCommand(CLI::App* app) {
+  auto arguments = std::make_shared<QaArguments>();
+  CLI::App* command = app->add_subcommand(
+      "qa", "Render the accumulated map into frames under an extrinsic and write overlays");
+  AddDriveArguments(command, &arguments->drive);
+  auto* extrinsic = command->add_option("--extrinsic", arguments->extrinsic_file,
+                                        "YAML/JSON file with T_cam_vehicle (e.g. calibration.json)");
+  auto* truth = command->add_flag("--ground-truth", arguments->ground_truth,
+                                  "use the drive's ground truth (the default when it has one)");
+  auto* initial = command->add_flag("--initial", arguments->initial, "use the drive's initial guess");
+  extrinsic->excludes(truth)->excludes(initial);
+  truth->excludes(initial);
+  command->add_option("--out", arguments->out, "output folder (index.html and PNG overlays)")->required();
+  command->add_option("--images", arguments->options.max_images, "frames to render, spread evenly")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  command->add_option("--window-behind", arguments->options.map.window_behind_m,
+                      "map window behind each frame, m")
+      ->capture_default_str();
+  command->add_option("--window-ahead", arguments->options.map.window_ahead_m,
+                      "map window ahead of each frame, m")
+      ->capture_default_str();
+  command->add_option("--voxel", arguments->options.map.voxel_m, "voxel size for the map, m (0: off)")
+      ->capture_default_str();
+  command->callback([arguments]() { RunQa(*arguments); });
+}
+
+}  // namespace roadcalib::app

@@ -1,0 +1,69 @@
+#include "calib/app/simulate_command.h"
+
+#include <fmt/core.h>
+
+#include <memory>
+#include <string>
+
+#include "calib/app/terminal_progress.h"
+#include "render/geometry/rigid_transform.h"
+#include "render/sim/simulate.h"
+
+namespace roadcalib::app {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+std::string XyzRpy(const Eigen::Isometry3d& T) {
+  const Vector6d v = ToXyzRpy(T);
+  return fmt::format("xyz_m [{:.4f} {:.4f} {:.4f}]  rpy_deg [{:.4f} {:.4f} {:.4f}]", v[0], v[1],
+                     v[2], v[3] * kRadToDeg, v[4] * kRadToDeg, v[5] * kRadToDeg);
+}
+
+}  // namespace
+
+void AddSimulateCommand(CLI::App* app) {
+  auto options = std::make_shared<sim::SimulationOptions>();
+  CLI::App* command = app->add_subcommand(
+      "simulate", "Write a synthetic drive (stereo images, side LiDARs, odometry, ground truth)");
+  command
+      ->add_option("--scene", options->scene_file,
+                   "Scene file, e.g. assets/scenes/straight_crosswalk.yaml")
+      ->required();
+  command->add_option("--out", options->out_folder, "Drive folder to write")->required();
+  command->add_option("--seed", options->seed, "Seed of noise and the initial guess offset")
+      ->capture_default_str();
+  command->add_option("--duration", options->duration_s, "Length of the drive, seconds")
+      ->capture_default_str();
+  command
+      ->add_option("--image-scale", options->image_scale, "Scale of the 1280x560 image resolution")
+      ->capture_default_str();
+  command->add_option("--start", options->start_m, "Where on the road the drive starts, metres")
+      ->capture_default_str();
+  command->add_option("--speed", options->speed_mps, "Mean speed, m/s")->capture_default_str();
+  command->add_flag("--no-motion-distortion", "Take every point of a scan at its timestamp")
+      ->each([options](const std::string&) { options->motion_distortion = false; });
+  command->add_flag("--rear-2d-lidar", options->rear_2d_lidar,
+                    "Add a backward-facing 2D LiDAR on the rear bumper");
+  command->add_option("--odometry-noise", options->odometry_noise.translation_sigma_m,
+                      "Odometry position noise per sample, metres");
+  command->add_option("--odometry-drift", options->odometry_noise.yaw_drift_deg_per_s,
+                      "Odometry heading drift, degrees per second");
+  command->add_flag("--overwrite", options->overwrite, "Replace an existing output folder");
+  command->callback([options]() {
+    TerminalProgress progress;
+    const sim::SimulationResult result = sim::Simulate(*options, progress.Callback());
+    progress.Finish();
+    fmt::print("wrote drive    {}\n", result.folder.string());
+    fmt::print("scene          {}\n", result.scene_name);
+    fmt::print("frames         {} stereo pairs of {}x{} px (with road_mask and paint_mask truth)\n",
+               result.frames, result.image_width, result.image_height);
+    fmt::print("scans          {} scans, {} points\n", result.scans, result.points);
+    fmt::print("path length    {:.2f} m\n", result.path_length_m);
+    fmt::print("ground truth   T_cam_vehicle {}\n", XyzRpy(result.T_cam_vehicle));
+    fmt::print("initial guess  T_cam_vehicle {}\n", XyzRpy(result.initial_T_cam_vehicle));
+    fmt::print("took           {:.1f} s\n", result.seconds);
+  });
+}
+
+}  // namespace roadcalib::app

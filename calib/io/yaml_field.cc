@@ -1,0 +1,90 @@
+#include "calib/io/yaml_field.h"
+
+#include <cmath>
+
+#include "calib/io/input_error.h"
+#include "render/geometry/rigid_transform.h"
+
+namespace roadcalib {
+
+YamlField::YamlField(YAML::Node node, std::string name, std::filesystem::path file)
+    : node_(std::move(node)), name_(std::move(name)), file_(std::move(file)) {}
+
+YamlField YamlField::Load(const std::filesystem::path& file) {
+  if (!std::filesystem::is_regular_file(file)) throw InputError(file, "file is missing");
+  try {
+    return YamlField(YAML::LoadFile(file.string()), "", file);
+  } catch (const YAML::BadFile&) {
+    throw InputError(file, "file is unreadable");
+  } catch (const YAML::Exception& error) {
+    throw InputError(file, std::string("not valid YAML: ") + error.what());
+  }
+}
+
+void YamlField::Fail(const std::string& problem) const {
+  throw InputError(file_, "field '" + name_ + "': " + problem);
+}
+
+bool YamlField::Has(const std::string& key) const {
+  return node_.IsMap() && node_[key].IsDefined() && !node_[key].IsNull();
+}
+
+YamlField YamlField::operator[](const std::string& key) const {
+  const std::string child = name_.empty() ? key : name_ + "." + key;
+  if (!Has(key)) throw InputError(file_, "missing field '" + child + "'");
+  return YamlField(node_[key], child, file_);
+}
+
+YamlField YamlField::operator[](std::size_t index) const {
+  return YamlField(node_[index], name_ + "[" + std::to_string(index) + "]", file_);
+}
+
+template <typename T>
+T YamlField::As(const char* expected) const {
+  try {
+    return node_.as<T>();
+  } catch (const YAML::Exception&) {
+    Fail(std::string("expected ") + expected);
+  }
+}
+
+double YamlField::Number() const {
+  const double value = As<double>("a number");
+  if (!std::isfinite(value)) Fail("expected a finite number");
+  return value;
+}
+
+std::string YamlField::Text() const { return As<std::string>("a string"); }
+
+bool YamlField::Flag() const { return As<bool>("true or false"); }
+
+std::vector<double> YamlField::Numbers(std::size_t count) const {
+  if (!node_.IsSequence() || node_.size() != count) {
+    Fail("expected a list of " + std::to_string(count) + " numbers");
+  }
+  std::vector<double> values;
+  for (std::size_t i = 0; i < count; ++i) values.push_back((*this)[i].Number());
+  return values;
+}
+
+Eigen::Isometry3d YamlField::Transform() const {
+  if (Has("matrix")) {
+    const std::vector<double> v = (*this)["matrix"].Numbers(16);
+    Eigen::Matrix4d matrix;
+    for (int k = 0; k < 16; ++k) matrix(k / 4, k % 4) = v[static_cast<std::size_t>(k)];
+    Eigen::Isometry3d T;
+    if (!TryMakeIsometry(matrix, &T)) Fail("matrix is not a rigid transform");
+    return T;
+  }
+  if (Has("xyz_m") && Has("rpy_deg")) {
+    constexpr double kDegToRad = M_PI / 180.0;
+    const std::vector<double> xyz = (*this)["xyz_m"].Numbers(3);
+    const std::vector<double> rpy = (*this)["rpy_deg"].Numbers(3);
+    Vector6d v;
+    v << xyz[0], xyz[1], xyz[2], rpy[0] * kDegToRad, rpy[1] * kDegToRad, rpy[2] * kDegToRad;
+    return FromXyzRpy(v);
+  }
+  Fail("expected a transform {matrix: [16 numbers]} or {xyz_m: [3], rpy_deg: [3]}");
+}
+
+}  // namespace roadcalib

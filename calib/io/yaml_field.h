@@ -1,0 +1,45 @@
+// YAML configuration read field by field, every error naming the file and the dotted field:
+// "DRIVE/drive.yaml: missing field 'camera.fx'", "...: field 'camera.width': expected a number".
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace roadcalib {
+
+class YamlField {
+ public:
+  YamlField(YAML::Node node, std::string name, std::filesystem::path file);
+  // Parses a whole file (YAML or JSON); throws InputError when it is missing or malformed.
+  static YamlField Load(const std::filesystem::path& file);
+
+  [[noreturn]] void Fail(const std::string& problem) const;
+  bool Has(const std::string& key) const;
+  YamlField operator[](const std::string& key) const;  // throws when the key is missing
+  YamlField operator[](std::size_t index) const;
+  std::size_t size() const { return node_.size(); }
+  bool IsList() const { return node_.IsSequence(); }
+
+  double Number() const;
+  std::string Text() const;
+  bool Flag() const;
+  std::vector<double> Numbers(std::size_t count) const;
+  // A transform written as {matrix: [16 numbers, row-major]} or {xyz_m: [3], rpy_deg: [3]}.
+  Eigen::Isometry3d Transform() const;
+
+  const std::string& name() const { return name_; }
+
+ private:
+  template <typename T>
+  T As(const char* expected) const;
+
+  YAML::Node node_;
+  std::string name_;
+  std::filesystem::path file_;
+};
+
+}  // namespace roadcalib

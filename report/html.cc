@@ -1,0 +1,37 @@
+#include "report/html.h"
+
+namespace roadcalib {
+
+std::string HtmlEscape(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&#39;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string HtmlHead(const std::string& title) {
+  return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+         "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>" +
+         HtmlEscape(title) +
+         "</title>\n<style>\n"
+         "body { font-family: system-ui, sans-serif; max-width: 1300px; margin: 1.5em auto; "
+         "padding: 0 1em; color: #222; line-height: 1.45; }\n"
+         "h1 { font-size: 1.5em; } h2 { font-size: 1.2em; margin-top: 2em; border-bottom: 1px solid #ccc; }\n"
+         "figure { margin: 1em 0; } figure img { max-width: 100%; height: auto; border: 1px solid #ddd; }\n"
+         "figcaption { font-size: 0.9em; color: #555; }\n"
+         "table { border-collapse: collapse; } td, th { padding: 0.2em 0.8em; border-bottom: 1px solid #eee; "
+         "text-align: left; }\n"
+         "code { font-size: 0.95em; } .bad { color: #b00; font-weight: bold; } .good { color: #070; }\n"
+         "</style>\n</head>\n";
+}
+
+}  // namespace roadcalib

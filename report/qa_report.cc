@@ -1,0 +1,181 @@
+#include "report/qa_report.h"
+
+#include <fstream>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "calib/io/input_error.h"
+#include "calib/io/kitti_common.h"
+#include "render/disc_raycaster.h"
+#include "render/geometry/rigid_transform.h"
+#include "report/html.h"
+#include "report/overlay.h"
+
+namespace roadcalib {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr const char* kIndexName = "index.html";
+
+void Save(const fs::path& file, const cv::Mat& image) {
+  if (!cv::imwrite(file.string(), image)) throw InputError(file, "could not write the image");
+}
+
+// The camera image above the LiDAR-intensity render (grey, black where the map is empty).
+cv::Mat RenderComparison(const cv::Mat& image, const RenderedView& view) {
+  cv::Mat render;
+  view.intensity.convertTo(render, CV_8U, 255.0);
+  cv::Mat top, bottom, stacked;
+  cv::cvtColor(image, top, cv::COLOR_GRAY2BGR);
+  cv::cvtColor(render, bottom, cv::COLOR_GRAY2BGR);
+  cv::vconcat(top, bottom, stacked);
+  return stacked;
+}
+
+// Camera grey in magenta, LiDAR-intensity render in green: where bright paint of both coincides
+// it turns white; a misaligned marking shows as a magenta and a green copy side by side.
+cv::Mat RenderBlend(const cv::Mat& image, const RenderedView& view) {
+  cv::Mat render;
+  view.intensity.convertTo(render, CV_8U, 255.0);
+  cv::Mat blend;
+  cv::merge(std::vector<cv::Mat>{image, render, image}, blend);
+  return blend;
+}
+
+std::string TransformText(const Eigen::Isometry3d& T) {
+  const Vector6d v = ToXyzRpy(T);
+  std::ostringstream text;
+  text.setf(std::ios::fixed);
+  text.precision(4);
+  text << "xyz_m [" << v[0] << " " << v[1] << " " << v[2] << "], rpy_deg [" << v[3] * 180 / M_PI
+       << " " << v[4] * 180 / M_PI << " " << v[5] * 180 / M_PI << "]";
+  return text.str();
+}
+
+void PrepareOutput(const fs::path& out_dir, const fs::path& staging) {
+  if (fs::exists(out_dir) && !fs::is_empty(out_dir) && !fs::exists(out_dir / kIndexName)) {
+    throw InputError(out_dir, "exists and holds files that are not a QA report: choose another folder");
+  }
+  fs::remove_all(staging);
+  fs::create_directories(staging);
+}
+
+}  // namespace
+
+std::vector<std::size_t> SpreadFrames(std::size_t frame_count, int count) {
+  std::vector<std::size_t> chosen;
+  if (frame_count == 0 || count <= 0) return chosen;
+  const std::size_t n = std::min(frame_count, static_cast<std::size_t>(count));
+  for (std::size_t k = 0; k < n; ++k) {
+    chosen.push_back(n == 1 ? 0 : k * (frame_count - 1) / (n - 1));
+  }
+  return chosen;
+}
+
+QaResult WriteQaReport(const Drive& drive, const Eigen::Isometry3d& T_cam_vehicle,
+                       const std::string& extrinsic_label, const QaOptions& options,
+                       const fs::path& out_dir, const ProgressCallback& progress) {
+  if (!options.Check()) throw std::invalid_argument("WriteQaReport: invalid options");
+  fs::path staging = out_dir;
+  staging += ".partial";
+  PrepareOutput(out_dir, staging);
+
+  const std::vector<std::size_t> chosen = SpreadFrames(drive.frames.size(), options.max_images);
+  std::vector<double> times;
+  for (const std::size_t f : chosen) times.push_back(drive.frames[f].timestamp_s);
+  const LocalMap map = BuildLocalMap(drive, times, options.map, progress);
+  ReportProgress(progress, "building the BVH", 0, 1);
+  const EmbreeDevice device;
+  const DiscRaycaster raycaster(device, map.points);
+  ReportProgress(progress, "building the BVH", 1, 1);
+
+  QaResult result;
+  result.map_points = map.points.size();
+  result.scans_used = map.scans_used;
+  const PinholeCamera& camera = drive.stereo.camera;
+  for (std::size_t k = 0; k < chosen.size(); ++k) {
+    const StereoFrame& frame = drive.frames[chosen[k]];
+    const Eigen::Isometry3d T_cam_world =
+        T_cam_vehicle * drive.trajectory.T_world_vehicle(frame.timestamp_s).inverse();
+    const RenderedView view = raycaster.Render(camera, T_cam_world, RenderOptions{});
+    const cv::Mat image = drive.LoadImage(frame);
+
+    // The visible map points, thinned so the image shows through.
+    const std::vector<std::uint32_t> visible = view.VisiblePoints();
+    std::vector<Eigen::Vector3f> points_cam;
+    std::vector<float> intensity, depth;
+    const Eigen::Isometry3f T = T_cam_world.cast<float>();
+    for (std::size_t i = 0; i < visible.size(); i += static_cast<std::size_t>(options.overlay_point_stride)) {
+      const Eigen::Vector3f p = T * map.points.points_world[visible[i]];
+      points_cam.push_back(p);
+      intensity.push_back(map.points.intensity[visible[i]]);
+      depth.push_back(p.z());
+    }
+    QaFrame qa;
+    qa.frame_index = frame.frame_index;
+    qa.rendered_pixels = view.ValidCount();
+    const std::string stem = "frame_" + KittiFrameName(frame.frame_index, 6);
+    qa.intensity_overlay = stem + "_intensity.png";
+    qa.depth_overlay = stem + "_depth.png";
+    qa.render_comparison = stem + "_render.png";
+    qa.blend = stem + "_blend.png";
+    OverlayOptions by_intensity;
+    Save(staging / qa.intensity_overlay, DrawPointOverlay(image, camera, points_cam, intensity, by_intensity));
+    OverlayOptions by_depth;
+    by_depth.value_max = options.max_depth_m;
+    Save(staging / qa.depth_overlay, DrawPointOverlay(image, camera, points_cam, depth, by_depth));
+    Save(staging / qa.render_comparison, RenderComparison(image, view));
+    Save(staging / qa.blend, RenderBlend(image, view));
+    result.frames.push_back(qa);
+    ReportProgress(progress, "rendering frames", k + 1, chosen.size());
+  }
+
+  std::ostringstream html;
+  html << HtmlHead("roadcalib QA: " + drive.name) << "<body>\n<h1>Visual QA: "
+       << HtmlEscape(drive.name) << "</h1>\n<table>\n"
+       << "<tr><th>drive</th><td><code>" << HtmlEscape(drive.source.string()) << "</code> ("
+       << ToString(drive.format) << ")</td></tr>\n"
+       << "<tr><th>camera</th><td>" << HtmlEscape(drive.camera_name) << "</td></tr>\n"
+       << "<tr><th>extrinsic</th><td>" << HtmlEscape(extrinsic_label) << ": T_cam_vehicle "
+       << TransformText(T_cam_vehicle) << "; T_vehicle_cam " << TransformText(T_cam_vehicle.inverse())
+       << "</td></tr>\n"
+       << "<tr><th>LiDAR crop</th><td>"
+       << (drive.lidar_azimuth_deg ? "azimuth " + drive.lidar_azimuth_deg->ToString() + " deg" : "none")
+       << "</td></tr>\n"
+       << "<tr><th>local map</th><td>" << result.map_points << " points from " << result.scans_used
+       << " scans, " << options.map.window_behind_m << " m behind to " << options.map.window_ahead_m
+       << " m ahead of each frame</td></tr>\n</table>\n"
+       << "<p>The map is accumulated from every scan in the window with the odometry, so what lands "
+          "on an image comes from scans taken before and after it. Well calibrated, the map's lane "
+          "markings, curbs, cars and walls fall on the image's.</p>\n";
+  for (const QaFrame& qa : result.frames) {
+    html << "<h2>Frame " << qa.frame_index << "</h2>\n"
+         << "<figure><img src=\"" << qa.intensity_overlay << "\" alt=\"intensity overlay, frame "
+         << qa.frame_index << "\"><figcaption>Map points (every " << options.overlay_point_stride
+         << "th visible one) coloured by normalised LiDAR intensity, blue low to red high.</figcaption></figure>\n"
+         << "<figure><img src=\"" << qa.depth_overlay << "\" alt=\"depth overlay, frame "
+         << qa.frame_index << "\"><figcaption>The same points coloured by depth, 0 m blue to "
+         << options.max_depth_m << " m red.</figcaption></figure>\n"
+         << "<figure><img src=\"" << qa.render_comparison << "\" alt=\"camera and LiDAR render, frame "
+         << qa.frame_index << "\"><figcaption>Camera image (top) and the LiDAR-intensity render of the "
+            "map by Embree ray casting (bottom; " << qa.rendered_pixels << " pixels covered).</figcaption></figure>\n"
+         << "<figure><img src=\"" << qa.blend << "\" alt=\"camera and LiDAR blend, frame "
+         << qa.frame_index << "\"><figcaption>Camera in magenta, LiDAR render in green: aligned bright "
+            "markings turn white, misaligned ones show a magenta and a green copy.</figcaption></figure>\n";
+  }
+  html << "</body>\n</html>\n";
+  {
+    std::ofstream index(staging / kIndexName);
+    index << html.str();
+    if (!index) throw InputError(staging / kIndexName, "could not write");
+  }
+  fs::remove_all(out_dir);
+  fs::rename(staging, out_dir);
+  result.index_html = out_dir / kIndexName;
+  return result;
+}
+
+}  // namespace roadcalib

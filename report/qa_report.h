@@ -1,0 +1,50 @@
+// Visual QA of an extrinsic, the tool's second use: the local map rendered into chosen frames
+// with any T_cam_vehicle, as overlays a person checks at a glance, with an index.html.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "calib/io/drive.h"
+#include "calib/map/local_map.h"
+#include "render/common/progress.h"
+
+namespace roadcalib {
+
+struct QaOptions {
+  int max_images = 6;             // frames rendered, spread evenly over the drive's frames
+  LocalMapOptions map;
+  int overlay_point_stride = 8;   // draw every n-th visible map point, so the image stays visible
+  double max_depth_m = 60.0;      // depth colour scale: 0 (red) .. max (blue)
+  bool Check() const { return max_images > 0 && overlay_point_stride > 0 && max_depth_m > 0 && map.Check(); }
+};
+
+struct QaFrame {
+  int frame_index = 0;
+  std::string intensity_overlay;  // file names inside the output folder
+  std::string depth_overlay;
+  std::string render_comparison;  // camera image above the LiDAR-intensity render
+  std::string blend;              // camera in magenta, LiDAR render in green
+  int rendered_pixels = 0;        // pixels the map covers
+};
+
+struct QaResult {
+  std::vector<QaFrame> frames;
+  std::filesystem::path index_html;
+  std::size_t map_points = 0;
+  std::size_t scans_used = 0;
+};
+
+// The frames QA renders: at most `count`, evenly spread, always the first and the last.
+std::vector<std::size_t> SpreadFrames(std::size_t frame_count, int count);
+
+// Renders the frames and writes DIR/index.html with the overlays beside it. Everything is
+// written into DIR.partial and moved to DIR at the end, replacing an earlier QA output there;
+// a DIR that holds other files is refused (InputError).
+QaResult WriteQaReport(const Drive& drive, const Eigen::Isometry3d& T_cam_vehicle,
+                       const std::string& extrinsic_label, const QaOptions& options,
+                       const std::filesystem::path& out_dir, const ProgressCallback& progress = nullptr);
+
+}  // namespace roadcalib

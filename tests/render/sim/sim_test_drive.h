@@ -1,0 +1,26 @@
+// The short synthetic drives the simulator tests share: each is generated once per test program
+// (function-static) so that the suite stays fast.
+#pragma once
+
+#include <filesystem>
+
+#include "calib/io/drive.h"
+#include "render/sim/simulate.h"
+
+namespace roadcalib::sim::test {
+
+// The assets/scenes folder of the source tree.
+std::filesystem::path SceneFile(const std::string& name);
+
+struct TestDrive {
+  SimulationOptions options;
+  SimulationResult result;
+  Drive drive;  // loaded back through the native loader
+};
+
+// 2.5 s of the straight scene approaching the crosswalk, at half resolution (640x280).
+const TestDrive& StraightTestDrive();
+// 2 s of the curved scene through the bend, at quarter resolution (320x140).
+const TestDrive& CurvedTestDrive();
+
+}  // namespace roadcalib::sim::test

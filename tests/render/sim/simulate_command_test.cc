@@ -1,0 +1,75 @@
+// `roadcalib simulate` run as a user runs it: what it says it wrote, and how a bad scene file
+// fails.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "tests/render/sim/sim_test_drive.h"
+#include "tests/test_support.h"
+
+namespace roadcalib {
+namespace {
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+CommandResult RunRoadcalib(const std::string& arguments) {
+  const std::string command = std::string(ROADCALIB_EXECUTABLE) + " " + arguments + " 2>&1";
+  CommandResult result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return result;
+  std::array<char, 4096> buffer{};
+  while (std::fgets(buffer.data(), buffer.size(), pipe)) result.output += buffer.data();
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+TEST(SimulateCommand, WritesADriveAndSaysWhat) {
+  const std::filesystem::path out = test::ScratchDir("sim_command") / "drive";
+  const CommandResult result =
+      RunRoadcalib("simulate --scene " + sim::test::SceneFile("curved_junction").string() +
+                   " --out " + out.string() + " --seed 5 --duration 0.5 --image-scale 0.25");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("wrote drive    " + out.string()), std::string::npos)
+      << result.output;
+  EXPECT_NE(result.output.find("5 stereo pairs of 320x140 px"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("rendering images"), std::string::npos) << result.output;
+  EXPECT_TRUE(std::filesystem::exists(out / "drive.yaml"));
+  // A second run into the same folder is refused.
+  const CommandResult again =
+      RunRoadcalib("simulate --scene " + sim::test::SceneFile("curved_junction").string() +
+                   " --out " + out.string() + " --duration 0.5 --image-scale 0.25");
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_NE(again.output.find("already exists"), std::string::npos) << again.output;
+}
+
+TEST(SimulateCommand, BadSceneFileNamesTheField) {
+  const std::filesystem::path dir = test::ScratchDir("sim_command_bad");
+  {
+    std::ofstream scene(dir / "bad.yaml");
+    scene << "name: bad\nroad:\n  centerline:\n    - straight_m: 100\n  sidewalk_width_m: wide\n";
+  }
+  const CommandResult result = RunRoadcalib("simulate --scene " + (dir / "bad.yaml").string() +
+                                            " --out " + (dir / "drive").string());
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.output.find("bad.yaml: field 'road.sidewalk_width_m': expected a number"),
+            std::string::npos)
+      << result.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "drive"));
+  const CommandResult missing =
+      RunRoadcalib("simulate --scene /no/such.yaml --out " + (dir / "drive").string());
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.output.find("/no/such.yaml: scene file is missing"), std::string::npos)
+      << missing.output;
+}
+
+}  // namespace
+}  // namespace roadcalib

@@ -1,0 +1,172 @@
+#include "report/qa_report.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "calib/io/input_error.h"
+#include "calib/io/kitti_raw.h"
+#include "render/disc_raycaster.h"
+#include "render/geometry/rigid_transform.h"
+#include "tests/test_support.h"
+
+namespace roadcalib {
+namespace {
+
+std::string ReadText(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+TEST(QaReport, WritesOverlaysAndAnIndexThatLinksThem) {
+  DriveLoadOptions load;
+  load.frames = FrameRange::Parse("0:10");
+  const Drive drive = LoadKittiRawDrive(test::KittiRawDrive("0002"), load);
+  const auto out = test::ScratchDir("qa_report") / "qa";
+  QaOptions options;
+  options.max_images = 2;
+  const QaResult result =
+      WriteQaReport(drive, *drive.ground_truth_T_cam_vehicle, "ground truth", options, out);
+  ASSERT_EQ(result.frames.size(), 2u);
+  EXPECT_EQ(result.frames[0].frame_index, 0);
+  EXPECT_EQ(result.frames[1].frame_index, 9);
+  EXPECT_EQ(result.scans_used, 10u);
+  const std::string html = ReadText(result.index_html);
+  for (const QaFrame& frame : result.frames) {
+    for (const std::string& file : {frame.intensity_overlay, frame.depth_overlay,
+                                    frame.render_comparison, frame.blend}) {
+      const cv::Mat image = cv::imread((out / file).string());
+      ASSERT_FALSE(image.empty()) << file;
+      EXPECT_EQ(image.cols, 1242);
+      EXPECT_NE(html.find("src=\"" + file + "\""), std::string::npos) << file;
+    }
+    EXPECT_GT(frame.rendered_pixels, 1242 * 375 / 4);  // the map covers the road and more
+  }
+  EXPECT_NE(html.find("ground truth"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(out.string() + ".partial"));
+  // Running again replaces the earlier QA output.
+  EXPECT_NO_THROW(WriteQaReport(drive, *drive.ground_truth_T_cam_vehicle, "again", options, out));
+  EXPECT_NE(ReadText(out / "index.html").find("again"), std::string::npos);
+}
+
+TEST(QaReport, RefusesAFolderHoldingOtherFiles) {
+  const Drive drive = LoadKittiRawDrive(test::KittiRawDrive("0002"), DriveLoadOptions{});
+  const auto out = test::ScratchDir("qa_refuse");
+  std::ofstream(out / "precious.txt") << "keep me";
+  EXPECT_THROW(WriteQaReport(drive, drive.initial_T_cam_vehicle, "x", QaOptions{}, out), InputError);
+  EXPECT_TRUE(std::filesystem::exists(out / "precious.txt"));
+}
+
+TEST(QaReport, SpreadFramesIncludesBothEnds) {
+  EXPECT_EQ(SpreadFrames(51, 3), (std::vector<std::size_t>{0, 25, 50}));
+  EXPECT_EQ(SpreadFrames(2, 6), (std::vector<std::size_t>{0, 1}));
+  EXPECT_EQ(SpreadFrames(10, 1), (std::vector<std::size_t>{0}));
+}
+
+// Normalised information distance between the camera's grey level and the rendered LiDAR
+// intensity over the pixels the map covers (lower is better aligned), computed here
+// independently of roadcalib's costs.
+double RenderImageInformationDistance(const cv::Mat& image, const RenderedView& view) {
+  constexpr int kBins = 24;
+  cv::Mat grey;
+  cv::resize(image, grey, view.valid.size(), 0, 0, cv::INTER_AREA);
+  Eigen::MatrixXd joint = Eigen::MatrixXd::Zero(kBins, kBins);
+  double n = 0;
+  for (int v = 0; v < grey.rows; ++v) {
+    for (int u = 0; u < grey.cols; ++u) {
+      if (!view.valid.at<uchar>(v, u)) continue;
+      const int a = grey.at<uchar>(v, u) * kBins / 256;
+      const int b = std::min(kBins - 1, static_cast<int>(view.intensity.at<float>(v, u) * kBins));
+      joint(a, b) += 1;
+      n += 1;
+    }
+  }
+  joint /= n;
+  const Eigen::VectorXd pa = joint.rowwise().sum();
+  const Eigen::RowVectorXd pb = joint.colwise().sum();
+  const auto entropy = [](const auto& p) {
+    double h = 0;
+    for (Eigen::Index i = 0; i < p.size(); ++i) {
+      if (p(i) > 0) h -= p(i) * std::log(p(i));
+    }
+    return h;
+  };
+  double joint_entropy = 0;
+  for (int a = 0; a < kBins; ++a) {
+    for (int b = 0; b < kBins; ++b) {
+      if (joint(a, b) > 0) joint_entropy -= joint(a, b) * std::log(joint(a, b));
+    }
+  }
+  // Normalised information distance: 2 - (H(X) + H(Y)) / H(X, Y), 0 for identical images.
+  return 2.0 - (entropy(pa) + entropy(pb.transpose().eval())) / joint_entropy;
+}
+
+// What the QA overlays show, measured over several frames: the accumulated map rendered with
+// KITTI's calibration is nearer the images in information than when the camera is turned by
+// 2 degrees or moved by 0.4 m about any axis. (Single frames at 1 degree are not reliable: the
+// KITTI scans are not de-skewed, which blurs the map by up to +-0.05 s of motion.)
+void ExpectTruthAlignsBest(const std::string& drive_number, const char* crop,
+                           const std::vector<std::size_t>& frames) {
+  DriveLoadOptions load;
+  if (crop) load.lidar_azimuth_deg = AzimuthRange::Parse(crop);
+  const Drive drive = LoadKittiRawDrive(test::KittiRawDrive(drive_number), load);
+  std::vector<double> times;
+  for (std::size_t f : frames) times.push_back(drive.frames[f].timestamp_s);
+  const LocalMap map = BuildLocalMap(drive, times, LocalMapOptions{});
+  const EmbreeDevice device;
+  const DiscRaycaster raycaster(device, map.points);
+  RenderOptions half;
+  half.scale = 0.5;
+  std::vector<cv::Mat> images;
+  for (std::size_t f : frames) images.push_back(drive.LoadImage(drive.frames[f]));
+  const auto nid_at = [&](const Eigen::Isometry3d& T_cam_vehicle) {
+    double sum = 0.0;
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+      const Eigen::Isometry3d T_cam_world =
+          T_cam_vehicle * drive.trajectory.T_world_vehicle(times[k]).inverse();
+      sum += RenderImageInformationDistance(images[k],
+                                          raycaster.Render(drive.stereo.camera, T_cam_world, half));
+    }
+    return sum;
+  };
+  const double truth = nid_at(*drive.ground_truth_T_cam_vehicle);
+  for (int axis = 0; axis < 6; ++axis) {
+    for (double sign : {-1.0, 1.0}) {
+      Vector6d delta = Vector6d::Zero();
+      delta[axis] = sign * (axis < 3 ? 0.4 : 2.0 * M_PI / 180.0);
+      EXPECT_LT(truth, nid_at(FromXyzRpy(delta) * *drive.ground_truth_T_cam_vehicle))
+          << "drive " << drive_number << " axis " << axis << " sign " << sign;
+    }
+  }
+}
+
+// With the LiDAR cropped to the rear half no scan sees what the camera sees at its instant, yet
+// the map built from the scans taken after an image covers most of the road in it.
+// (Its alignment is not checked here: on drive 0009 the NID of the rear-cropped map is not
+// lowest at KITTI's calibration, a known limitation of the un-de-skewed KITTI scans; see README.)
+TEST(QaReport, KittiRearCroppedMapCoversTheRoadAheadFromLaterScans) {
+  DriveLoadOptions load;
+  load.lidar_azimuth_deg = AzimuthRange::Parse("90:270");
+  const Drive drive = LoadKittiRawDrive(test::KittiRawDrive("0009"), load);
+  const StereoFrame& frame = drive.frames[10];
+  const LocalMap map = BuildLocalMap(drive, {frame.timestamp_s}, LocalMapOptions{});
+  const EmbreeDevice device;
+  const DiscRaycaster raycaster(device, map.points);
+  const Eigen::Isometry3d T_cam_world = *drive.ground_truth_T_cam_vehicle *
+                                        drive.trajectory.T_world_vehicle(frame.timestamp_s).inverse();
+  const RenderedView view = raycaster.Render(drive.stereo.camera, T_cam_world, RenderOptions{});
+  // The bottom quarter of the image is road and parked cars.
+  const cv::Rect bottom(0, 375 * 3 / 4, 1242, 375 / 4);
+  EXPECT_GT(cv::countNonZero(view.valid(bottom)), 0.7 * bottom.area());  // measured 0.76
+  EXPECT_GT(map.scans_used, 20u);
+}
+
+TEST(QaReport, KittiUncroppedMapAlignsWithTheImageAtTheTruth) {
+  ExpectTruthAlignsBest("0002", nullptr, {0, 3, 6, 9});
+}
+
+}  // namespace
+}  // namespace roadcalib
