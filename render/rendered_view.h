@@ -24,12 +24,13 @@ struct RenderedView {
 };
 
 struct RenderOptions {
-  double scale = 1.0;        // render the camera at this scale (pyramid levels: 0.5, 0.25)
+  double scale = 1.0;        // render the camera at this scale (pyramid levels: 0.5, 0.25;
+                             // above 1 supersamples)
   cv::Mat region;            // optional CV_8U mask at full camera size: render where it is != 0
   double min_depth_m = 0.5;  // discs nearer than this are ignored
   double max_depth_m = 150.0;
 
-  bool Check() const { return scale > 0.0 && scale <= 1.0 && min_depth_m > 0.0 &&
+  bool Check() const { return scale > 0.0 && scale <= 2.0 && min_depth_m > 0.0 &&
                               max_depth_m > min_depth_m && (region.empty() || region.type() == CV_8U); }
 };
 

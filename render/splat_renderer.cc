@@ -51,15 +51,29 @@ void PlaneBasis(const Eigen::Vector3f& n, Eigen::Vector3f* a, Eigen::Vector3f* b
 SplatRenderer::SplatRenderer(const PointMap& map, SplatOptions options)
     : map_(&map), options_(options) {
   if (!options_.Check()) throw std::invalid_argument("SplatRenderer: invalid options");
+  std::vector<std::uint32_t> all(map.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<std::uint32_t>(i);
+  SetDrawn(std::move(all));
 }
 
-void SplatRenderer::SetVisiblePoints(std::vector<std::uint32_t> indices) {
-  visible_ = std::move(indices);
-  all_points_ = false;
+void SplatRenderer::SetVisiblePoints(VisibleSet visible) {
+  sampling_scale_ = visible.sampling_scale;
+  SetDrawn(std::move(visible.points));
 }
 
-std::size_t SplatRenderer::VisibleCount() const {
-  return all_points_ ? map_->size() : visible_.size();
+void SplatRenderer::SetDrawn(std::vector<std::uint32_t> indices) {
+  drawn_ = std::move(indices);
+  axis_a_.resize(drawn_.size());
+  axis_b_.resize(drawn_.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, drawn_.size(), 8192),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t k = range.begin(); k < range.end(); ++k) {
+      const std::uint32_t i = drawn_[k];
+      PlaneBasis(map_->normals_world[i], &axis_a_[k], &axis_b_[k]);
+      axis_a_[k] *= map_->radius_m[i];
+      axis_b_[k] *= map_->radius_m[i];
+    }
+  });
 }
 
 RenderedView SplatRenderer::Render(const PinholeCamera& camera, const Eigen::Isometry3d& T_cam_world,
@@ -80,14 +94,18 @@ RenderedView SplatRenderer::Render(const PinholeCamera& camera, const Eigen::Iso
   const float min_depth = static_cast<float>(options.min_depth_m);
   const float max_depth = static_cast<float>(options.max_depth_m);
   const float max_half = static_cast<float>(options_.max_half_extent_px * options.scale);
-  const float blur2 = static_cast<float>(options_.blur_px * options_.blur_px);
+  double blur = options_.blur_px;
+  if (sampling_scale_ > 0.0) {
+    blur = std::max(blur, options_.gap_fill * options.scale / sampling_scale_);
+  }
+  const float blur2 = static_cast<float>(blur * blur);
   const PointMap& map = *map_;
-  const std::size_t count = VisibleCount();
+  const std::size_t count = drawn_.size();
 
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 4096),
                     [&](const tbb::blocked_range<std::size_t>& range) {
     for (std::size_t k = range.begin(); k < range.end(); ++k) {
-      const std::uint32_t index = all_points_ ? static_cast<std::uint32_t>(k) : visible_[k];
+      const std::uint32_t index = drawn_[k];
       const Eigen::Vector3f p = R * map.points_world[index] + t;
       const float z = p.z();
       if (!(z >= min_depth && z <= max_depth)) continue;
@@ -99,11 +117,11 @@ RenderedView SplatRenderer::Render(const PinholeCamera& camera, const Eigen::Iso
       const Eigen::Vector3f Ju(fx * inv_z, 0.0F, -fx * p.x() * inv_z * inv_z);
       const Eigen::Vector3f Jv(0.0F, fy * inv_z, -fy * p.y() * inv_z * inv_z);
       const Eigen::Vector3f n_cam = R * map.normals_world[index];
-      Eigen::Vector3f a, b;
-      PlaneBasis(n_cam, &a, &b);
+      const Eigen::Vector3f a = R * axis_a_[k];  // disc axes scaled by the radius
+      const Eigen::Vector3f b = R * axis_b_[k];
       const float r = map.radius_m[index];
       Eigen::Matrix2f M;
-      M << r * Ju.dot(a), r * Ju.dot(b), r * Jv.dot(a), r * Jv.dot(b);
+      M << Ju.dot(a), Ju.dot(b), Jv.dot(a), Jv.dot(b);
       // Pixels x with (x - c)^T S^-1 (x - c) <= 1, S = M M^T + blur^2 I.
       Eigen::Matrix2f S = M * M.transpose();
       S(0, 0) += blur2;

@@ -9,6 +9,7 @@
 
 #include "render/map/point_map.h"
 #include "render/rendered_view.h"
+#include "render/visibility.h"
 
 namespace roadcalib {
 
@@ -17,7 +18,11 @@ struct SplatOptions {
   double blur_px = 0.25;             // every footprint covers at least this radius (no gaps on
                                      // discs seen edge-on); more makes near discs bleed into
                                      // the pixels of far ones, less leaves holes
-  bool Check() const { return max_half_extent_px > 0.0 && blur_px >= 0.0; }
+  // With a visible set of about one point per pixel at its sampling scale, the points lie
+  // render_scale / sampling_scale output pixels apart; footprints then grow to this fraction of
+  // that spacing (> 1/sqrt 2 closes the gaps between the discs the set left out).
+  double gap_fill = 0.75;
+  bool Check() const { return max_half_extent_px > 0.0 && blur_px >= 0.0 && gap_fill >= 0.0; }
 };
 
 class SplatRenderer : public MapRenderer {
@@ -25,10 +30,10 @@ class SplatRenderer : public MapRenderer {
   // The map must outlive the renderer. It draws every point until SetVisiblePoints is called.
   explicit SplatRenderer(const PointMap& map, SplatOptions options = {});
 
-  // Draws only these map points from now on (for example DiscRaycaster's view near the current
-  // pose, RenderedView::VisiblePoints()); refresh when the pose has moved far.
-  void SetVisiblePoints(std::vector<std::uint32_t> indices);
-  std::size_t VisibleCount() const;
+  // Draws only these map points from now on (FindVisiblePoints near the current pose); refresh
+  // when the pose has moved far.
+  void SetVisiblePoints(VisibleSet visible);
+  std::size_t VisibleCount() const { return drawn_.size(); }
 
   // Projects the points in parallel; pixel ties go to the nearer disc, then the lower index, so
   // the result does not depend on the thread schedule.
@@ -36,10 +41,16 @@ class SplatRenderer : public MapRenderer {
                       const RenderOptions& options) const override;
 
  private:
+  // Sets the drawn points and their disc axes r*a, r*b (world frame), computed once here so that
+  // a render only rotates them.
+  void SetDrawn(std::vector<std::uint32_t> indices);
+
   const PointMap* map_;
   SplatOptions options_;
-  bool all_points_ = true;
-  std::vector<std::uint32_t> visible_;
+  double sampling_scale_ = 0.0;  // 0: every map point is drawn, no gap filling
+  std::vector<std::uint32_t> drawn_;
+  std::vector<Eigen::Vector3f> axis_a_;
+  std::vector<Eigen::Vector3f> axis_b_;
 };
 
 }  // namespace roadcalib

@@ -4,3 +4,14 @@ roadcalib_target_options(io_benchmark)
 target_compile_definitions(io_benchmark PRIVATE
   ROADCALIB_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 target_link_libraries(io_benchmark PRIVATE roadcalib_calib benchmark::benchmark)
+
+add_executable(render_benchmark render_benchmark.cc)
+roadcalib_target_options(render_benchmark)
+target_link_libraries(render_benchmark PRIVATE roadcalib_render roadcalib_synthetic_map
+                      benchmark::benchmark)
+
+add_executable(map_benchmark map_benchmark.cc)
+roadcalib_target_options(map_benchmark)
+target_compile_definitions(map_benchmark PRIVATE
+  ROADCALIB_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+target_link_libraries(map_benchmark PRIVATE roadcalib_calib benchmark::benchmark)

@@ -71,16 +71,20 @@ TEST_F(SplatAgainstRaycast, SameValidPixelsAndIntensities) {
 }
 
 TEST_F(SplatAgainstRaycast, VisibleSetFromTheRaycasterServesNearbyPoses) {
-  // As the optimiser uses it: the points visible near the pose, splats at full and half scale.
+  // As the optimiser uses it: the points visible near the pose, sampled at the scale the splat
+  // renders at, still reproduce the reference 1 degree and 5 cm away.
   const Eigen::Isometry3d T_cam_world = test::RoadCameraPose_T_cam_world(8.0);
-  SplatRenderer splat(map_);
-  splat.SetVisiblePoints(FindVisiblePoints(*raycaster_, map_, camera_, T_cam_world));
-  EXPECT_LT(splat.VisibleCount(), map_.size() * 3 / 4);  // the road hidden by the wall is gone
-  // At the pose itself and 1 degree / 5 cm away the visible set still reproduces the reference.
   Eigen::Isometry3d moved = T_cam_world;
   moved.prerotate(Eigen::AngleAxisd(M_PI / 180.0, Eigen::Vector3d::UnitY()));
   moved.pretranslate(Eigen::Vector3d(0.05, 0.0, 0.0));
   for (double scale : {1.0, 0.5}) {
+    VisibilityOptions visibility;
+    visibility.scale = scale;
+    SplatRenderer splat(map_);
+    splat.SetVisiblePoints(FindVisiblePoints(*raycaster_, camera_, T_cam_world, visibility));
+    // About one point per pixel of the widened image, not the whole map.
+    const double widened_pixels = (320 + 80) * (140 + 80) * scale * scale;
+    EXPECT_LT(splat.VisibleCount(), widened_pixels);
     RenderOptions options;
     options.scale = scale;
     for (const Eigen::Isometry3d& pose : {T_cam_world, moved}) {
