@@ -44,18 +44,25 @@ roadcalib_add_test_program(calib_io_tests
   LIBRARIES roadcalib_calib roadcalib_report opencv_imgcodecs opencv_imgproc)
 
 roadcalib_add_test_program(calib_map_tests
-  SOURCES calib/map/local_map_test.cc calib/map/surface_discs_test.cc
-  LIBRARIES roadcalib_calib opencv_core)
+  SOURCES calib/map/local_map_test.cc calib/map/surface_discs_test.cc calib/map/sim_map_test.cc
+  LIBRARIES roadcalib_calib roadcalib_sim_test_drives opencv_core opencv_imgcodecs opencv_imgproc)
 
 roadcalib_add_test_program(report_tests
   SOURCES report/qa_report_test.cc
   LIBRARIES roadcalib_report roadcalib_calib opencv_imgcodecs opencv_imgproc)
 
 roadcalib_add_test_program(app_tests
-  SOURCES app/info_command_test.cc
+  SOURCES app/info_command_test.cc app/qa_command_test.cc app/run_roadcalib.cc
   LIBRARIES roadcalib_calib)
 target_compile_definitions(app_tests PRIVATE ROADCALIB_EXECUTABLE="$<TARGET_FILE:roadcalib>")
 add_dependencies(app_tests roadcalib)
+
+# The short simulated drives that suites share (each generated once per test process).
+add_library(roadcalib_sim_test_drives STATIC render/sim/sim_test_drive.cc)
+target_include_directories(roadcalib_sim_test_drives PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(roadcalib_sim_test_drives PRIVATE ROADCALIB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+roadcalib_target_options(roadcalib_sim_test_drives)
+target_link_libraries(roadcalib_sim_test_drives PUBLIC roadcalib_sim roadcalib_calib roadcalib_test_support)
 
 roadcalib_add_test_program(sim_tests
   SOURCES
@@ -65,8 +72,7 @@ roadcalib_add_test_program(sim_tests
     render/sim/vehicle_path_test.cc
     render/sim/simulate_test.cc
     render/sim/simulate_command_test.cc
-    render/sim/sim_test_drive.cc
-  LIBRARIES roadcalib_sim roadcalib_calib opencv_imgcodecs opencv_imgproc)
+  LIBRARIES roadcalib_sim_test_drives opencv_imgcodecs opencv_imgproc)
 target_compile_definitions(sim_tests PRIVATE ROADCALIB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              ROADCALIB_EXECUTABLE="$<TARGET_FILE:roadcalib>")
 add_dependencies(sim_tests roadcalib)

@@ -1,0 +1,53 @@
+// `roadcalib qa` run as a user runs it.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "tests/app/run_roadcalib.h"
+#include "tests/test_support.h"
+
+namespace roadcalib {
+namespace {
+
+using test::RunRoadcalib;
+
+TEST(QaCommand, WritesTheIndexForTheGroundTruthByDefault) {
+  const auto out = test::ScratchDir("qa_command") / "qa";
+  const auto result = RunRoadcalib("qa " + test::KittiRawDrive("0002").string() +
+                                   " --frames 0:1 --out " + out.string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("1 frames rendered with the ground truth"), std::string::npos)
+      << result.output;
+  EXPECT_TRUE(std::filesystem::exists(out / "index.html"));
+  EXPECT_TRUE(std::filesystem::exists(out / "frame_000000_blend.png"));
+}
+
+TEST(QaCommand, TakesAnExtrinsicFromAFile) {
+  const auto dir = test::ScratchDir("qa_command_extrinsic");
+  std::ofstream(dir / "extrinsic.yaml")
+      << "T_cam_vehicle: {xyz_m: [-0.31, 0.72, -1.09], rpy_deg: [7.0, -89.5, 83.2]}\n";
+  const auto result = RunRoadcalib("qa " + test::KittiRawDrive("0002").string() +
+                                   " --frames 0:1 --extrinsic " + (dir / "extrinsic.yaml").string() +
+                                   " --out " + (dir / "qa").string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("extrinsic.yaml"), std::string::npos) << result.output;
+}
+
+TEST(QaCommand, BadExtrinsicFileExitsWithStatusTwo) {
+  const auto dir = test::ScratchDir("qa_command_bad");
+  std::ofstream(dir / "extrinsic.yaml") << "T_cam_vehicle: {xyz_m: [1, 2]}\n";
+  auto result = RunRoadcalib("qa " + test::KittiRawDrive("0002").string() + " --extrinsic " +
+                             (dir / "extrinsic.yaml").string() + " --out " + (dir / "qa").string());
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.output.find("field 'T_cam_vehicle'"), std::string::npos) << result.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "qa"));
+
+  result = RunRoadcalib("qa " + test::KittiRawDrive("0002").string() + " --extrinsic " +
+                        (dir / "missing.yaml").string() + " --out " + (dir / "qa").string());
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.output.find("missing.yaml: file is missing"), std::string::npos) << result.output;
+}
+
+}  // namespace
+}  // namespace roadcalib
