@@ -16,8 +16,10 @@ roadcalib_add_library(roadcalib_calib SOURCES
   io/trajectory.cc
   io/yaml_field.cc
   map/local_map.cc
+  map/road_points.cc
   map/surface_discs.cc
 )
 target_link_libraries(roadcalib_calib
   PUBLIC roadcalib_render Eigen3::Eigen opencv_core
-  PRIVATE opencv_imgcodecs yaml-cpp pcl_common pcl_io TBB::tbb)
+  PRIVATE opencv_imgcodecs opencv_imgproc opencv_calib3d yaml-cpp pcl_common pcl_io pcl_features
+          pcl_search pcl_kdtree pcl_segmentation TBB::tbb)

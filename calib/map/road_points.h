@@ -1,0 +1,46 @@
+// Road points of the local map (paper section IV-B): the map is thinned on a voxel grid, PCL
+// estimates normals and curvature and grows regions of smoothly varying normals (Rabbani et al.,
+// the paper's citation), and the large, near-horizontal regions lying just under the vehicle's
+// path are the road. Edge and NID costs render only these points; the plane cost measures them.
+// Known behaviour: where points on a low curb are sparse, a region can grow across it and take a
+// strip of sidewalk with it (4 % of the road points on the simulator's straight scene).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "calib/io/trajectory.h"
+#include "render/map/point_map.h"
+
+namespace roadcalib {
+
+struct RoadPointOptions {
+  double voxel_m = 0.15;           // grid the region growing runs on
+  int normal_neighbours = 16;      // k of the normal estimation
+  double smoothness_deg = 4.0;     // neighbours join a region when their normals differ less
+  double curvature = 0.04;         // seeds and growth stop at larger curvature
+  int min_region_voxels = 150;     // smaller regions are not road
+  double max_tilt_deg = 12.0;      // region normal against the vehicle's up axis
+  double path_radius_m = 2.5;      // a road region has voxels within this of the path ...
+  double max_depth_below_path_m = 3.0;  // ... at most this far below the vehicle frame's origin
+  bool Check() const;
+};
+
+struct RoadPoints {
+  std::vector<std::uint32_t> map_indices;      // road points of the map, ascending
+  std::vector<Eigen::Vector3f> voxels_world;   // road voxel centres (the plane cost's points)
+  int regions = 0;                             // found by region growing
+  int road_regions = 0;                        // kept as road
+  std::string message;                         // why no road was found; empty otherwise
+  bool empty() const { return map_indices.empty(); }
+};
+
+// The trajectory's samples between t0_s and t1_s give the path and its up axes.
+RoadPoints ExtractRoadPoints(const PointMap& map, const Trajectory& trajectory, double t0_s,
+                             double t1_s, const RoadPointOptions& options = {});
+
+// The map restricted to the given points (for example the road), in their order.
+PointMap SubsetOf(const PointMap& map, const std::vector<std::uint32_t>& indices);
+
+}  // namespace roadcalib
