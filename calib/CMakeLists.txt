@@ -1,6 +1,11 @@
 # roadcalib_calib: the drive data model and loaders (calib/io), the local map (calib/map); later
 # stereo analysis, costs, optimiser and the Calibrator pipeline.
 roadcalib_add_library(roadcalib_calib SOURCES
+  cost/cost_function.cc
+  cost/cost_image.cc
+  cost/edge_alignment_cost.cc
+  cost/nid_cost.cc
+  cost/plane_fitting_cost.cc
   io/drive.cc
   io/drive_summary.cc
   io/extrinsic_file.cc
@@ -18,6 +23,13 @@ roadcalib_add_library(roadcalib_calib SOURCES
   map/local_map.cc
   map/road_points.cc
   map/surface_discs.cc
+  stereo/disparity.cc
+  stereo/image_selection.cc
+  stereo/road_plane.cc
+  stereo/road_profile.cc
+  stereo/stereo_analysis.cc
+  stereo/stereo_drawing.cc
+  stereo/vanishing_point.cc
 )
 target_link_libraries(roadcalib_calib
   PUBLIC roadcalib_render Eigen3::Eigen opencv_core

@@ -52,6 +52,16 @@ roadcalib_add_test_program(report_tests
   SOURCES report/qa_report_test.cc
   LIBRARIES roadcalib_report roadcalib_calib opencv_imgcodecs opencv_imgproc)
 
+add_library(roadcalib_sim_cost_fixture STATIC calib/cost/sim_cost_fixture.cc)
+target_include_directories(roadcalib_sim_cost_fixture PUBLIC ${PROJECT_SOURCE_DIR})
+roadcalib_target_options(roadcalib_sim_cost_fixture)
+target_link_libraries(roadcalib_sim_cost_fixture PUBLIC roadcalib_sim_test_drives roadcalib_calib
+                      opencv_imgcodecs)
+
+roadcalib_add_test_program(calib_cost_tests
+  SOURCES calib/cost/cost_terms_test.cc calib/cost/synthetic_view_cost_test.cc
+  LIBRARIES roadcalib_sim_cost_fixture roadcalib_synthetic_map)
+
 roadcalib_add_test_program(app_tests
   SOURCES app/info_command_test.cc app/qa_command_test.cc app/run_roadcalib.cc
   LIBRARIES roadcalib_calib)
@@ -77,3 +87,18 @@ roadcalib_add_test_program(sim_tests
 target_compile_definitions(sim_tests PRIVATE ROADCALIB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              ROADCALIB_EXECUTABLE="$<TARGET_FILE:roadcalib>")
 add_dependencies(sim_tests roadcalib)
+
+roadcalib_add_test_program(stereo_tests
+  SOURCES
+    calib/stereo/disparity_test.cc
+    calib/stereo/road_profile_test.cc
+    calib/stereo/vanishing_point_test.cc
+    calib/stereo/image_selection_test.cc
+    calib/stereo/road_plane_test.cc
+    calib/stereo/stereo_analysis_test.cc
+    calib/stereo/select_command_test.cc
+    calib/stereo/stereo_fixtures.cc
+  LIBRARIES roadcalib_sim_test_drives opencv_imgcodecs opencv_imgproc)
+target_compile_definitions(stereo_tests PRIVATE ROADCALIB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                ROADCALIB_EXECUTABLE="$<TARGET_FILE:roadcalib>")
+add_dependencies(stereo_tests roadcalib)

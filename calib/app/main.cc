@@ -9,6 +9,7 @@
 
 #include "calib/app/info_command.h"
 #include "calib/app/qa_command.h"
+#include "calib/app/select_command.h"
 #include "calib/app/simulate_command.h"
 #include "calib/io/input_error.h"
 #include "roadcalib_version.h"
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   roadcalib::app::AddInfoCommand(&app);
   roadcalib::app::AddQaCommand(&app);
+  roadcalib::app::AddSelectCommand(&app);
   roadcalib::app::AddSimulateCommand(&app);
   try {
     app.parse(argc, argv);

@@ -15,3 +15,8 @@ roadcalib_target_options(map_benchmark)
 target_compile_definitions(map_benchmark PRIVATE
   ROADCALIB_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 target_link_libraries(map_benchmark PRIVATE roadcalib_calib benchmark::benchmark)
+
+add_executable(select_benchmark select_benchmark.cc)
+roadcalib_target_options(select_benchmark)
+target_compile_definitions(select_benchmark PRIVATE ROADCALIB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(select_benchmark PRIVATE roadcalib_calib roadcalib_sim benchmark::benchmark)

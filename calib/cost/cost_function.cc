@@ -1,0 +1,71 @@
+#include "calib/cost/cost_function.h"
+
+#include <stdexcept>
+
+namespace roadcalib {
+
+CostOptions CostOptions::Paper() {
+  CostOptions options;
+  options.k_edge = 2.0;
+  options.k_nid = 500.0;
+  options.k_plane = 0.1;
+  options.edge.normalise = false;
+  options.plane.form = PlaneFittingOptions::Form::kPaperSignedSum;
+  return options;
+}
+
+bool CostOptions::Check() const {
+  return (use_edge || use_nid || use_plane) && k_edge >= 0 && k_nid >= 0 && k_plane >= 0 &&
+         edge.Check() && nid.Check() && plane.Check();
+}
+
+const TermValue* CostBreakdown::Find(const std::string& name) const {
+  for (const TermValue& term : terms) {
+    if (term.name == name) return &term;
+  }
+  return nullptr;
+}
+
+CostFunction::CostFunction(const CostOptions& options,
+                           const std::vector<Eigen::Vector3f>& road_voxels_world) {
+  if (!options.Check()) throw std::invalid_argument("CostFunction: invalid options");
+  if (options.use_edge) AddTerm(std::make_unique<EdgeAlignmentCost>(options.edge), options.k_edge);
+  if (options.use_nid) AddTerm(std::make_unique<NidCost>(options.nid), options.k_nid);
+  if (options.use_plane) {
+    AddTerm(std::make_unique<PlaneFittingCost>(road_voxels_world, options.plane), options.k_plane);
+  }
+}
+
+void CostFunction::AddTerm(std::unique_ptr<CostTerm> term, double weight) {
+  terms_.push_back(std::move(term));
+  weights_.push_back(weight);
+}
+
+CostBreakdown CostFunction::Evaluate(const std::vector<CostLevelImage>& images,
+                                     const std::vector<RenderedView>& views,
+                                     const Eigen::Isometry3d& T_cam_vehicle) const {
+  if (images.size() != views.size() || images.empty()) {
+    throw std::invalid_argument("CostFunction::Evaluate: one view per image is needed");
+  }
+  CostBreakdown breakdown;
+  for (std::size_t t = 0; t < terms_.size(); ++t) {
+    TermValue value{terms_[t]->Name(), 0.0, weights_[t], 0};
+    for (std::size_t i = 0; i < images.size(); ++i) {
+      const Eigen::Isometry3d T_cam_world = T_cam_vehicle * images[i].source->T_vehicle_world;
+      const std::optional<double> v =
+          terms_[t]->Evaluate(CostInput{images[i], views[i], T_cam_vehicle, T_cam_world});
+      if (v) {
+        value.value += *v;
+      } else {
+        value.value += terms_[t]->WorstValue(images[i]);
+        ++value.missing;
+      }
+    }
+    value.value /= static_cast<double>(images.size());
+    breakdown.total += value.weight * value.value;
+    breakdown.terms.push_back(value);
+  }
+  return breakdown;
+}
+
+}  // namespace roadcalib

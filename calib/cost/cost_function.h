@@ -1,0 +1,68 @@
+// The calibration's objective, the paper's eq. 11: f_sum = k1 f_edge + k2 f_NID + k3 f_plane,
+// each term averaged over the selected images (so that the weights do not depend on how many are
+// chosen). Terms can be switched off, and any CostTerm can be added with its weight.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "calib/cost/cost_term.h"
+#include "calib/cost/edge_alignment_cost.h"
+#include "calib/cost/nid_cost.h"
+#include "calib/cost/plane_fitting_cost.h"
+
+namespace roadcalib {
+
+struct CostOptions {
+  bool use_edge = true;
+  bool use_nid = true;
+  bool use_plane = true;
+  // Default weights, chosen so that each term moves f_sum by about 1 per typical misalignment
+  // near the optimum: edge in level pixels (about 1 px), NID (about 0.01), plane in metres
+  // (about 0.01 m, Huber). The paper's weights suit its raw forms: CostOptions::Paper().
+  double k_edge = 1.0;
+  double k_nid = 100.0;
+  double k_plane = 100.0;
+  EdgeAlignmentOptions edge;
+  NidOptions nid;
+  PlaneFittingOptions plane;
+
+  static CostOptions Default() { return {}; }
+  // The paper's k = (2.0, 500.0, 0.1) with its raw edge sum and signed plane sum.
+  static CostOptions Paper();
+  bool Check() const;
+};
+
+struct TermValue {
+  std::string name;
+  double value = 0.0;   // mean over images of the unweighted term
+  double weight = 0.0;
+  int missing = 0;      // images where it had too little overlap (counted at its worst value)
+};
+
+struct CostBreakdown {
+  double total = 0.0;  // f_sum
+  std::vector<TermValue> terms;
+  const TermValue* Find(const std::string& name) const;
+};
+
+class CostFunction {
+ public:
+  // road_voxels_world: the plane cost's points (they must outlive the function).
+  CostFunction(const CostOptions& options, const std::vector<Eigen::Vector3f>& road_voxels_world);
+  // A further cost, without touching the others.
+  void AddTerm(std::unique_ptr<CostTerm> term, double weight);
+
+  // views[i] is the road map rendered into images[i] at the candidate T_cam_vehicle.
+  CostBreakdown Evaluate(const std::vector<CostLevelImage>& images,
+                         const std::vector<RenderedView>& views,
+                         const Eigen::Isometry3d& T_cam_vehicle) const;
+  std::size_t size() const { return terms_.size(); }
+
+ private:
+  std::vector<std::unique_ptr<CostTerm>> terms_;
+  std::vector<double> weights_;
+};
+
+}  // namespace roadcalib
