@@ -23,6 +23,8 @@ roadcalib_add_library(roadcalib_calib SOURCES
   map/local_map.cc
   map/road_points.cc
   map/surface_discs.cc
+  optim/extrinsic_perturbation.cc
+  optim/minimizer.cc
   stereo/disparity.cc
   stereo/image_selection.cc
   stereo/road_plane.cc
@@ -34,4 +36,4 @@ roadcalib_add_library(roadcalib_calib SOURCES
 target_link_libraries(roadcalib_calib
   PUBLIC roadcalib_render Eigen3::Eigen opencv_core
   PRIVATE opencv_imgcodecs opencv_imgproc opencv_calib3d yaml-cpp pcl_common pcl_io pcl_features
-          pcl_search pcl_kdtree pcl_segmentation TBB::tbb)
+          pcl_search pcl_kdtree pcl_segmentation TBB::tbb NLopt::nlopt)

@@ -62,6 +62,10 @@ roadcalib_add_test_program(calib_cost_tests
   SOURCES calib/cost/cost_terms_test.cc calib/cost/synthetic_view_cost_test.cc
   LIBRARIES roadcalib_sim_cost_fixture roadcalib_synthetic_map)
 
+roadcalib_add_test_program(calib_optim_tests
+  SOURCES calib/optim/minimizer_test.cc calib/optim/extrinsic_perturbation_test.cc
+  LIBRARIES roadcalib_calib)
+
 roadcalib_add_test_program(app_tests
   SOURCES app/info_command_test.cc app/qa_command_test.cc app/run_roadcalib.cc
   LIBRARIES roadcalib_calib)
