@@ -1,6 +1,8 @@
 # roadcalib_calib: the drive data model and loaders (calib/io), the local map (calib/map); later
 # stereo analysis, costs, optimiser and the Calibrator pipeline.
 roadcalib_add_library(roadcalib_calib SOURCES
+  calibration_json.cc
+  calibrator.cc
   cost/cost_function.cc
   cost/cost_image.cc
   cost/edge_alignment_cost.cc
@@ -36,4 +38,5 @@ roadcalib_add_library(roadcalib_calib SOURCES
 target_link_libraries(roadcalib_calib
   PUBLIC roadcalib_render Eigen3::Eigen opencv_core
   PRIVATE opencv_imgcodecs opencv_imgproc opencv_calib3d yaml-cpp pcl_common pcl_io pcl_features
-          pcl_search pcl_kdtree pcl_segmentation TBB::tbb NLopt::nlopt)
+          pcl_search pcl_kdtree pcl_segmentation TBB::tbb NLopt::nlopt
+  PUBLIC nlohmann_json::nlohmann_json)

@@ -9,6 +9,7 @@ packages=(
   libosmesa6-dev libnlopt-cxx-dev libvtk9-dev
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  chromium
 )
 
 missing=()

@@ -52,6 +52,11 @@ roadcalib_add_test_program(report_tests
   SOURCES report/qa_report_test.cc
   LIBRARIES roadcalib_report roadcalib_calib opencv_imgcodecs opencv_imgproc)
 
+roadcalib_add_test_program(plots_tests
+  SOURCES report/plots_test.cc report/browser_test.cc report/browser.cc
+  LIBRARIES roadcalib_plots opencv_core opencv_imgcodecs)
+roadcalib_enable_offscreen_gl(plots_tests)
+
 add_library(roadcalib_sim_cost_fixture STATIC calib/cost/sim_cost_fixture.cc)
 target_include_directories(roadcalib_sim_cost_fixture PUBLIC ${PROJECT_SOURCE_DIR})
 roadcalib_target_options(roadcalib_sim_cost_fixture)
@@ -62,13 +67,18 @@ roadcalib_add_test_program(calib_cost_tests
   SOURCES calib/cost/cost_terms_test.cc calib/cost/synthetic_view_cost_test.cc
   LIBRARIES roadcalib_sim_cost_fixture roadcalib_synthetic_map)
 
+roadcalib_add_test_program(calibrator_tests
+  SOURCES calib/calibrator_test.cc
+  LIBRARIES roadcalib_sim_test_drives)
+
 roadcalib_add_test_program(calib_optim_tests
   SOURCES calib/optim/minimizer_test.cc calib/optim/extrinsic_perturbation_test.cc
   LIBRARIES roadcalib_calib)
 
 roadcalib_add_test_program(app_tests
-  SOURCES app/info_command_test.cc app/qa_command_test.cc app/run_roadcalib.cc
-  LIBRARIES roadcalib_calib)
+  SOURCES app/info_command_test.cc app/qa_command_test.cc app/calibrate_command_test.cc
+    app/run_roadcalib.cc
+  LIBRARIES roadcalib_calib roadcalib_sim_test_drives)
 target_compile_definitions(app_tests PRIVATE ROADCALIB_EXECUTABLE="$<TARGET_FILE:roadcalib>")
 add_dependencies(app_tests roadcalib)
 

@@ -2,6 +2,7 @@
 configure_file(roadcalib_version.h.in ${CMAKE_CURRENT_BINARY_DIR}/roadcalib_version.h @ONLY)
 add_executable(roadcalib
   main.cc
+  calibrate_command.cc
   drive_options.cc
   info_command.cc
   qa_command.cc

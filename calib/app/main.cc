@@ -7,6 +7,7 @@
 #include <exception>
 #include <stdexcept>
 
+#include "calib/app/calibrate_command.h"
 #include "calib/app/info_command.h"
 #include "calib/app/qa_command.h"
 #include "calib/app/select_command.h"
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
   CLI::App app{"roadcalib: calibrate a stereo camera against non-overlapping LiDARs from the road"};
   app.set_version_flag("--version", std::string("roadcalib ") + roadcalib::kVersion);
   app.require_subcommand(1);
+  roadcalib::app::AddCalibrateCommand(&app);
   roadcalib::app::AddInfoCommand(&app);
   roadcalib::app::AddQaCommand(&app);
   roadcalib::app::AddSelectCommand(&app);

@@ -24,17 +24,20 @@ void TerminalProgress::Show(const Progress& progress) {
     last_decile_ = 0;
   }
   const bool done = progress.total > 0 && progress.done >= progress.total;
-  const std::string line =
+  std::string line =
       progress.total > 0
           ? fmt::format("[{:7.1f} s] {}: {}/{}", elapsed_s, progress.stage, progress.done,
                         progress.total)
           : fmt::format("[{:7.1f} s] {}: {}", elapsed_s, progress.stage, progress.done);
+  if (!progress.detail.empty()) line += ", " + progress.detail;
   if (interactive_) {
     fmt::print(stderr, "\r{}\x1b[K", line);
     line_open_ = true;
     if (done) Finish();
   } else {
-    const std::size_t decile = progress.total > 0 ? progress.done * 10 / progress.total : 0;
+    // Every tenth of the way, or every 50 steps when the total is unknown.
+    const std::size_t decile = progress.total > 0 ? progress.done * 10 / progress.total
+                                                  : progress.done / 50;
     if (new_stage || decile > last_decile_ || done) {
       fmt::print(stderr, "{}\n", line);
       last_decile_ = decile;

@@ -53,4 +53,19 @@ const TestDrive& CurvedTestDrive() {
   return drive;
 }
 
+const TestDrive& CalibrationTestDrive() {
+  static const TestDrive drive = [] {
+    TestDrive d;
+    d.options.scene_file = SceneFile("straight_crosswalk");
+    d.options.out_folder = DriveFolder("sim_calibration");
+    d.options.seed = 3;
+    d.options.duration_s = 6.0;
+    d.options.image_scale = 0.5;
+    d.result = Simulate(d.options);
+    d.drive = LoadNativeDrive(d.result.folder, DriveLoadOptions{});
+    return d;
+  }();
+  return drive;
+}
+
 }  // namespace roadcalib::sim::test

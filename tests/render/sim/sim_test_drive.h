@@ -22,5 +22,8 @@ struct TestDrive {
 const TestDrive& StraightTestDrive();
 // 2 s of the curved scene through the bend, at quarter resolution (320x140).
 const TestDrive& CurvedTestDrive();
+// 6 s of the straight scene through the crosswalk, at half resolution: long enough to map the
+// road ahead of its images, for calibration tests.
+const TestDrive& CalibrationTestDrive();
 
 }  // namespace roadcalib::sim::test

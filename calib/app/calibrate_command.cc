@@ -1,0 +1,187 @@
+#include "calib/app/calibrate_command.h"
+
+#include <fmt/core.h>
+#include <tbb/global_control.h>
+
+#include <memory>
+#include <optional>
+#include <sstream>
+
+#include "calib/app/drive_options.h"
+#include "calib/app/terminal_progress.h"
+#include "calib/calibration_json.h"
+#include "calib/io/extrinsic_file.h"
+#include "calib/io/input_error.h"
+#include "calib/io/yaml_field.h"
+#include "calib/optim/extrinsic_perturbation.h"
+#include "roadcalib_version.h"
+
+namespace roadcalib::app {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+struct CalibrateArguments {
+  DriveArguments drive;
+  std::string out;
+  std::string config;
+  std::string init;
+  std::string init_perturb;  // "T_M,R_DEG"
+  std::uint64_t seed = 1;
+  int images = 0;   // 0: the configuration's (5)
+  int threads = 0;  // 0: all cores
+  bool no_sweep = false;
+};
+
+// --config FILE: the options a user tunes, every field optional.
+void ApplyConfig(const std::string& file, CalibrationOptions* options) {
+  const YamlField config = YamlField::Load(file);
+  if (config.Has("costs")) {
+    const YamlField costs = config["costs"];
+    if (costs.Has("preset")) {
+      const std::string preset = costs["preset"].Text();
+      if (preset == "paper") {
+        options->costs = CostOptions::Paper();
+      } else if (preset != "default") {
+        costs["preset"].Fail("expected default or paper");
+      }
+    }
+    if (costs.Has("k_edge")) options->costs.k_edge = costs["k_edge"].Number();
+    if (costs.Has("k_nid")) options->costs.k_nid = costs["k_nid"].Number();
+    if (costs.Has("k_plane")) options->costs.k_plane = costs["k_plane"].Number();
+    if (costs.Has("use_edge")) options->costs.use_edge = costs["use_edge"].Flag();
+    if (costs.Has("use_nid")) options->costs.use_nid = costs["use_nid"].Flag();
+    if (costs.Has("use_plane")) options->costs.use_plane = costs["use_plane"].Flag();
+  }
+  if (config.Has("optimizer")) {
+    const YamlField optimizer = config["optimizer"];
+    if (optimizer.Has("algorithm")) options->minimizer.algorithm = optimizer["algorithm"].Text();
+    if (optimizer.Has("max_evaluations_per_level")) {
+      const int n = static_cast<int>(optimizer["max_evaluations_per_level"].Number());
+      for (PyramidLevel& level : options->schedule) level.max_evaluations = n;
+    }
+  }
+  if (config.Has("images")) options->selection.choice.count = static_cast<int>(config["images"].Number());
+  if (config.Has("random_selection")) options->selection.choice.random = config["random_selection"].Flag();
+  if (!options->Check()) throw InputError(file, "the options it sets are not valid together");
+}
+
+std::string AxesText(const Vector6d& v) {
+  return fmt::format("x {:+.4f} y {:+.4f} z {:+.4f} m, roll {:+.3f} pitch {:+.3f} yaw {:+.3f} deg",
+                     v[0], v[1], v[2], v[3] * kRadToDeg, v[4] * kRadToDeg, v[5] * kRadToDeg);
+}
+
+int RunCalibrate(const CalibrateArguments& arguments) {
+  std::optional<tbb::global_control> threads;
+  if (arguments.threads > 0) {
+    threads.emplace(tbb::global_control::max_allowed_parallelism,
+                    static_cast<std::size_t>(arguments.threads));
+  }
+  const Drive drive = LoadDriveFromArguments(arguments.drive);
+  CalibrationOptions options;
+  if (!arguments.config.empty()) ApplyConfig(arguments.config, &options);
+  if (arguments.images > 0) options.selection.choice.count = arguments.images;
+  options.sweep.enabled = !arguments.no_sweep;
+
+  Eigen::Isometry3d initial = drive.initial_T_cam_vehicle;
+  std::string initial_source = drive.initial_guess_source;
+  if (!arguments.init.empty()) {
+    initial = ReadExtrinsicFile(arguments.init);
+    initial_source = "from " + arguments.init;
+  }
+  if (!arguments.init_perturb.empty()) {
+    double t_m = 0.0, r_deg = 0.0;
+    char comma = 0;
+    std::istringstream text(arguments.init_perturb);
+    if (!(text >> t_m >> comma >> r_deg) || comma != ',' || t_m < 0 || r_deg < 0) {
+      throw std::invalid_argument("--init-perturb '" + arguments.init_perturb +
+                                  "' is not T_M,R_DEG (for example 0.3,3)");
+    }
+    if (!drive.ground_truth_T_cam_vehicle) {
+      throw InputError(drive.source, "--init-perturb needs a ground truth, and the drive has none");
+    }
+    const Vector6d offset = RandomOffset(t_m, r_deg / kRadToDeg, arguments.seed);
+    initial = PerturbExtrinsic(*drive.ground_truth_T_cam_vehicle, offset);
+    initial_source = fmt::format("ground truth moved by a seeded offset (seed {}, within {} m and "
+                                 "{} deg per axis): {}",
+                                 arguments.seed, t_m, r_deg, AxesText(offset));
+  }
+
+  std::filesystem::create_directories(arguments.out);
+  TerminalProgress progress;
+  CalibrationCallbacks callbacks;
+  callbacks.progress = progress.Callback();
+  callbacks.evaluation = [&](const TraceEntry& entry, const CostBreakdown& costs) {
+    progress.Callback()(Progress{fmt::format("optimising, level {} of {}", entry.level + 1,
+                                             options.schedule.size()),
+                                 static_cast<std::size_t>(entry.evaluation), 0,
+                                 fmt::format("f_sum {:.4f}", costs.total)});
+  };
+  const CalibrationResult result = Calibrate(drive, initial, options, callbacks);
+  progress.Finish();
+
+  CalibrationRecord record;
+  record.drive_name = drive.name;
+  record.drive_source = drive.source;
+  record.format = ToString(drive.format);
+  record.camera_name = drive.camera_name;
+  record.initial_guess_source = initial_source;
+  record.ground_truth_T_cam_vehicle = drive.ground_truth_T_cam_vehicle;
+  for (const LidarSensor& lidar : drive.lidars) record.T_vehicle_lidar.emplace_back(lidar.name, lidar.T_vehicle_lidar);
+  record.version = kVersion;
+  const std::filesystem::path file = std::filesystem::path(arguments.out) / "calibration.json";
+  WriteJsonFile(CalibrationToJson(result, record), file);
+
+  const char* banner = result.IsUsable() ? "CONVERGED" : "NOT CONVERGED";
+  if (result.status == CalibrationResult::Status::kFailed) banner = "FAILED";
+  fmt::print("calibration    {}{}\n", banner, result.message.empty() ? "" : ": " + result.message);
+  if (result.status != CalibrationResult::Status::kFailed) {
+    std::string frames;
+    for (const int f : result.frames) frames += " " + std::to_string(f);
+    fmt::print("images        {}\n", frames);
+    fmt::print("T_vehicle_cam  {}\n", AxesText(ToXyzRpy(result.T_cam_vehicle.inverse())));
+    fmt::print("change         {}\n", AxesText(result.delta));
+    fmt::print("f_sum          {:.4f} -> {:.4f} in {} evaluations ({})\n", result.initial_costs.total,
+               result.final_costs.total, result.evaluations, result.termination);
+    fmt::print("uncertainty    {}\n", AxesText(result.uncertainty));
+    if (drive.ground_truth_T_cam_vehicle) {
+      const ExtrinsicError error = ErrorAgainst(*drive.ground_truth_T_cam_vehicle, result.T_cam_vehicle);
+      const ExtrinsicError before = ErrorAgainst(*drive.ground_truth_T_cam_vehicle, initial);
+      fmt::print("error          {:.4f} m, {:.4f} deg (initial {:.4f} m, {:.4f} deg)\n",
+                 error.translation_m, error.rotation_rad * kRadToDeg, before.translation_m,
+                 before.rotation_rad * kRadToDeg);
+    }
+  }
+  double total = 0.0;
+  for (const StageTiming& timing : result.timings) total += timing.seconds;
+  fmt::print("took           {:.1f} s\nwrote          {}\n", total, file.string());
+  return result.IsUsable() ? 0 : 3;
+}
+
+}  // namespace
+
+void AddCalibrateCommand(CLI::App* app) {
+  auto arguments = std::make_shared<CalibrateArguments>();
+  CLI::App* command = app->add_subcommand(
+      "calibrate", "Calibrate T_cam_vehicle from the road and write DIR/calibration.json");
+  AddDriveArguments(command, &arguments->drive);
+  command->add_option("--out", arguments->out, "output folder")->required();
+  command->add_option("--config", arguments->config, "YAML options (costs, optimizer, images)");
+  auto* init = command->add_option("--init", arguments->init,
+                                   "initial T_cam_vehicle from a YAML/JSON file (default: the drive's)");
+  command->add_option("--init-perturb", arguments->init_perturb,
+                      "start from the ground truth moved by a seeded offset within T_M,R_DEG per axis")
+      ->excludes(init);
+  command->add_option("--seed", arguments->seed, "seed of --init-perturb")->capture_default_str();
+  command->add_option("--images", arguments->images, "number of images K (default 5)")
+      ->check(CLI::PositiveNumber);
+  command->add_option("--threads", arguments->threads, "worker threads (default: all cores)")
+      ->check(CLI::PositiveNumber);
+  command->add_flag("--no-sweep", arguments->no_sweep, "skip the cost curves and uncertainty");
+  command->callback([arguments]() {
+    const int code = RunCalibrate(*arguments);
+    if (code != 0) throw CLI::RuntimeError(code);
+  });
+}
+
+}  // namespace roadcalib::app

@@ -1,0 +1,262 @@
+#include "report/plots/line_plot.h"
+
+#include <vtkAxis.h>
+#include <vtkBrush.h>
+#include <vtkChartLegend.h>
+#include <vtkChartXY.h>
+#include <vtkContextScene.h>
+#include <vtkContextView.h>
+#include <vtkDoubleArray.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkImageData.h>
+#include <vtkPen.h>
+#include <vtkPlot.h>
+#include <vtkPlotLine.h>
+#include <vtkPlotPoints.h>
+#include <vtkRenderer.h>
+#include <vtkTable.h>
+#include <vtkTextProperty.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+
+#include "report/plots/context_binding.h"
+#include "report/plots/offscreen_context.h"
+#include "report/plots/palette.h"
+#include "report/plots/vtk_support.h"
+
+namespace roadcalib::plots {
+namespace {
+
+constexpr int kMinSide = 64;
+constexpr int kMaxSide = 8192;
+
+bool AllFinite(const std::vector<double>& values) {
+  return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
+}
+
+vtkSmartPointer<vtkTable> MakeTable(const std::vector<double>& x, const std::vector<double>& y) {
+  auto table = vtkSmartPointer<vtkTable>::New();
+  auto x_column = vtkSmartPointer<vtkDoubleArray>::New();
+  x_column->SetName("x");
+  auto y_column = vtkSmartPointer<vtkDoubleArray>::New();
+  y_column->SetName("y");
+  table->AddColumn(x_column);
+  table->AddColumn(y_column);
+  table->SetNumberOfRows(static_cast<vtkIdType>(x.size()));
+  for (size_t i = 0; i < x.size(); ++i) {
+    table->SetValue(static_cast<vtkIdType>(i), 0, x[i]);
+    table->SetValue(static_cast<vtkIdType>(i), 1, y[i]);
+  }
+  return table;
+}
+
+void StyleAxis(vtkAxis* axis, const std::string& title, double scale) {
+  axis->SetTitle(title);
+  axis->GetTitleProperties()->SetFontSize(static_cast<int>(std::lround(15 * scale)));
+  axis->GetTitleProperties()->BoldOff();
+  axis->GetLabelProperties()->SetFontSize(static_cast<int>(std::lround(13 * scale)));
+  axis->GetGridPen()->SetColor(225, 225, 225);
+}
+
+// Renders one chart into the current context and reads it back.
+vtkSmartPointer<vtkImageData> RenderChart(const LinePlot& plot) {
+  const double scale =
+      std::clamp(std::min(plot.width_px / 640.0, plot.height_px / 420.0), 0.8, 2.0);
+  auto window = internal::NewRenderWindow(plot.width_px, plot.height_px);
+  auto view = vtkSmartPointer<vtkContextView>::New();
+  view->SetRenderWindow(window);
+  view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
+  auto chart = vtkSmartPointer<vtkChartXY>::New();
+  view->GetScene()->AddItem(chart);
+
+  // A second, small line under the title keeps a legend at the top of the plot area off it.
+  chart->SetTitle(plot.title.empty() ? plot.title : plot.title + "\n ");
+  chart->GetTitleProperties()->SetLineSpacing(0.6);
+  chart->GetTitleProperties()->SetFontSize(static_cast<int>(std::lround(17 * scale)));
+  chart->GetTitleProperties()->BoldOn();
+  StyleAxis(chart->GetAxis(vtkAxis::BOTTOM), plot.x_label, scale);
+  StyleAxis(chart->GetAxis(vtkAxis::LEFT), plot.y_label, scale);
+  chart->GetAxis(vtkAxis::LEFT)->SetLogScale(plot.log_y);
+
+  double y_min = std::numeric_limits<double>::infinity();
+  double y_max = -y_min;
+  bool any_named = false;
+  for (size_t i = 0; i < plot.series.size(); ++i) {
+    const Series& series = plot.series[i];
+    const Eigen::Vector3d color = series.color_rgb.value_or(internal::PaletteColor(i));
+    vtkPlot* line = chart->AddPlot(vtkChart::LINE);
+    line->SetInputData(MakeTable(series.x, series.y), 0, 1);
+    line->SetColor(color.x(), color.y(), color.z());
+    line->SetWidth(static_cast<float>(series.line_width_px));
+    line->SetLabel(series.name);
+    line->SetLegendVisibility(!series.name.empty());
+    any_named = any_named || !series.name.empty();
+    if (auto* points = vtkPlotPoints::SafeDownCast(line)) {
+      points->SetMarkerStyle(series.markers ? vtkPlotPoints::CIRCLE : vtkPlotPoints::NONE);
+      points->SetMarkerSize(static_cast<float>(3.0 * series.line_width_px));
+    }
+    for (double y : series.y) {
+      y_min = std::min(y_min, y);
+      y_max = std::max(y_max, y);
+    }
+  }
+  if (plot.marker_x) {
+    if (!(y_max > y_min)) {
+      y_min -= 1.0;
+      y_max += 1.0;
+    }
+    vtkPlot* marker = chart->AddPlot(vtkChart::LINE);
+    marker->SetInputData(MakeTable({*plot.marker_x, *plot.marker_x}, {y_min, y_max}), 0, 1);
+    marker->SetColor(0.35, 0.35, 0.35);
+    marker->SetWidth(1.5f);
+    marker->GetPen()->SetLineType(vtkPen::DASH_LINE);
+    marker->SetLabel(plot.marker_label);
+    marker->SetLegendVisibility(!plot.marker_label.empty());
+    any_named = any_named || !plot.marker_label.empty();
+  }
+
+  chart->SetShowLegend(plot.show_legend && any_named);
+  vtkChartLegend* legend = chart->GetLegend();
+  legend->GetLabelProperties()->SetFontSize(static_cast<int>(std::lround(13 * scale)));
+  switch (plot.legend_position) {
+    case LegendPosition::kTopLeft:
+      legend->SetHorizontalAlignment(vtkChartLegend::LEFT);
+      break;
+    case LegendPosition::kTopCenter:
+      legend->SetHorizontalAlignment(vtkChartLegend::CENTER);
+      break;
+    case LegendPosition::kTopRight:
+    case LegendPosition::kBottomRight:
+      legend->SetHorizontalAlignment(vtkChartLegend::RIGHT);
+      break;
+    case LegendPosition::kBottomLeft:
+      legend->SetHorizontalAlignment(vtkChartLegend::LEFT);
+      break;
+  }
+  const bool bottom = plot.legend_position == LegendPosition::kBottomLeft ||
+                      plot.legend_position == LegendPosition::kBottomRight;
+  legend->SetVerticalAlignment(bottom ? vtkChartLegend::BOTTOM : vtkChartLegend::TOP);
+  legend->GetBrush()->SetColor(255, 255, 255, 220);
+
+  window->Render();
+  // VTK 9.1 transforms the data for a log axis only once the axis has found the log scale active,
+  // which happens during the first render: a log chart needs a second one (about 10 ms).
+  if (plot.log_y) window->Render();
+  return internal::ReadBack(window);
+}
+
+void CheckPlots(const std::vector<LinePlot>& plots, const std::string& what) {
+  for (size_t i = 0; i < plots.size(); ++i) {
+    const std::string problem = plots[i].Problem();
+    if (!problem.empty()) {
+      throw std::invalid_argument(what + ": plot " + std::to_string(i) + " (\"" + plots[i].title +
+                                  "\"): " + problem);
+    }
+  }
+}
+
+}  // namespace
+
+std::string LinePlot::Problem() const {
+  if (width_px < kMinSide || width_px > kMaxSide || height_px < kMinSide || height_px > kMaxSide) {
+    return "width_px x height_px is " + std::to_string(width_px) + "x" + std::to_string(height_px) +
+           ", expected 64..8192 each";
+  }
+  if (series.empty()) return "series is empty, expected at least one";
+  for (size_t i = 0; i < series.size(); ++i) {
+    const Series& s = series[i];
+    const std::string where = "series[" + std::to_string(i) + "] (" + s.name + "): ";
+    if (s.x.size() != s.y.size()) {
+      return where + "x has " + std::to_string(s.x.size()) + " values, y has " +
+             std::to_string(s.y.size());
+    }
+    if (s.x.empty()) return where + "x and y are empty";
+    if (!AllFinite(s.x) || !AllFinite(s.y)) return where + "x or y holds NaN or infinity";
+    if (log_y && std::any_of(s.y.begin(), s.y.end(), [](double v) { return v <= 0.0; })) {
+      return where + "log_y needs every y > 0";
+    }
+    if (!(s.line_width_px > 0.0)) return where + "line_width_px must be > 0";
+    if (s.color_rgb && (s.color_rgb->minCoeff() < 0.0 || s.color_rgb->maxCoeff() > 1.0)) {
+      return where + "color_rgb components must lie in [0, 1]";
+    }
+  }
+  if (marker_x && !std::isfinite(*marker_x)) return "marker_x is not finite";
+  return {};
+}
+
+void WriteLinePlot(const LinePlot& plot, const std::filesystem::path& png) {
+  WriteLinePlot(plot, png, OffscreenContext::Shared());
+}
+
+void WriteLinePlot(const LinePlot& plot, const std::filesystem::path& png,
+                   OffscreenContext& context) {
+  CheckPlots({plot}, "WriteLinePlot(" + png.string() + ")");
+  internal::ContextBinding binding(context, plot.width_px, plot.height_px);
+  internal::VtkMessageCapture messages;
+  {
+    auto image = RenderChart(plot);
+    internal::WritePng(image, png);
+  }
+  messages.ThrowIfErrors("WriteLinePlot(" + png.string() + ")");
+}
+
+void WritePlotGrid(const std::vector<LinePlot>& plots, int columns,
+                   const std::filesystem::path& png) {
+  WritePlotGrid(plots, columns, png, OffscreenContext::Shared());
+}
+
+void WritePlotGrid(const std::vector<LinePlot>& plots, int columns,
+                   const std::filesystem::path& png, OffscreenContext& context) {
+  const std::string what = "WritePlotGrid(" + png.string() + ")";
+  if (plots.empty()) throw std::invalid_argument(what + ": plots is empty");
+  if (columns < 1) throw std::invalid_argument(what + ": columns must be >= 1");
+  CheckPlots(plots, what);
+  const int cell_width = plots[0].width_px;
+  const int cell_height = plots[0].height_px;
+  for (const LinePlot& plot : plots) {
+    if (plot.width_px != cell_width || plot.height_px != cell_height) {
+      throw std::invalid_argument(what + ": every plot must have the size of the first, " +
+                                  std::to_string(cell_width) + "x" + std::to_string(cell_height));
+    }
+  }
+  const int used_columns = std::min<int>(columns, static_cast<int>(plots.size()));
+  const int rows = (static_cast<int>(plots.size()) + used_columns - 1) / used_columns;
+  const int width = used_columns * cell_width;
+  const int height = rows * cell_height;
+  if (width > kMaxSide || height > kMaxSide) {
+    throw std::invalid_argument(what + ": the grid would be " + std::to_string(width) + "x" +
+                                std::to_string(height) + " pixels, more than 8192 a side");
+  }
+
+  internal::ContextBinding binding(context, cell_width, cell_height);
+  internal::VtkMessageCapture messages;
+  {
+    auto grid = vtkSmartPointer<vtkImageData>::New();
+    grid->SetDimensions(width, height, 1);
+    grid->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+    auto* out = static_cast<unsigned char*>(grid->GetScalarPointer());
+    std::memset(out, 255, static_cast<size_t>(width) * height * 3);
+    for (size_t i = 0; i < plots.size(); ++i) {
+      auto cell = RenderChart(plots[i]);
+      const auto* in = static_cast<const unsigned char*>(cell->GetScalarPointer());
+      const int column = static_cast<int>(i) % used_columns;
+      const int row = static_cast<int>(i) / used_columns;
+      // VTK images start at the bottom row: the first grid row is the top one.
+      const int y0 = height - (row + 1) * cell_height;
+      const int x0 = column * cell_width;
+      for (int y = 0; y < cell_height; ++y) {
+        std::memcpy(out + (static_cast<size_t>(y0 + y) * width + x0) * 3,
+                    in + static_cast<size_t>(y) * cell_width * 3,
+                    static_cast<size_t>(cell_width) * 3);
+      }
+    }
+    internal::WritePng(grid, png);
+  }
+  messages.ThrowIfErrors(what);
+}
+
+}  // namespace roadcalib::plots

@@ -1,0 +1,69 @@
+// `roadcalib calibrate` run as a user runs it.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "tests/app/run_roadcalib.h"
+#include "tests/render/sim/sim_test_drive.h"
+#include "tests/test_support.h"
+
+namespace roadcalib {
+namespace {
+
+using test::RunRoadcalib;
+
+nlohmann::json ReadJson(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  return nlohmann::json::parse(in);
+}
+
+TEST(CalibrateCommand, ADriveWhereCalibrationCannotWorkSaysSoAndExitsThree) {
+  const auto& drive = sim::test::StraightTestDrive();  // too short to map the road ahead
+  const auto out = test::ScratchDir("calibrate_command_short");
+  const auto result =
+      RunRoadcalib("calibrate " + drive.result.folder.string() + " --out " + out.string());
+  EXPECT_EQ(result.exit_code, 3) << result.output;
+  EXPECT_NE(result.output.find("calibration    FAILED: the drive is too short"), std::string::npos)
+      << result.output;
+  const nlohmann::json json = ReadJson(out / "calibration.json");
+  EXPECT_EQ(json["status"], "failed");
+  EXPECT_NE(json["message"].get<std::string>().find("too short"), std::string::npos);
+}
+
+TEST(CalibrateCommand, CalibratesASimulatedDriveAndWritesTheResult) {
+  const auto& drive = sim::test::CalibrationTestDrive();
+  const auto out = test::ScratchDir("calibrate_command_sim");
+  const auto result = RunRoadcalib("calibrate " + drive.result.folder.string() + " --out " +
+                                   out.string() + " --init-perturb 0.1,1 --seed 4 --no-sweep");
+  ASSERT_TRUE(result.exit_code == 0 || result.exit_code == 3) << result.output;
+  EXPECT_NE(result.output.find("optimising, level 2 of 2"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("error          "), std::string::npos) << result.output;
+  const nlohmann::json json = ReadJson(out / "calibration.json");
+  EXPECT_EQ(json["T_vehicle_cam"]["xyz_m"].size(), 3u);
+  EXPECT_TRUE(json["T_cam_lidar"].contains("lidar_left"));
+  EXPECT_TRUE(json["T_cam_lidar"].contains("lidar_right"));
+  EXPECT_EQ(json["selected_images"].size(), 5u);
+  EXPECT_TRUE(json["error"].contains("translation_m"));
+  EXPECT_TRUE(json["error"].contains("per_axis"));
+  EXPECT_NE(json["initial_guess"]["source"].get<std::string>().find("seed 4"), std::string::npos);
+  EXPECT_LT(json["costs"]["final"]["total"].get<double>(), json["costs"]["initial"]["total"].get<double>());
+}
+
+TEST(CalibrateCommand, BadArgumentsExitWithStatusTwo) {
+  const auto out = test::ScratchDir("calibrate_command_bad");
+  auto result = RunRoadcalib("calibrate " + test::KittiRawDrive("0002").string() + " --out " +
+                             out.string() + " --init-perturb 0.3");
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.output.find("--init-perturb '0.3' is not T_M,R_DEG"), std::string::npos)
+      << result.output;
+  std::ofstream(out / "config.yaml") << "costs: {preset: mine}\n";
+  result = RunRoadcalib("calibrate " + test::KittiRawDrive("0002").string() + " --out " +
+                        out.string() + " --config " + (out / "config.yaml").string());
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.output.find("field 'costs.preset': expected default or paper"), std::string::npos)
+      << result.output;
+}
+
+}  // namespace
+}  // namespace roadcalib

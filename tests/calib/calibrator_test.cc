@@ -1,0 +1,104 @@
+// The whole calibration on small simulated drives.
+#include "calib/calibrator.h"
+
+#include <gtest/gtest.h>
+
+#include "calib/calibration_json.h"
+#include "calib/optim/extrinsic_perturbation.h"
+#include "tests/render/sim/sim_test_drive.h"
+
+namespace roadcalib {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+CalibrationOptions FastOptions() {
+  CalibrationOptions options;
+  options.sweep.steps_per_side = 3;
+  return options;
+}
+
+TEST(Calibrator, StartedAtTheTruthItStaysThere) {
+  // The costs' minimum over the whole pipeline (selection, map, road, splat renders) lies at the
+  // truth: started there, the optimiser moves by little (measured 4 cm and 0.05 degree at full
+  // resolution; this drive is at half).
+  const Drive& drive = sim::test::CalibrationTestDrive().drive;
+  const CalibrationResult result =
+      Calibrate(drive, *drive.ground_truth_T_cam_vehicle, FastOptions());
+  ASSERT_NE(result.status, CalibrationResult::Status::kFailed) << result.message;
+  const ExtrinsicError error = ErrorAgainst(*drive.ground_truth_T_cam_vehicle, result.T_cam_vehicle);
+  EXPECT_LT(error.translation_m, 0.1);
+  EXPECT_LT(error.rotation_rad * kRadToDeg, 0.3);
+  EXPECT_EQ(result.frames.size(), 5u);
+  EXPECT_GT(result.road_points, 10000u);
+  EXPECT_LE(result.final_costs.total, result.initial_costs.total);
+  // The cost curves: one per axis, lowest near the optimum, except along the road (x), which
+  // only dash ends, stop lines and the crosswalk's edges constrain: on this short drive its
+  // curve still falls 0.3 m ahead, the weakest axis (see the README's limitations).
+  ASSERT_EQ(result.sweeps.size(), 6u);
+  for (const CostSweep& sweep : result.sweeps) {
+    ASSERT_EQ(sweep.offsets.size(), 7u);
+    EXPECT_EQ(sweep.names.size(), 3u);
+    if (sweep.axis == 0) continue;
+    const auto lowest = std::min_element(sweep.total.begin(), sweep.total.end());
+    EXPECT_LE(std::abs(sweep.offsets[static_cast<std::size_t>(lowest - sweep.total.begin())]),
+              sweep.axis < 3 ? 0.1 : 1.0 / kRadToDeg)
+        << "axis " << sweep.axis;
+  }
+}
+
+TEST(Calibrator, FromASeededOffsetItLowersTheCostAndTheRotationError) {
+  // A loose bound, as far as the optimiser gets today from 0.27 m and 2 degrees off: the cost
+  // falls and the rotation error shrinks; translations stay within the start's range. (The
+  // accuracy the issue asks for, 2 cm and 0.1 degree, is not reached yet: see the README.)
+  const Drive& drive = sim::test::CalibrationTestDrive().drive;
+  const Vector6d offset = RandomOffset(0.3, 3.0 / kRadToDeg, 11);
+  const Eigen::Isometry3d start = PerturbExtrinsic(*drive.ground_truth_T_cam_vehicle, offset);
+  CalibrationOptions options = FastOptions();
+  options.sweep.enabled = false;
+  std::vector<TraceEntry> seen;
+  CalibrationCallbacks callbacks;
+  callbacks.evaluation = [&](const TraceEntry& entry, const CostBreakdown&) { seen.push_back(entry); };
+  const CalibrationResult result = Calibrate(drive, start, options, callbacks);
+  ASSERT_NE(result.status, CalibrationResult::Status::kFailed) << result.message;
+  const ExtrinsicError before = ErrorAgainst(*drive.ground_truth_T_cam_vehicle, start);
+  const ExtrinsicError after = ErrorAgainst(*drive.ground_truth_T_cam_vehicle, result.T_cam_vehicle);
+  EXPECT_LT(result.final_costs.total, result.initial_costs.total);
+  EXPECT_LT(after.rotation_rad, before.rotation_rad);
+  EXPECT_LT(after.translation_m, 0.5);
+  // Every evaluation went through the callback and into the trace, over both levels.
+  EXPECT_EQ(seen.size(), result.trace.size());
+  EXPECT_EQ(static_cast<int>(seen.size()), result.evaluations);
+  EXPECT_EQ(result.trace.back().level, 1);
+}
+
+TEST(Calibrator, ADriveTooShortToMapTheRoadAheadFailsWithAReason) {
+  const Drive& drive = sim::test::StraightTestDrive().drive;  // 2.5 s, 25 m
+  const CalibrationResult result = Calibrate(drive, drive.initial_T_cam_vehicle, FastOptions());
+  EXPECT_EQ(result.status, CalibrationResult::Status::kFailed);
+  EXPECT_NE(result.message.find("too short"), std::string::npos) << result.message;
+  EXPECT_FALSE(result.IsUsable());
+}
+
+TEST(CalibrationJson, HoldsTheTransformsCostsAndErrorAgainstTheTruth) {
+  CalibrationResult result;
+  result.status = CalibrationResult::Status::kConverged;
+  Vector6d v;
+  v << 0.1, 1.6, -1.7, -1.5, 0.01, -1.57;
+  const Eigen::Isometry3d truth = FromXyzRpy(v);
+  result.T_cam_vehicle = PerturbExtrinsic(truth, (Vector6d() << 0.01, 0, 0, 0, 0, 0.001).finished());
+  result.initial_T_cam_vehicle = truth;
+  CalibrationRecord record;
+  record.ground_truth_T_cam_vehicle = truth;
+  record.T_vehicle_lidar = {{"lidar_left", Eigen::Isometry3d::Identity()}};
+  const nlohmann::json json = CalibrationToJson(result, record);
+  EXPECT_EQ(json["status"], "converged");
+  EXPECT_EQ(json["T_cam_vehicle"]["matrix"].size(), 16u);
+  EXPECT_TRUE(json["T_cam_lidar"].contains("lidar_left"));
+  EXPECT_NEAR(json["error"]["translation_m"].get<double>(), 0.01, 1e-9);
+  EXPECT_NEAR(json["error"]["rotation_deg"].get<double>(), 0.001 * kRadToDeg, 1e-6);
+  EXPECT_NEAR(json["error"]["per_axis"]["yaw_deg"].get<double>(), 0.001 * kRadToDeg, 1e-6);
+}
+
+}  // namespace
+}  // namespace roadcalib
