@@ -1,5 +1,6 @@
 #include "calib/calibration_json.h"
 
+#include <algorithm>
 #include <fstream>
 
 #include "calib/io/input_error.h"
@@ -31,7 +32,222 @@ nlohmann::json CostsJson(const CostBreakdown& costs) {
   for (const TermValue& term : costs.terms) {
     terms[term.name] = {{"value", term.value}, {"weight", term.weight}, {"images_without_overlap", term.missing}};
   }
-  return {{"total", costs.total}, {"terms", terms}};
+  nlohmann::json names = nlohmann::json::array();
+  for (const TermValue& term : costs.terms) names.push_back(term.name);
+  return {{"total", costs.total}, {"terms", terms}, {"term_order", names}};
+}
+
+nlohmann::json VectorJson(const Vector6d& v) { return {v[0], v[1], v[2], v[3], v[4], v[5]}; }
+
+// Every analysed image with what the report's selection section shows; rank 0: not chosen.
+nlohmann::json CandidatesJson(const ImageSelection& selection) {
+  std::vector<int> rank(selection.images.size(), 0);
+  for (std::size_t r = 0; r < selection.selected.size(); ++r) rank[selection.selected[r]] = int(r) + 1;
+  nlohmann::json images = nlohmann::json::array();
+  for (std::size_t i = 0; i < selection.images.size(); ++i) {
+    const ImageAnalysis& a = selection.images[i];
+    images.push_back({{"frame", a.frame_index},
+                      {"timestamp_s", a.timestamp_s},
+                      {"distance_m", a.distance_m},
+                      {"rank", rank[i]},
+                      {"utility", a.utility},
+                      {"u_van", a.vanishing.confidence},
+                      {"voting_lines", a.vanishing.voting_lines},
+                      {"segments", a.segments.size()},
+                      {"road_found", a.road_found},
+                      {"vanishing_found", a.vanishing.found},
+                      {"road_fraction", a.road_fraction},
+                      {"few_markings", a.few_markings},
+                      {"plane_found", a.plane.found},
+                      {"plane_distance_m", a.plane.distance_m},
+                      {"message", a.message}});
+  }
+  return {{"images", images},
+          {"random", selection.random},
+          {"spacing_relaxed", selection.spacing_relaxed},
+          {"few_markings", selection.few_markings},
+          {"message", selection.message},
+          {"seconds", selection.seconds}};
+}
+
+nlohmann::json TraceJson(const std::vector<TraceEntry>& trace) {
+  nlohmann::json entries = nlohmann::json::array();  // [level, evaluation, total, delta...]
+  for (const TraceEntry& e : trace) {
+    nlohmann::json row = {e.level, e.evaluation, e.total};
+    for (int k = 0; k < 6; ++k) row.push_back(e.delta[k]);
+    entries.push_back(row);
+  }
+  return {{"columns", {"level", "evaluation", "total", "dx_m", "dy_m", "dz_m", "droll_rad",
+                       "dpitch_rad", "dyaw_rad"}},
+          {"rows", entries}};
+}
+
+nlohmann::json SweepsJson(const std::vector<CostSweep>& sweeps) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const CostSweep& sweep : sweeps) {
+    out.push_back({{"axis", sweep.axis},
+                   {"offsets", sweep.offsets},
+                   {"total", sweep.total},
+                   {"names", sweep.names},
+                   {"terms", sweep.terms}});
+  }
+  return out;
+}
+
+nlohmann::json OptionsJson(const CalibrationOptions& o, const std::string& config_file) {
+  nlohmann::json schedule = nlohmann::json::array();
+  for (const PyramidLevel& level : o.schedule) {
+    schedule.push_back({{"scale", level.scale},
+                        {"blur_sigma_px", level.blur_sigma_px},
+                        {"max_evaluations", level.max_evaluations}});
+  }
+  return {{"config_file", config_file},
+          {"images", o.selection.choice.count},
+          {"random_selection", o.selection.choice.random},
+          {"min_spacing_s", o.selection.choice.min_spacing_s},
+          {"min_spacing_m", o.selection.choice.min_spacing_m},
+          {"costs", {{"use_edge", o.costs.use_edge}, {"use_nid", o.costs.use_nid},
+                     {"use_plane", o.costs.use_plane}, {"k_edge", o.costs.k_edge},
+                     {"k_nid", o.costs.k_nid}, {"k_plane", o.costs.k_plane}}},
+          {"optimizer", {{"algorithm", o.minimizer.algorithm},
+                         {"lower", VectorJson(o.minimizer.lower)},
+                         {"upper", VectorJson(o.minimizer.upper)},
+                         {"max_restarts", o.max_restarts}}},
+          {"schedule", schedule},
+          {"map", {{"window_behind_m", o.map.window_behind_m},
+                   {"window_ahead_m", o.map.window_ahead_m},
+                   {"min_range_m", o.map.min_range_m},
+                   {"max_range_m", o.map.max_range_m},
+                   {"voxel_m", o.map.voxel_m}}},
+          {"sweep", {{"enabled", o.sweep.enabled}, {"range_m", o.sweep.range_m},
+                     {"range_rad", o.sweep.range_rad}, {"steps_per_side", o.sweep.steps_per_side},
+                     {"rise", o.sweep.rise}}}};
+}
+
+// Reading back: every access names the field in the InputError.
+class Reader {
+ public:
+  explicit Reader(std::filesystem::path file) : file_(std::move(file)) {}
+
+  const nlohmann::json& At(const nlohmann::json& node, const std::string& key,
+                           const std::string& where) const {
+    if (!node.is_object() || !node.contains(key)) Fail(where + key, "is missing");
+    return node.at(key);
+  }
+  template <typename T>
+  T Get(const nlohmann::json& node, const std::string& key, const std::string& where) const {
+    try {
+      return At(node, key, where).get<T>();
+    } catch (const nlohmann::json::exception& error) {
+      Fail(where + key, std::string("has the wrong type (") + error.what() + ")");
+    }
+  }
+  template <typename T>
+  T GetOr(const nlohmann::json& node, const std::string& key, T fallback) const {
+    if (!node.is_object() || !node.contains(key) || node.at(key).is_null()) return fallback;
+    try {
+      return node.at(key).get<T>();
+    } catch (const nlohmann::json::exception& error) {
+      Fail(key, std::string("has the wrong type (") + error.what() + ")");
+    }
+  }
+  Eigen::Isometry3d Transform(const nlohmann::json& node, const std::string& where) const {
+    const std::vector<double> m = Get<std::vector<double>>(node, "matrix", where + ".");
+    if (m.size() != 16) Fail(where + ".matrix", "must hold 16 numbers");
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    for (int k = 0; k < 12; ++k) T.matrix()(k / 4, k % 4) = m[static_cast<std::size_t>(k)];
+    return T;
+  }
+  Vector6d Axes(const nlohmann::json& node, const std::string& where) const {
+    const char* keys[6] = {"x_m", "y_m", "z_m", "roll_deg", "pitch_deg", "yaw_deg"};
+    Vector6d v;
+    for (int k = 0; k < 6; ++k) v[k] = Get<double>(node, keys[k], where + ".") / (k < 3 ? 1.0 : kRadToDeg);
+    return v;
+  }
+  Vector6d Vector(const nlohmann::json& node, const std::string& key, const std::string& where) const {
+    const std::vector<double> values = Get<std::vector<double>>(node, key, where);
+    if (values.size() != 6) Fail(where + key, "must hold 6 numbers");
+    return Eigen::Map<const Vector6d>(values.data());
+  }
+  CostBreakdown Costs(const nlohmann::json& node, const std::string& where) const {
+    CostBreakdown costs;
+    costs.total = Get<double>(node, "total", where + ".");
+    const nlohmann::json& terms = At(node, "terms", where + ".");
+    std::vector<std::string> order = GetOr<std::vector<std::string>>(node, "term_order", {});
+    if (order.empty()) {
+      for (auto it = terms.begin(); it != terms.end(); ++it) order.push_back(it.key());
+    }
+    for (const std::string& name : order) {
+      const nlohmann::json& term = At(terms, name, where + ".terms.");
+      costs.terms.push_back({name, Get<double>(term, "value", where + ".terms." + name + "."),
+                             Get<double>(term, "weight", where + ".terms." + name + "."),
+                             GetOr<int>(term, "images_without_overlap", 0)});
+    }
+    return costs;
+  }
+  [[noreturn]] void Fail(const std::string& field, const std::string& problem) const {
+    throw InputError(file_, "field '" + field + "' " + problem);
+  }
+
+ private:
+  std::filesystem::path file_;
+};
+
+CalibrationResult::Status StatusFromString(const std::string& text, const Reader& reader) {
+  for (const auto status : {CalibrationResult::Status::kConverged, CalibrationResult::Status::kNotConverged,
+                            CalibrationResult::Status::kFailed}) {
+    if (ToString(status) == text) return status;
+  }
+  reader.Fail("status", "is '" + text + "', not a status roadcalib writes");
+}
+
+CalibrationOptions ReadOptions(const nlohmann::json& c, const Reader& r) {
+  CalibrationOptions o;
+  o.selection.choice.count = r.GetOr<int>(c, "images", o.selection.choice.count);
+  o.selection.choice.random = r.GetOr<bool>(c, "random_selection", o.selection.choice.random);
+  o.selection.choice.min_spacing_s = r.GetOr<double>(c, "min_spacing_s", o.selection.choice.min_spacing_s);
+  o.selection.choice.min_spacing_m = r.GetOr<double>(c, "min_spacing_m", o.selection.choice.min_spacing_m);
+  if (c.contains("costs")) {
+    const nlohmann::json& k = c["costs"];
+    o.costs.use_edge = r.GetOr<bool>(k, "use_edge", o.costs.use_edge);
+    o.costs.use_nid = r.GetOr<bool>(k, "use_nid", o.costs.use_nid);
+    o.costs.use_plane = r.GetOr<bool>(k, "use_plane", o.costs.use_plane);
+    o.costs.k_edge = r.GetOr<double>(k, "k_edge", o.costs.k_edge);
+    o.costs.k_nid = r.GetOr<double>(k, "k_nid", o.costs.k_nid);
+    o.costs.k_plane = r.GetOr<double>(k, "k_plane", o.costs.k_plane);
+  }
+  if (c.contains("optimizer")) {
+    const nlohmann::json& k = c["optimizer"];
+    o.minimizer.algorithm = r.GetOr<std::string>(k, "algorithm", o.minimizer.algorithm);
+    if (k.contains("lower")) o.minimizer.lower = r.Vector(k, "lower", "configuration.optimizer.");
+    if (k.contains("upper")) o.minimizer.upper = r.Vector(k, "upper", "configuration.optimizer.");
+    o.max_restarts = r.GetOr<int>(k, "max_restarts", o.max_restarts);
+  }
+  if (c.contains("schedule")) {
+    o.schedule.clear();
+    for (const nlohmann::json& level : c["schedule"]) {
+      o.schedule.push_back({r.Get<double>(level, "scale", "configuration.schedule[]."),
+                            r.Get<double>(level, "blur_sigma_px", "configuration.schedule[]."),
+                            r.Get<int>(level, "max_evaluations", "configuration.schedule[].")});
+    }
+  }
+  if (c.contains("map")) {
+    const nlohmann::json& k = c["map"];
+    o.map.window_behind_m = r.GetOr<double>(k, "window_behind_m", o.map.window_behind_m);
+    o.map.window_ahead_m = r.GetOr<double>(k, "window_ahead_m", o.map.window_ahead_m);
+    o.map.min_range_m = r.GetOr<double>(k, "min_range_m", o.map.min_range_m);
+    o.map.max_range_m = r.GetOr<double>(k, "max_range_m", o.map.max_range_m);
+    o.map.voxel_m = r.GetOr<double>(k, "voxel_m", o.map.voxel_m);
+  }
+  if (c.contains("sweep")) {
+    const nlohmann::json& k = c["sweep"];
+    o.sweep.enabled = r.GetOr<bool>(k, "enabled", o.sweep.enabled);
+    o.sweep.range_m = r.GetOr<double>(k, "range_m", o.sweep.range_m);
+    o.sweep.range_rad = r.GetOr<double>(k, "range_rad", o.sweep.range_rad);
+    o.sweep.steps_per_side = r.GetOr<int>(k, "steps_per_side", o.sweep.steps_per_side);
+    o.sweep.rise = r.GetOr<double>(k, "rise", o.sweep.rise);
+  }
+  return o;
 }
 
 }  // namespace
@@ -88,6 +304,28 @@ nlohmann::json CalibrationToJson(const CalibrationResult& result, const Calibrat
   }
   timings["total"] = total;
   json["timings_s"] = timings;
+  // What `roadcalib report DIR` needs to rebuild the report from this file alone.
+  json["drive"]["loader"] = {{"format", record.loader.format},
+                             {"camera", record.loader.camera},
+                             {"frames", record.loader.frames},
+                             {"lidar_azimuth", record.loader.lidar_azimuth},
+                             {"poses", record.loader.poses}};
+  nlohmann::json lidar_mounts = nlohmann::json::array();
+  for (const auto& [name, T_vehicle_lidar] : record.T_vehicle_lidar) {
+    lidar_mounts.push_back({{"name", name}, {"T_vehicle_lidar", TransformJson(T_vehicle_lidar)}});
+  }
+  json["drive"]["lidars"] = lidar_mounts;
+  json["frames"] = result.frames;
+  json["optimisation"]["delta"] = VectorJson(result.delta);
+  json["image_selection"] = CandidatesJson(result.selection);
+  json["trace"] = TraceJson(result.trace);
+  json["sweeps"] = SweepsJson(result.sweeps);
+  nlohmann::json stages = nlohmann::json::array();
+  for (const StageTiming& timing : result.timings) {
+    stages.push_back({{"stage", timing.stage}, {"seconds", timing.seconds}});
+  }
+  json["timing_stages"] = stages;
+  if (record.options) json["configuration"] = OptionsJson(*record.options, record.config_file);
   if (record.ground_truth_T_cam_vehicle) {
     const ExtrinsicError error = ErrorAgainst(*record.ground_truth_T_cam_vehicle, result.T_cam_vehicle);
     const ExtrinsicError initial =
@@ -100,6 +338,138 @@ nlohmann::json CalibrationToJson(const CalibrationResult& result, const Calibrat
                      {"initial_rotation_deg", initial.rotation_rad * kRadToDeg}};
   }
   return json;
+}
+
+CalibrationFile ReadCalibrationJson(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file, "cannot be read (no calibration here?)");
+  nlohmann::json json;
+  try {
+    json = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& error) {
+    throw InputError(file, std::string("is not valid JSON: ") + error.what());
+  }
+  const Reader r(file);
+  CalibrationFile out;
+  CalibrationResult& result = out.result;
+  CalibrationRecord& record = out.record;
+  record.version = r.GetOr<std::string>(json, "roadcalib_version", "");
+  result.status = StatusFromString(r.Get<std::string>(json, "status", ""), r);
+  result.message = r.GetOr<std::string>(json, "message", "");
+  const nlohmann::json& drive = r.At(json, "drive", "");
+  record.drive_name = r.GetOr<std::string>(drive, "name", "");
+  record.drive_source = r.Get<std::string>(drive, "source", "drive.");
+  record.format = r.GetOr<std::string>(drive, "format", "");
+  record.camera_name = r.GetOr<std::string>(drive, "camera", "");
+  if (drive.contains("loader")) {
+    const nlohmann::json& loader = drive["loader"];
+    record.loader.format = r.GetOr<std::string>(loader, "format", "auto");
+    record.loader.camera = r.GetOr<int>(loader, "camera", 0);
+    record.loader.frames = r.GetOr<std::string>(loader, "frames", "");
+    record.loader.lidar_azimuth = r.GetOr<std::string>(loader, "lidar_azimuth", "");
+    record.loader.poses = r.GetOr<std::string>(loader, "poses", "");
+  }
+  if (drive.contains("lidars")) {
+    for (const nlohmann::json& lidar : drive["lidars"]) {
+      record.T_vehicle_lidar.emplace_back(r.Get<std::string>(lidar, "name", "drive.lidars[]."),
+                                          r.Transform(r.At(lidar, "T_vehicle_lidar", "drive.lidars[]."),
+                                                      "drive.lidars[].T_vehicle_lidar"));
+    }
+  }
+  result.T_cam_vehicle = r.Transform(r.At(json, "T_cam_vehicle", ""), "T_cam_vehicle");
+  const nlohmann::json& initial = r.At(json, "initial_guess", "");
+  record.initial_guess_source = r.GetOr<std::string>(initial, "source", "");
+  result.initial_T_cam_vehicle =
+      r.Transform(r.At(initial, "T_cam_vehicle", "initial_guess."), "initial_guess.T_cam_vehicle");
+  const nlohmann::json& costs = r.At(json, "costs", "");
+  result.initial_costs = r.Costs(r.At(costs, "initial", "costs."), "costs.initial");
+  result.final_costs = r.Costs(r.At(costs, "final", "costs."), "costs.final");
+  const nlohmann::json& optimisation = r.At(json, "optimisation", "");
+  result.evaluations = r.Get<int>(optimisation, "evaluations", "optimisation.");
+  result.termination = r.GetOr<std::string>(optimisation, "termination", "");
+  result.delta = optimisation.contains("delta") ? r.Vector(optimisation, "delta", "optimisation.")
+                                                : r.Axes(r.At(json, "change_from_initial", ""),
+                                                         "change_from_initial");
+  result.uncertainty = r.Axes(r.At(json, "uncertainty", ""), "uncertainty");
+  if (json.contains("map")) {
+    result.map_points = r.GetOr<std::size_t>(json["map"], "points", 0);
+    result.road_points = r.GetOr<std::size_t>(json["map"], "road_points", 0);
+  }
+  result.frames = r.GetOr<std::vector<int>>(json, "frames", {});
+  if (json.contains("image_selection")) {
+    const nlohmann::json& s = json["image_selection"];
+    ImageSelection& selection = result.selection;
+    std::vector<std::pair<int, std::size_t>> ranked;
+    for (const nlohmann::json& c : r.At(s, "images", "image_selection.")) {
+      const std::string where = "image_selection.images[].";
+      ImageAnalysis a;
+      a.frame_index = r.Get<int>(c, "frame", where);
+      a.timestamp_s = r.GetOr<double>(c, "timestamp_s", 0.0);
+      a.distance_m = r.GetOr<double>(c, "distance_m", -1.0);
+      a.utility = r.Get<double>(c, "utility", where);
+      a.vanishing.confidence = r.GetOr<double>(c, "u_van", 0.0);
+      a.vanishing.voting_lines = r.GetOr<int>(c, "voting_lines", 0);
+      a.road_found = r.GetOr<bool>(c, "road_found", false);
+      a.vanishing.found = r.GetOr<bool>(c, "vanishing_found", false);
+      a.road_fraction = r.GetOr<double>(c, "road_fraction", 0.0);
+      a.few_markings = r.GetOr<bool>(c, "few_markings", true);
+      a.plane.found = r.GetOr<bool>(c, "plane_found", false);
+      a.plane.distance_m = r.GetOr<double>(c, "plane_distance_m", 0.0);
+      a.message = r.GetOr<std::string>(c, "message", "");
+      const int rank = r.GetOr<int>(c, "rank", 0);
+      if (rank > 0) ranked.emplace_back(rank, selection.images.size());
+      selection.images.push_back(std::move(a));
+    }
+    std::sort(ranked.begin(), ranked.end());
+    for (const auto& [rank, index] : ranked) selection.selected.push_back(index);
+    selection.random = r.GetOr<bool>(s, "random", false);
+    selection.spacing_relaxed = r.GetOr<bool>(s, "spacing_relaxed", false);
+    selection.few_markings = r.GetOr<bool>(s, "few_markings", false);
+    selection.message = r.GetOr<std::string>(s, "message", "");
+    selection.seconds = r.GetOr<double>(s, "seconds", 0.0);
+  }
+  if (json.contains("trace")) {
+    for (const nlohmann::json& row : r.At(json["trace"], "rows", "trace.")) {
+      if (!row.is_array() || row.size() != 9) r.Fail("trace.rows[]", "must hold 9 numbers");
+      TraceEntry e;
+      e.level = row[0].get<int>();
+      e.evaluation = row[1].get<int>();
+      e.total = row[2].get<double>();
+      for (int k = 0; k < 6; ++k) e.delta[k] = row[static_cast<std::size_t>(3 + k)].get<double>();
+      result.trace.push_back(e);
+    }
+  }
+  if (json.contains("sweeps")) {
+    for (const nlohmann::json& s : json["sweeps"]) {
+      CostSweep sweep;
+      sweep.axis = r.Get<int>(s, "axis", "sweeps[].");
+      sweep.offsets = r.Get<std::vector<double>>(s, "offsets", "sweeps[].");
+      sweep.total = r.Get<std::vector<double>>(s, "total", "sweeps[].");
+      sweep.names = r.GetOr<std::vector<std::string>>(s, "names", {});
+      sweep.terms = r.GetOr<std::vector<std::vector<double>>>(s, "terms", {});
+      if (sweep.axis < 0 || sweep.axis > 5 || sweep.total.size() != sweep.offsets.size() ||
+          sweep.terms.size() != sweep.names.size()) {
+        r.Fail("sweeps[]", "has an axis outside 0..5 or arrays of unequal lengths");
+      }
+      result.sweeps.push_back(std::move(sweep));
+    }
+  }
+  if (json.contains("timing_stages")) {
+    for (const nlohmann::json& t : json["timing_stages"]) {
+      result.timings.push_back({r.Get<std::string>(t, "stage", "timing_stages[]."),
+                                r.Get<double>(t, "seconds", "timing_stages[].")});
+    }
+  }
+  if (json.contains("ground_truth")) {
+    record.ground_truth_T_cam_vehicle =
+        r.Transform(r.At(json["ground_truth"], "T_cam_vehicle", "ground_truth."), "ground_truth.T_cam_vehicle");
+  }
+  if (json.contains("configuration")) {
+    out.options = ReadOptions(json["configuration"], r);
+    record.config_file = r.GetOr<std::string>(json["configuration"], "config_file", "");
+    record.options = out.options;
+  }
+  return out;
 }
 
 void WriteJsonFile(const nlohmann::json& json, const std::filesystem::path& file) {

@@ -13,6 +13,16 @@
 
 namespace roadcalib {
 
+// The loader options a drive was read with (the `roadcalib` arguments), so that `roadcalib
+// report DIR` can read the same drive again.
+struct DriveLoaderRecord {
+  std::string format = "auto";  // auto | native | kitti-raw | kitti-odometry
+  int camera = 0;
+  std::string frames;         // "A:B", empty for all
+  std::string lidar_azimuth;  // "MIN:MAX", empty for no crop
+  std::string poses;          // KITTI odometry poses file, empty for the default
+};
+
 struct CalibrationRecord {  // what calibration.json holds beyond the result itself
   std::string drive_name;
   std::filesystem::path drive_source;
@@ -22,6 +32,11 @@ struct CalibrationRecord {  // what calibration.json holds beyond the result its
   std::optional<Eigen::Isometry3d> ground_truth_T_cam_vehicle;
   std::vector<std::pair<std::string, Eigen::Isometry3d>> T_vehicle_lidar;  // name, transform
   std::string version;
+  DriveLoaderRecord loader;
+  std::string config_file;  // --config, empty when none
+  // The options the calibration ran with (the report's configuration section); when unset the
+  // JSON has no "configuration" and a reader gets the defaults.
+  std::optional<CalibrationOptions> options;
 };
 
 // Translation (m) and rotation (rad) errors of an estimate, in total and per vehicle axis.
@@ -34,6 +49,17 @@ ExtrinsicError ErrorAgainst(const Eigen::Isometry3d& truth_T_cam_vehicle,
                             const Eigen::Isometry3d& estimate_T_cam_vehicle);
 
 nlohmann::json CalibrationToJson(const CalibrationResult& result, const CalibrationRecord& record);
+
+// calibration.json read back: the result and the record as far as the file holds them (the
+// report's input for `roadcalib report DIR`). Per candidate image only what the JSON keeps is
+// filled (utility, U_van, voting lines, road fraction, flags, message); segments and the profile
+// are not stored. Throws InputError naming the file and the field when it is missing or malformed.
+struct CalibrationFile {
+  CalibrationResult result;
+  CalibrationRecord record;
+  CalibrationOptions options;  // the recorded configuration over the defaults
+};
+CalibrationFile ReadCalibrationJson(const std::filesystem::path& file);
 
 // Writes the JSON to FILE atomically (a temporary name, then a rename).
 void WriteJsonFile(const nlohmann::json& json, const std::filesystem::path& file);

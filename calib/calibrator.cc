@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 
@@ -110,6 +111,7 @@ bool CalibrationOptions::Check() const {
     }
   }
   return max_restarts >= 0 && restart_improvement >= 0 && min_path_ahead_m >= 0 &&
+         lateral_grid_steps > 0 && plane_first_evaluations > 0 &&
          selection.Check() && map.Check() && road.Check() && costs.Check() &&
          minimizer.Check() && visibility_margin_px >= 0 && visibility_refresh_m > 0 &&
          visibility_refresh_rad > 0 && splat.Check() && sweep.Check();
@@ -194,6 +196,59 @@ CalibrationResult Calibrate(const Drive& drive, const Eigen::Isometry3d& initial
   Vector6d delta = Vector6d::Zero();
   int evaluations = 0;
   MinimizerResult last;
+  if (options.plane_first && options.costs.use_plane) {
+    // Height, roll and pitch against the stereo road plane (eq. 10) alone; x, y, yaw stay fixed.
+    CostOptions plane_only = options.costs;
+    plane_only.use_edge = plane_only.use_nid = false;
+    const CostFunction plane_cost(plane_only, road.voxels_world);
+    CostLevelOptions level_options;
+    level_options.scale = options.schedule.front().scale;
+    std::vector<CostLevelImage> levels;
+    for (const CostImage& image : images) {
+      levels.push_back(PrepareCostLevel(image, drive.stereo.camera, level_options));
+    }
+    const std::vector<RenderedView> no_views(levels.size());
+    MinimizerOptions minimizer = options.minimizer;
+    minimizer.max_evaluations = options.plane_first_evaluations;
+    for (int axis : {0, 1, 5}) minimizer.lower[axis] = minimizer.upper[axis] = 0.0;
+    const MinimizerResult plane = Minimize(
+        [&](const Vector6d& x) {
+          const CostBreakdown costs =
+              plane_cost.Evaluate(levels, no_views, PerturbExtrinsic(initial_T_cam_vehicle, x));
+          const TraceEntry entry{-1, ++evaluations, x, costs.total};
+          result.trace.push_back(entry);
+          if (callbacks.evaluation) callbacks.evaluation(entry, costs);
+          return costs.total;
+        },
+        delta, minimizer);
+    delta = plane.x;
+  }
+  if (options.lateral_grid) {
+    // At the finest level: the blurred coarse renders shift the lateral optimum.
+    LevelObjective objective(images, drive.stereo.camera, road_map, raycaster, cost,
+                             options.schedule.back(), options);
+    const int n = options.lateral_grid_steps;
+    const double y_range = 0.5 * options.minimizer.upper[1];
+    const double yaw_range = 0.5 * options.minimizer.upper[5];
+    Vector6d best = delta;
+    double best_total = std::numeric_limits<double>::infinity();
+    for (int i = -n; i <= n; ++i) {
+      for (int j = -n; j <= n; ++j) {
+        Vector6d x = delta;
+        x[1] += y_range * i / n;
+        x[5] += yaw_range * j / n;
+        const CostBreakdown costs = objective.Evaluate(PerturbExtrinsic(initial_T_cam_vehicle, x));
+        const TraceEntry entry{-1, ++evaluations, x, costs.total};
+        result.trace.push_back(entry);
+        if (callbacks.evaluation) callbacks.evaluation(entry, costs);
+        if (costs.total < best_total) {
+          best_total = costs.total;
+          best = x;
+        }
+      }
+    }
+    delta = best;
+  }
   for (std::size_t level_index = 0; level_index < options.schedule.size(); ++level_index) {
     const PyramidLevel& level = options.schedule[level_index];
     LevelObjective objective(images, drive.stereo.camera, road_map, raycaster, cost, level, options);

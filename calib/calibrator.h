@@ -48,6 +48,15 @@ struct CalibrationOptions {
   RoadPointOptions road;
   CostOptions costs;
   MinimizerOptions minimizer;
+  // First the plane cost alone over height, roll and pitch, the axes a road plane fixes: it needs
+  // no rendering, is smooth, and takes out half of the initial error before edges and NID look.
+  bool plane_first = true;
+  int plane_first_evaluations = 150;
+  // Then a grid over lateral offset and yaw at the finest level: the two trade off along a long
+  // valley (a turn moves far paint sideways as a shift moves near paint), where the simplex
+  // stalls, and repeated markings (the crosswalk) make the lateral cost periodic.
+  bool lateral_grid = true;
+  int lateral_grid_steps = 6;  // per side, over the minimizer's bounds on y and yaw (halved)
   // Coarse to fine: blurred quarter-scale renders first, then half scale.
   std::vector<PyramidLevel> schedule = {{0.25, 1.0, 250}, {0.5, 0.0, 250}};
   // Nelder-Mead's simplex collapses in narrow valleys: each level restarts it from its best point
@@ -71,7 +80,7 @@ struct StageTiming {
 };
 
 struct TraceEntry {
-  int level = 0;
+  int level = 0;  // index into the schedule; -1 for the plane and lateral-grid stages
   int evaluation = 0;  // 1-based over the whole calibration
   Vector6d delta = Vector6d::Zero();
   double total = 0.0;

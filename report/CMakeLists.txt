@@ -1,12 +1,17 @@
 # roadcalib_report: overlays of points on images, visual QA pages (later: VTK off-screen plots and
 # the calibration report).
 roadcalib_add_library(roadcalib_report SOURCES
+  calibration_report.cc
+  drive_figures.cc
   html.cc
   overlay.cc
   qa_report.cc
+  result_plots.cc
+  transform_table.cc
+  verdict.cc
 )
 target_link_libraries(roadcalib_report PUBLIC roadcalib_calib roadcalib_render opencv_core
-                      PRIVATE opencv_imgproc opencv_imgcodecs)
+                      PRIVATE opencv_imgproc opencv_imgcodecs roadcalib_plots)
 
 # The off-screen plots (VTK) are a target of their own, so that roadcalib_report does not pull VTK.
 add_subdirectory(plots)

@@ -116,3 +116,18 @@ roadcalib_add_test_program(stereo_tests
 target_compile_definitions(stereo_tests PRIVATE ROADCALIB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                 ROADCALIB_EXECUTABLE="$<TARGET_FILE:roadcalib>")
 add_dependencies(stereo_tests roadcalib)
+
+# The calibration report (issue 7): its units, `roadcalib report`, and the page in headless chromium.
+roadcalib_add_test_program(calibration_report_tests
+  SOURCES
+    report/verdict_test.cc
+    report/calibration_json_read_test.cc
+    report/calibration_report_test.cc
+    report/calibration_report_browser_test.cc
+    report/report_command_test.cc
+    report/report_test_fixture.cc
+    report/browser.cc
+  LIBRARIES roadcalib_report roadcalib_sim_test_drives opencv_imgcodecs)
+roadcalib_enable_offscreen_gl(calibration_report_tests)
+target_compile_definitions(calibration_report_tests PRIVATE ROADCALIB_EXECUTABLE="$<TARGET_FILE:roadcalib>")
+add_dependencies(calibration_report_tests roadcalib)

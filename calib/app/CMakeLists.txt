@@ -6,6 +6,7 @@ add_executable(roadcalib
   drive_options.cc
   info_command.cc
   qa_command.cc
+  report_command.cc
   select_command.cc
   simulate_command.cc
   terminal_progress.cc
@@ -14,4 +15,6 @@ target_include_directories(roadcalib PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 roadcalib_target_options(roadcalib)
 target_link_libraries(roadcalib PRIVATE roadcalib_report roadcalib_sim roadcalib_calib CLI11::CLI11 fmt::fmt
                       opencv_imgcodecs)
+# The report draws its charts and 3D view with VTK off-screen (report/plots).
+roadcalib_enable_offscreen_gl(roadcalib)
 set_target_properties(roadcalib PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

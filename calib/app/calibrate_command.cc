@@ -14,6 +14,7 @@
 #include "calib/io/input_error.h"
 #include "calib/io/yaml_field.h"
 #include "calib/optim/extrinsic_perturbation.h"
+#include "report/calibration_report.h"
 #include "roadcalib_version.h"
 
 namespace roadcalib::app {
@@ -31,6 +32,7 @@ struct CalibrateArguments {
   int images = 0;   // 0: the configuration's (5)
   int threads = 0;  // 0: all cores
   bool no_sweep = false;
+  bool no_report = false;
 };
 
 // --config FILE: the options a user tunes, every field optional.
@@ -129,8 +131,17 @@ int RunCalibrate(const CalibrateArguments& arguments) {
   record.ground_truth_T_cam_vehicle = drive.ground_truth_T_cam_vehicle;
   for (const LidarSensor& lidar : drive.lidars) record.T_vehicle_lidar.emplace_back(lidar.name, lidar.T_vehicle_lidar);
   record.version = kVersion;
+  record.loader = {arguments.drive.format, arguments.drive.camera, arguments.drive.frames,
+                   arguments.drive.lidar_azimuth, arguments.drive.poses};
+  record.config_file = arguments.config;
+  record.options = options;
   const std::filesystem::path file = std::filesystem::path(arguments.out) / "calibration.json";
   WriteJsonFile(CalibrationToJson(result, record), file);
+  std::optional<CalibrationReportSummary> report;
+  if (!arguments.no_report) {
+    report = WriteCalibrationReport(drive, result, record, {}, arguments.out, progress.Callback());
+    progress.Finish();
+  }
 
   const char* banner = result.IsUsable() ? "CONVERGED" : "NOT CONVERGED";
   if (result.status == CalibrationResult::Status::kFailed) banner = "FAILED";
@@ -155,6 +166,10 @@ int RunCalibrate(const CalibrateArguments& arguments) {
   double total = 0.0;
   for (const StageTiming& timing : result.timings) total += timing.seconds;
   fmt::print("took           {:.1f} s\nwrote          {}\n", total, file.string());
+  if (report) {
+    fmt::print("report         {} ({}, {:.1f} s)\n", report->html.string(),
+               ToString(report->verdict.level), report->seconds);
+  }
   return result.IsUsable() ? 0 : 3;
 }
 
@@ -178,6 +193,7 @@ void AddCalibrateCommand(CLI::App* app) {
   command->add_option("--threads", arguments->threads, "worker threads (default: all cores)")
       ->check(CLI::PositiveNumber);
   command->add_flag("--no-sweep", arguments->no_sweep, "skip the cost curves and uncertainty");
+  command->add_flag("--no-report", arguments->no_report, "do not write DIR/report.html");
   command->callback([arguments]() {
     const int code = RunCalibrate(*arguments);
     if (code != 0) throw CLI::RuntimeError(code);

@@ -10,6 +10,7 @@
 #include "calib/app/calibrate_command.h"
 #include "calib/app/info_command.h"
 #include "calib/app/qa_command.h"
+#include "calib/app/report_command.h"
 #include "calib/app/select_command.h"
 #include "calib/app/simulate_command.h"
 #include "calib/io/input_error.h"
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
   roadcalib::app::AddCalibrateCommand(&app);
   roadcalib::app::AddInfoCommand(&app);
   roadcalib::app::AddQaCommand(&app);
+  roadcalib::app::AddReportCommand(&app);
   roadcalib::app::AddSelectCommand(&app);
   roadcalib::app::AddSimulateCommand(&app);
   try {

@@ -50,7 +50,8 @@ std::string Describe(nlopt::result code) {
 }  // namespace
 
 bool MinimizerOptions::Check() const {
-  return (upper - lower).minCoeff() > 0 && initial_step.minCoeff() > 0 &&
+  return (upper - lower).minCoeff() >= 0 && (upper - lower).maxCoeff() > 0 &&
+         initial_step.minCoeff() > 0 &&
          x_tolerance.minCoeff() >= 0 && f_tolerance >= 0 && max_evaluations > 0;
 }
 

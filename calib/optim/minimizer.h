@@ -13,6 +13,7 @@ namespace roadcalib {
 
 struct MinimizerOptions {
   std::string algorithm = "LN_NELDERMEAD";  // NLopt's name: LN_SBPLX, LN_BOBYQA, GN_DIRECT_L, ...
+  // Bounds; a parameter whose bounds are equal stays fixed.
   Vector6d lower = (Vector6d() << -0.6, -0.6, -0.6, -0.105, -0.105, -0.105).finished();  // m, rad
   Vector6d upper = -lower;
   Vector6d initial_step = (Vector6d() << 0.05, 0.05, 0.05, 0.009, 0.009, 0.009).finished();

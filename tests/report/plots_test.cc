@@ -1,6 +1,5 @@
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -293,30 +292,5 @@ TEST(OffscreenContext, DiagnosesTheSilentFailureModes) {
 }
 
 // Timings for the report (not asserted): --gtest_also_run_disabled_tests --gtest_filter=*Timing*
-TEST(PlotTiming, DISABLED_ContextLinePlotAndMillionPointMap) {
-  using Clock = std::chrono::steady_clock;
-  const auto dir = test::ScratchDir("plots_timing");
-  auto seconds = [](Clock::time_point a) {
-    return std::chrono::duration<double>(Clock::now() - a).count();
-  };
-  auto t = Clock::now();
-  OffscreenContext context;
-  std::printf("context creation: %.3f s\n", seconds(t));
-  t = Clock::now();
-  WriteLinePlot(CostCurve("tx [m]", 0.3), dir / "first.png", context);
-  std::printf("first line plot: %.3f s\n", seconds(t));
-  t = Clock::now();
-  WriteLinePlot(CostCurve("ty [m]", 0.3), dir / "second.png", context);
-  std::printf("next line plot: %.3f s\n", seconds(t));
-  const MapView view = RoadScene(1000000);
-  t = Clock::now();
-  WriteMapView(view, dir / "map_1m.png", context);
-  std::printf("1M-point map view 1280x720: %.3f s\n", seconds(t));
-  t = Clock::now();
-  WriteMapView(view, dir / "map_1m_again.png", context);
-  std::printf("again: %.3f s\n", seconds(t));
-  SUCCEED();
-}
-
 }  // namespace
 }  // namespace roadcalib::plots

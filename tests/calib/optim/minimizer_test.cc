@@ -57,6 +57,17 @@ TEST(Minimizer, NelderMeadSolvesRosenbrock) {
   EXPECT_LT((result.x - Vector6d::Constant(0.1)).cwiseAbs().maxCoeff(), 1e-3);
 }
 
+TEST(Minimizer, ParametersWithEqualBoundsStayFixed) {
+  MinimizerOptions options;
+  for (int axis : {0, 1, 5}) options.lower[axis] = options.upper[axis] = 0.0;
+  const MinimizerResult result = Minimize(Bowl, Vector6d::Zero(), options);
+  EXPECT_EQ(result.x[0], 0.0);
+  EXPECT_EQ(result.x[1], 0.0);
+  EXPECT_EQ(result.x[5], 0.0);
+  EXPECT_NEAR(result.x[2], 0.05, 1e-3);   // the free ones still reach the optimum
+  EXPECT_NEAR(result.x[4], -0.03, 1e-4);
+}
+
 TEST(Minimizer, ReportsABudgetThatRanOut) {
   MinimizerOptions options;
   options.max_evaluations = 10;

@@ -1,0 +1,81 @@
+#include "calib/app/report_command.h"
+
+#include <fmt/core.h>
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+#include "calib/app/drive_options.h"
+#include "calib/app/terminal_progress.h"
+#include "calib/calibration_json.h"
+#include "report/calibration_report.h"
+
+namespace roadcalib::app {
+namespace {
+
+struct ReportArguments {
+  std::string dir;
+  std::string drive;  // overrides the recorded drive folder
+  bool no_drive = false;
+};
+
+void PrintSummary(const CalibrationReportSummary& summary) {
+  fmt::print("verdict        {}{}\n", ToString(summary.verdict.level),
+             summary.verdict.reasons.empty() ? "" : ": " + summary.verdict.reasons.front());
+  if (!summary.missing_figures.empty()) {
+    fmt::print("missing        {} figures (they need the drive)\n", summary.missing_figures.size());
+  }
+  fmt::print("took           {:.1f} s\nwrote          {}\n", summary.seconds, summary.html.string());
+}
+
+void RunReport(const ReportArguments& arguments) {
+  const std::filesystem::path dir = arguments.dir;
+  const CalibrationFile file = ReadCalibrationJson(dir / "calibration.json");
+  CalibrationReportOptions options;
+  options.calibration = file.options;
+  TerminalProgress progress;
+
+  std::optional<Drive> drive;
+  std::string why;
+  if (arguments.no_drive) {
+    why = "--no-drive";
+  } else {
+    DriveArguments loader;
+    loader.folder = arguments.drive.empty() ? file.record.drive_source.string() : arguments.drive;
+    loader.format = file.record.loader.format;
+    loader.camera = file.record.loader.camera;
+    loader.frames = file.record.loader.frames;
+    loader.lidar_azimuth = file.record.loader.lidar_azimuth;
+    loader.poses = file.record.loader.poses;
+    try {
+      drive = LoadDriveFromArguments(loader);
+    } catch (const std::exception& error) {
+      why = error.what();
+      fmt::print(stderr, "roadcalib: the drive cannot be read ({}); keeping the earlier figures\n", why);
+    }
+  }
+  const CalibrationReportSummary summary =
+      drive ? WriteCalibrationReport(*drive, file.result, file.record, options, dir, progress.Callback())
+            : WriteCalibrationReportWithoutDrive(file.result, file.record, options, dir, why,
+                                                 progress.Callback());
+  progress.Finish();
+  PrintSummary(summary);
+}
+
+}  // namespace
+
+void AddReportCommand(CLI::App* app) {
+  auto arguments = std::make_shared<ReportArguments>();
+  CLI::App* command = app->add_subcommand(
+      "report", "Rebuild DIR/report.html from DIR/calibration.json (and the recorded drive)");
+  command->add_option("DIR", arguments->dir, "a folder `roadcalib calibrate --out` wrote")->required();
+  auto* drive = command->add_option("--drive", arguments->drive,
+                                    "the drive folder, when it moved (default: the recorded one)");
+  command->add_flag("--no-drive", arguments->no_drive,
+                    "do not read the drive: keep the earlier report's drive figures")
+      ->excludes(drive);
+  command->callback([arguments]() { RunReport(*arguments); });
+}
+
+}  // namespace roadcalib::app

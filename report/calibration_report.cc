@@ -1,0 +1,463 @@
+#include "report/calibration_report.h"
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "calib/io/input_error.h"
+#include "report/html.h"
+#include "report/result_plots.h"
+#include "report/transform_table.h"
+
+namespace roadcalib {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kRadToDeg = 180.0 / M_PI;
+const char* const kAxisNames[6] = {"x", "y", "z", "roll", "pitch", "yaw"};
+
+constexpr const char* kUtilityPlot = "utility.png";
+constexpr const char* kCostCurves = "cost_curves.png";
+constexpr const char* kConvergence = "convergence.png";
+
+std::string Fixed(double value, int decimals) {
+  char text[64];
+  std::snprintf(text, sizeof(text), "%.*f", decimals, value);
+  return text;
+}
+
+// The report's own styles, on top of HtmlHead's: the verdict banner, figure grids, tables.
+constexpr const char* kStyle = R"(<style>
+.verdict { padding: 0.8em 1.2em; border-radius: 6px; margin: 1em 0; color: #fff; }
+.verdict h2 { margin: 0 0 0.3em 0; border: none; font-size: 1.4em; }
+.verdict ul { margin: 0.2em 0; } .verdict p { margin: 0.3em 0; }
+.verdict-usable { background: #1b7f3b; } .verdict-doubtful { background: #b36b00; }
+.verdict-failed { background: #b3261e; }
+nav { font-size: 0.95em; } nav a { margin-right: 1em; }
+.grid2 { display: grid; grid-template-columns: repeat(auto-fit, minmax(420px, 1fr)); gap: 0.8em; }
+.grid3 { display: grid; grid-template-columns: repeat(auto-fit, minmax(300px, 1fr)); gap: 0.8em; }
+.grid2 figure, .grid3 figure { margin: 0; }
+table.matrix td { font-family: ui-monospace, monospace; font-size: 0.9em; text-align: right; }
+table.numbers td { text-align: right; font-variant-numeric: tabular-nums; }
+table.numbers td:first-child { text-align: left; }
+.transform h3 { margin: 0.5em 0 0.2em 0; font-size: 1em; }
+.note { background: #fff6d6; padding: 0.4em 0.8em; border-left: 4px solid #d9a400; }
+details { margin: 0.6em 0; }
+</style>
+)";
+
+struct Page {
+  fs::path staging;                  // the figure folder being written
+  std::vector<std::string>* shown;   // figures the page links, relative to DIR
+  std::ostringstream html;
+
+  // A figure when its file exists in the staging folder, else a note saying why it is absent.
+  void Figure(const std::string& file, const std::string& alt, const std::string& caption,
+              const std::string& why_absent = "not drawn") {
+    if (!file.empty() && fs::exists(staging / file)) {
+      const std::string src = std::string(ReportFilesFolder()) + "/" + file;
+      shown->push_back(src);
+      html << "<figure><img src=\"" << HtmlEscape(src) << "\" alt=\"" << HtmlEscape(alt)
+           << "\"><figcaption>" << caption << "</figcaption></figure>\n";
+    } else {
+      html << "<figure><p class=\"note\">" << HtmlEscape(alt) << ": " << HtmlEscape(why_absent)
+           << ".</p></figure>\n";
+    }
+  }
+};
+
+std::string CostRow(const std::string& name, const TermValue* before, const TermValue& after) {
+  std::string row = "<tr><td>" + HtmlEscape(name) + "</td><td>" + Fixed(after.weight, 3) + "</td><td>" +
+                    (before ? Fixed(before->value, 5) : "") + "</td><td>" + Fixed(after.value, 5) +
+                    "</td><td>" + (before ? Fixed(before->weight * before->value, 5) : "") +
+                    "</td><td>" + Fixed(after.weight * after.value, 5) + "</td><td>" +
+                    std::to_string(after.missing) + "</td></tr>\n";
+  return row;
+}
+
+void WriteVerdict(const Verdict& verdict, std::ostringstream& html) {
+  const std::string level = ToString(verdict.level);
+  std::string headline = level;
+  for (char& c : headline) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  html << "<div class=\"verdict verdict-" << level << "\" id=\"verdict\" data-verdict=\"" << level
+       << "\"><h2>Verdict: " << headline << "</h2>\n<ul>\n";
+  for (const std::string& reason : verdict.reasons) html << "<li>" << HtmlEscape(reason) << "</li>\n";
+  html << "</ul>\n";
+  for (const std::string& note : verdict.notes) html << "<p>Note: " << HtmlEscape(note) << "</p>\n";
+  html << "<p><a href=\"#verdict-rule\" style=\"color:#fff\">How the verdict is decided</a></p></div>\n";
+}
+
+void WriteResultSection(const CalibrationResult& result, const CalibrationRecord& record,
+                        const CalibrationOptions& options, std::ostringstream& html) {
+  const bool failed = result.status == CalibrationResult::Status::kFailed;
+  double total_s = 0.0;
+  for (const StageTiming& timing : result.timings) total_s += timing.seconds;
+  html << "<h2 id=\"result\">Result</h2>\n<table>\n"
+       << "<tr><th>status</th><td>" << HtmlEscape(ToString(result.status))
+       << (result.message.empty() ? "" : ": " + HtmlEscape(result.message)) << "</td></tr>\n"
+       << "<tr><th>f_sum</th><td>"
+       << (result.final_costs.terms.empty()
+               ? std::string("not evaluated")
+               : Fixed(result.initial_costs.total, 5) + " at the initial guess &rarr; " +
+                     Fixed(result.final_costs.total, 5) + " at the estimate")
+       << "</td></tr>\n"
+       << "<tr><th>evaluations</th><td>" << result.evaluations << " ("
+       << HtmlEscape(result.termination.empty() ? "no optimisation" : result.termination) << ")</td></tr>\n"
+       << "<tr><th>time</th><td>" << Fixed(total_s, 1) << " s</td></tr>\n"
+       << "<tr><th>map</th><td>" << result.map_points << " points, " << result.road_points
+       << " on the road</td></tr>\n</table>\n";
+  if (failed) {
+    html << "<p class=\"note\">The calibration failed, so the transforms below are the initial guess.</p>\n";
+  }
+  html << "<div class=\"grid2\">" << TransformHtml("T_vehicle_cam (estimate; vehicle sensor configuration)",
+                                                   result.T_cam_vehicle.inverse())
+       << TransformHtml("T_cam_vehicle (estimate)", result.T_cam_vehicle) << "</div>\n";
+  html << "<p><b>Initial guess</b> (" << HtmlEscape(record.initial_guess_source) << "): T_vehicle_cam "
+       << AxesText(ToXyzRpy(result.initial_T_cam_vehicle.inverse())) << "<br><b>Change from the "
+       << "initial guess</b> (vehicle axes): " << AxesText(result.delta) << "</p>\n";
+  html << "<details><summary>Initial guess as matrices, and T_cam_lidar</summary><div class=\"grid2\">"
+       << TransformHtml("initial T_vehicle_cam", result.initial_T_cam_vehicle.inverse())
+       << TransformHtml("initial T_cam_vehicle", result.initial_T_cam_vehicle);
+  for (const auto& [name, T_vehicle_lidar] : record.T_vehicle_lidar) {
+    html << TransformHtml("T_cam_lidar, " + name, result.T_cam_vehicle * T_vehicle_lidar);
+  }
+  html << "</div></details>\n";
+
+  // Costs before and after.
+  html << "<h3>Costs</h3>\n<table class=\"numbers\"><tr><th>term</th><th>weight</th><th>before</th>"
+          "<th>after</th><th>weighted before</th><th>weighted after</th><th>images without overlap</th></tr>\n";
+  for (const TermValue& term : result.final_costs.terms) {
+    html << CostRow(term.name, result.initial_costs.Find(term.name), term);
+  }
+  html << "<tr><th>f_sum</th><td></td><td></td><td></td><th>" << Fixed(result.initial_costs.total, 5)
+       << "</th><th>" << Fixed(result.final_costs.total, 5) << "</th><td></td></tr>\n</table>\n";
+  if (result.final_costs.terms.empty()) html << "<p>No cost was evaluated.</p>\n";
+
+  // Uncertainty and error.
+  html << "<h3>Uncertainty and error</h3>\n<table class=\"numbers\"><tr><th>axis</th>"
+          "<th>uncertainty</th><th>swept &plusmn;</th>";
+  std::optional<ExtrinsicError> error, initial_error;
+  if (record.ground_truth_T_cam_vehicle) {
+    error = ErrorAgainst(*record.ground_truth_T_cam_vehicle, result.T_cam_vehicle);
+    initial_error = ErrorAgainst(*record.ground_truth_T_cam_vehicle, result.initial_T_cam_vehicle);
+    html << "<th>error</th><th>initial error</th>";
+  }
+  html << "</tr>\n";
+  for (int axis = 0; axis < 6; ++axis) {
+    const bool rotation = axis >= 3;
+    const double scale = rotation ? kRadToDeg : 1.0;
+    const std::string unit = rotation ? " deg" : " m";
+    const int decimals = rotation ? 3 : 4;
+    const double range = rotation ? options.sweep.range_rad : options.sweep.range_m;
+    html << "<tr><td>" << kAxisNames[axis] << "</td><td>"
+         << (result.sweeps.empty() ? "unknown" : Fixed(result.uncertainty[axis] * scale, decimals) + unit)
+         << "</td><td>" << Fixed(range * scale, decimals) << unit << "</td>";
+    if (error) {
+      html << "<td>" << Fixed(error->per_axis[axis] * scale, decimals) << unit << "</td><td>"
+           << Fixed(initial_error->per_axis[axis] * scale, decimals) << unit << "</td>";
+    }
+    html << "</tr>\n";
+  }
+  html << "</table>\n<p>Uncertainty: the distance from the optimum at which f_sum has risen by "
+       << Fixed(100.0 * options.sweep.rise, 1) << " % (mean of both sides); when it equals the swept "
+          "range the cost never rose: the axis is poorly constrained.</p>\n";
+  if (error) {
+    html << "<p><b>Error against the ground truth</b>: " << Fixed(error->translation_m, 4) << " m and "
+         << Fixed(error->rotation_rad * kRadToDeg, 4) << " deg (initial guess: "
+         << Fixed(initial_error->translation_m, 4) << " m and "
+         << Fixed(initial_error->rotation_rad * kRadToDeg, 4) << " deg).</p>\n";
+  } else {
+    html << "<p><b>Error against the ground truth</b>: unknown, the drive has no ground truth.</p>\n";
+  }
+}
+
+void WriteSelectionSection(const CalibrationResult& result, const CalibrationOptions& options,
+                           const std::string& drive_note, Page& page) {
+  std::ostringstream& html = page.html;
+  const ImageSelection& selection = result.selection;
+  html << "<h2 id=\"selection\">Image selection</h2>\n";
+  if (selection.images.empty()) {
+    html << "<p>No image was analysed" << (result.message.empty() ? "" : ": " + HtmlEscape(result.message))
+         << ".</p>\n";
+    return;
+  }
+  html << "<p>" << selection.images.size() << " candidate images analysed in "
+       << Fixed(selection.seconds, 1) << " s; " << selection.selected.size() << " chosen "
+       << (selection.random ? "at random (ablation)" : "by utility U<sub>I</sub> (eq. 7)")
+       << (selection.spacing_relaxed ? ", some closer than the minimum spacing" : "") << ".</p>\n";
+  if (!selection.message.empty()) html << "<p class=\"note\">" << HtmlEscape(selection.message) << "</p>\n";
+  page.Figure(kUtilityPlot, "utility of every candidate image",
+              "Utility U<sub>I</sub> (eq. 7) of every candidate image against its frame number; the "
+              "chosen images in orange. Only images with enough road driven after them are candidates.");
+  std::vector<int> rank(selection.images.size(), 0);
+  for (std::size_t r = 0; r < selection.selected.size(); ++r) rank[selection.selected[r]] = int(r) + 1;
+  html << "<details><summary>Every candidate's utility (table)</summary>\n<table class=\"numbers\"><tr>"
+          "<th>frame</th><th>t (s)</th><th>rank</th><th>U_I</th><th>U_van</th><th>voting lines</th>"
+          "<th>road %</th><th>note</th></tr>\n";
+  for (std::size_t i = 0; i < selection.images.size(); ++i) {
+    const ImageAnalysis& a = selection.images[i];
+    html << "<tr><td>" << a.frame_index << "</td><td>" << Fixed(a.timestamp_s, 2) << "</td><td>"
+         << (rank[i] ? std::to_string(rank[i]) : "") << "</td><td>" << Fixed(a.utility, 1) << "</td><td>"
+         << Fixed(a.vanishing.confidence, 1) << "</td><td>" << a.vanishing.voting_lines << "</td><td>"
+         << Fixed(100.0 * a.road_fraction, 0) << "</td><td>" << HtmlEscape(a.message) << "</td></tr>\n";
+  }
+  html << "</table></details>\n";
+  for (std::size_t r = 0; r < selection.selected.size(); ++r) {
+    const ImageAnalysis& a = selection.images[selection.selected[r]];
+    const ChosenImageFigures names = ChosenImageFigureNames(a.frame_index);
+    const std::string frame = "frame " + std::to_string(a.frame_index);
+    html << "<h3>" << r + 1 << ". " << frame << ": U<sub>I</sub> " << Fixed(a.utility, 1) << ", "
+         << a.vanishing.voting_lines << " voting lines, road " << Fixed(100.0 * a.road_fraction, 0)
+         << " %" << (a.few_markings ? " (few markings)" : "") << "</h3>\n<div class=\"grid3\">\n";
+    page.Figure(names.vanishing_point, "voting lines and vanishing point, " + frame,
+                "Road segments (green: voted for the vanishing point within " +
+                    Fixed(options.selection.analysis.vanishing.rho1_deg, 1) +
+                    " deg; blue: the others), the voting window (white), the horizon (yellow) and "
+                    "the vanishing point (red cross), eq. 4-6.",
+                drive_note);
+    page.Figure(names.road_mask, "road mask, " + frame,
+                "The road mask from the v-disparity road profile, tinted green; the horizon in yellow.",
+                drive_note);
+    page.Figure(names.v_disparity, "v-disparity, " + frame,
+                "The v-disparity (disparity to the right, image rows down) with the RANSAC road "
+                "profile (red) and the horizon row (yellow).",
+                drive_note);
+    html << "</div>\n";
+  }
+}
+
+void WriteOverlaySection(const CalibrationResult& result, const DriveFigures* figures,
+                         const std::string& drive_note, Page& page) {
+  std::ostringstream& html = page.html;
+  html << "<h2 id=\"overlays\">Overlays</h2>\n";
+  if (result.frames.empty()) {
+    html << "<p>No image was chosen, so there is nothing to overlay.</p>\n";
+    return;
+  }
+  html << "<p>Well calibrated, the map's painted markings (red dots: high LiDAR intensity) fall on "
+          "the image's white paint and the green LiDAR edges on the magenta camera edges (white "
+          "where they coincide).</p>\n";
+  for (std::size_t k = 0; k < result.frames.size(); ++k) {
+    const ChosenImageFigures names = ChosenImageFigureNames(result.frames[k]);
+    const std::string frame = "frame " + std::to_string(result.frames[k]);
+    std::string edges_initial, edges_final;
+    if (figures && k < figures->lidar_edge_pixels_final.size()) {
+      edges_initial = " (" + std::to_string(figures->lidar_edge_pixels_initial[k]) + " LiDAR edge pixels)";
+      edges_final = " (" + std::to_string(figures->lidar_edge_pixels_final[k]) + " LiDAR edge pixels)";
+    }
+    html << "<h3>" << frame << "</h3>\n<div class=\"grid2\">\n";
+    page.Figure(names.overlay_initial, "LiDAR map with the initial extrinsic, " + frame,
+                "Initial guess: the visible map points projected into the camera, coloured by "
+                "LiDAR intensity (blue low, red high).",
+                drive_note);
+    page.Figure(names.overlay_final, "LiDAR map with the final extrinsic, " + frame,
+                "Estimate: the same with the calibrated T_cam_vehicle.", drive_note);
+    page.Figure(names.edges_initial, "edges with the initial extrinsic, " + frame,
+                "Initial guess: camera edges on the road (magenta, eq. 8's E) against the edges of "
+                "the LiDAR-intensity render (green)" + edges_initial + ", with the edge cost's Canny settings.",
+                drive_note);
+    page.Figure(names.edges_final, "edges with the final extrinsic, " + frame,
+                "Estimate: camera edges (magenta) against LiDAR edges (green)" + edges_final + ".",
+                drive_note);
+    html << "</div>\n";
+  }
+}
+
+void WriteProvenance(const CalibrationResult& result, const CalibrationRecord& record,
+                     const CalibrationOptions& options, const VerdictOptions& verdict_options,
+                     double report_s, const std::string& drive_note, std::ostringstream& html) {
+  html << "<h2 id=\"provenance\">Provenance</h2>\n<table>\n"
+       << "<tr><th>drive</th><td>" << HtmlEscape(record.drive_name) << ": <code>"
+       << HtmlEscape(record.drive_source.string()) << "</code> (" << HtmlEscape(record.format) << ")</td></tr>\n"
+       << "<tr><th>camera</th><td>" << HtmlEscape(record.camera_name) << "</td></tr>\n"
+       << "<tr><th>loader options</th><td>format " << HtmlEscape(record.loader.format) << ", camera "
+       << record.loader.camera << ", frames "
+       << HtmlEscape(record.loader.frames.empty() ? "all" : record.loader.frames) << ", LiDAR azimuth "
+       << HtmlEscape(record.loader.lidar_azimuth.empty() ? "no crop" : record.loader.lidar_azimuth)
+       << (record.loader.poses.empty() ? "" : ", poses " + HtmlEscape(record.loader.poses)) << "</td></tr>\n"
+       << "<tr><th>chosen frames</th><td>";
+  for (const int f : result.frames) html << f << " ";
+  html << "</td></tr>\n<tr><th>initial guess</th><td>" << HtmlEscape(record.initial_guess_source)
+       << "</td></tr>\n<tr><th>ground truth</th><td>"
+       << (record.ground_truth_T_cam_vehicle ? "known" : "not known") << "</td></tr>\n"
+       << "<tr><th>configuration</th><td>"
+       << (record.config_file.empty() ? "defaults" : "<code>" + HtmlEscape(record.config_file) + "</code>")
+       << "; " << options.selection.choice.count << " images; costs";
+  if (options.costs.use_edge) html << " edge &times;" << options.costs.k_edge;
+  if (options.costs.use_nid) html << " NID &times;" << options.costs.k_nid;
+  if (options.costs.use_plane) html << " plane &times;" << options.costs.k_plane;
+  html << "; optimiser " << HtmlEscape(options.minimizer.algorithm) << ", levels";
+  for (const PyramidLevel& level : options.schedule) {
+    html << " (scale " << level.scale << ", blur " << level.blur_sigma_px << " px, "
+         << level.max_evaluations << " evaluations)";
+  }
+  html << "; map " << options.map.window_behind_m << " m behind to " << options.map.window_ahead_m
+       << " m ahead; sweep &plusmn;" << options.sweep.range_m << " m, &plusmn;"
+       << Fixed(options.sweep.range_rad * kRadToDeg, 2) << " deg in " << options.sweep.steps_per_side
+       << " steps per side" << (record.options ? "" : " (not recorded: the defaults)") << "</td></tr>\n"
+       << "<tr><th>version</th><td>roadcalib " << HtmlEscape(record.version) << "</td></tr>\n"
+       << "<tr><th>files</th><td><a href=\"calibration.json\">calibration.json</a>; rebuild this page "
+          "with <code>roadcalib report DIR</code></td></tr>\n";
+  if (!drive_note.empty()) html << "<tr><th>figures</th><td>" << HtmlEscape(drive_note) << "</td></tr>\n";
+  html << "</table>\n<h3>Timings</h3>\n<table class=\"numbers\">\n";
+  double total = 0.0;
+  for (const StageTiming& timing : result.timings) {
+    html << "<tr><td>" << HtmlEscape(timing.stage) << "</td><td>" << Fixed(timing.seconds, 2) << " s</td></tr>\n";
+    total += timing.seconds;
+  }
+  html << "<tr><th>calibration</th><th>" << Fixed(total, 2) << " s</th></tr>\n<tr><td>writing this "
+       << "report</td><td>" << Fixed(report_s, 2) << " s</td></tr>\n</table>\n";
+  html << "<h3 id=\"verdict-rule\">How the verdict is decided</h3>\n<ul>\n"
+       << "<li><b>failed</b>: the calibration failed (no road, no usable image, drive too short) or "
+          "the optimiser did not converge (also: an optimum on the search bounds, a cost that did not fall).</li>\n"
+       << "<li><b>doubtful</b>: it converged, but most chosen images have few road markings; or the "
+          "error against a known ground truth exceeds " << Fixed(100.0 * verdict_options.max_error_m, 1)
+       << " cm or " << Fixed(verdict_options.max_error_deg, 2) << " deg; or the cost is flat along an "
+          "axis (it never rises by " << Fixed(100.0 * options.sweep.rise, 1) << " % within the sweep); or "
+          "an axis' uncertainty exceeds " << Fixed(100.0 * verdict_options.max_uncertainty_m, 1) << " cm or "
+       << Fixed(verdict_options.max_uncertainty_deg, 2) << " deg; or the estimate lies at the search bounds.</li>\n"
+       << "<li><b>usable</b>: it converged and none of these holds.</li>\n</ul>\n";
+}
+
+// Removes a file or folder if present.
+void Remove(const fs::path& path) {
+  std::error_code ignored;
+  fs::remove_all(path, ignored);
+}
+
+CalibrationReportSummary WriteReport(const Drive* drive, const CalibrationResult& result,
+                                     const CalibrationRecord& record,
+                                     const CalibrationReportOptions& report_options, const fs::path& dir,
+                                     const std::string& why_no_drive, const ProgressCallback& progress) {
+  if (!report_options.Check()) throw std::invalid_argument("WriteCalibrationReport: invalid options");
+  const auto start = std::chrono::steady_clock::now();
+  const CalibrationOptions options =
+      report_options.calibration ? *report_options.calibration
+                                 : (record.options ? *record.options : CalibrationOptions{});
+  fs::create_directories(dir);
+  const fs::path html_file = dir / ReportHtmlName();
+  const fs::path files = dir / ReportFilesFolder();
+  fs::path staging = files;
+  staging += ".partial";
+  Remove(html_file);  // from here until the end, DIR holds no report that looks complete
+  Remove(staging);
+  fs::create_directories(staging);
+
+  CalibrationReportSummary summary;
+  summary.verdict = JudgeCalibration(result, record.ground_truth_T_cam_vehicle, record.options,
+                                     report_options.verdict);
+  // The charts from the result alone.
+  ReportProgress(progress, "drawing the report's charts", 0, 3);
+  WriteUtilityPlot(result.selection, staging / kUtilityPlot);
+  ReportProgress(progress, "drawing the report's charts", 1, 3);
+  WriteCostCurves(result.sweeps, staging / kCostCurves);
+  ReportProgress(progress, "drawing the report's charts", 2, 3);
+  WriteConvergencePlot(result.trace, staging / kConvergence);
+  ReportProgress(progress, "drawing the report's charts", 3, 3);
+
+  // The pictures that need the drive: drawn again, or kept from the earlier report.
+  std::optional<DriveFigures> figures;
+  std::string drive_note;
+  if (drive) {
+    figures = WriteDriveFigures(*drive, result, options, report_options.figures, staging, progress);
+    summary.drive_figures_rendered = true;
+  } else {
+    std::vector<std::string> needed = {MapViewFigureName()};
+    for (const int f : result.frames) {
+      for (const std::string& name : ChosenImageFigureNames(f).All()) needed.push_back(name);
+    }
+    int kept = 0;
+    for (const std::string& name : needed) {
+      if (fs::exists(files / name)) {
+        fs::copy_file(files / name, staging / name, fs::copy_options::overwrite_existing);
+        ++kept;
+      } else {
+        summary.missing_figures.push_back(name);
+      }
+    }
+    drive_note = "the drive could not be read (" + why_no_drive + "): the figures that need it are " +
+                 (kept > 0 ? "kept from the earlier report" : "missing") +
+                 (summary.missing_figures.empty() || kept == 0 ? std::string()
+                                                              : std::string(", some missing"));
+  }
+  const std::string absent_note = drive ? std::string("not drawn") : drive_note;
+
+  Page page;
+  page.staging = staging;
+  page.shown = &summary.figures;
+  std::ostringstream& html = page.html;
+  std::string head = HtmlHead("roadcalib calibration: " + record.drive_name);
+  head.insert(head.rfind("</head>"), kStyle);
+  html << head << "<body>\n<h1>Calibration report: " << HtmlEscape(record.drive_name) << "</h1>\n"
+       << "<nav><a href=\"#result\">Result</a><a href=\"#selection\">Image selection</a>"
+          "<a href=\"#overlays\">Overlays</a><a href=\"#curves\">Cost curves</a>"
+          "<a href=\"#convergence\">Convergence</a><a href=\"#map\">3D map</a>"
+          "<a href=\"#provenance\">Provenance</a></nav>\n";
+  WriteVerdict(summary.verdict, html);
+  if (!drive_note.empty()) html << "<p class=\"note\">" << HtmlEscape(drive_note) << ".</p>\n";
+  WriteResultSection(result, record, options, html);
+  WriteSelectionSection(result, options, absent_note, page);
+  WriteOverlaySection(result, figures ? &*figures : nullptr, absent_note, page);
+
+  html << "<h2 id=\"curves\">Cost curves around the optimum</h2>\n";
+  page.Figure(kCostCurves, "cost curves of the six parameters",
+              "Each parameter swept around the optimum with the others fixed (the paper's Fig. 8): "
+              "every cost term and f_sum, each scaled to 0 at its lowest and 1 at its highest value "
+              "over the sweep (their units differ). A clear minimum at 0 means the axis is constrained; "
+              "a flat or still-falling curve, that it is not.",
+              result.sweeps.empty() ? "no cost curves were computed" : "not drawn");
+  html << "<h2 id=\"convergence\">Convergence</h2>\n";
+  page.Figure(kConvergence, "convergence of the optimiser",
+              "f_sum at every cost evaluation of the optimiser, one colour per pyramid level (levels "
+              "render at different scales, so their values differ), and the best value so far.",
+              result.trace.empty() ? "no optimisation ran" : "not drawn");
+  html << "<h2 id=\"map\">3D view of the map</h2>\n";
+  page.Figure(MapViewFigureName(), "3D view of the local map",
+              "The local map accumulated from the LiDAR scans (" +
+                  (figures ? std::to_string(figures->map_points) + " points from " +
+                                 std::to_string(figures->scans_used) + " scans, "
+                           : std::string()) +
+                  "coloured by intensity), the vehicle's path (red line) and the camera at each chosen "
+                  "image: the estimate in orange, the initial guess in grey.",
+              absent_note);
+
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  WriteProvenance(result, record, options, report_options.verdict, summary.seconds, drive_note, html);
+  html << "</body>\n</html>\n";
+
+  // Swap the figure folder in, then write the page last.
+  Remove(files);
+  fs::rename(staging, files);
+  fs::path partial = html_file;
+  partial += ".partial";
+  {
+    std::ofstream out(partial, std::ios::trunc);
+    out << html.str();
+    if (!out) throw InputError(partial, "could not write the report");
+  }
+  fs::rename(partial, html_file);
+  summary.html = html_file;
+  return summary;
+}
+
+}  // namespace
+
+CalibrationReportSummary WriteCalibrationReport(const Drive& drive, const CalibrationResult& result,
+                                                const CalibrationRecord& record,
+                                                const CalibrationReportOptions& options,
+                                                const fs::path& dir, const ProgressCallback& progress) {
+  return WriteReport(&drive, result, record, options, dir, "", progress);
+}
+
+CalibrationReportSummary WriteCalibrationReportWithoutDrive(const CalibrationResult& result,
+                                                            const CalibrationRecord& record,
+                                                            const CalibrationReportOptions& options,
+                                                            const fs::path& dir,
+                                                            const std::string& why_no_drive,
+                                                            const ProgressCallback& progress) {
+  return WriteReport(nullptr, result, record, options, dir, why_no_drive, progress);
+}
+
+}  // namespace roadcalib

@@ -1,0 +1,65 @@
+// The calibration report (DIR/report.html), how a person judges a calibration in a minute: the
+// verdict (report/verdict.h) in colour at the top, the result (transforms, costs, uncertainty,
+// error against a known ground truth), the image selection, overlays per chosen image, the cost
+// curves around the optimum (the paper's Fig. 8), the convergence, a 3D view of the map and the
+// provenance. Every figure is a PNG in DIR/report_files/ (charts and the 3D view drawn by VTK
+// off-screen, report/plots), linked relatively: the page works offline from its folder.
+//
+// Writing is staged: report.html is removed first, the figures are drawn into
+// DIR/report_files.partial/, which then replaces DIR/report_files/, and report.html is written
+// last (through a temporary name), so a half-written report never looks complete.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "calib/calibration_json.h"
+#include "calib/calibrator.h"
+#include "calib/io/drive.h"
+#include "render/common/progress.h"
+#include "report/drive_figures.h"
+#include "report/verdict.h"
+
+namespace roadcalib {
+
+struct CalibrationReportOptions {
+  DriveFigureOptions figures;
+  VerdictOptions verdict;
+  // The options the calibration ran with (map window, schedule, costs, bounds); default: the
+  // record's, else CalibrationOptions{}.
+  std::optional<CalibrationOptions> calibration;
+  bool Check() const { return figures.Check() && verdict.Check(); }
+};
+
+struct CalibrationReportSummary {
+  std::filesystem::path html;             // DIR/report.html
+  std::vector<std::string> figures;       // every PNG the page shows, relative to DIR
+  bool drive_figures_rendered = false;    // false: kept from an earlier report (no drive)
+  std::vector<std::string> missing_figures;  // needed the drive, which is absent, and not kept
+  Verdict verdict;
+  double seconds = 0.0;                   // wall time of writing the report
+};
+
+inline const char* ReportHtmlName() { return "report.html"; }
+inline const char* ReportFilesFolder() { return "report_files"; }
+
+// Draws every figure and writes DIR/report.html. Throws InputError when DIR cannot be written,
+// std::runtime_error when a figure cannot be drawn.
+CalibrationReportSummary WriteCalibrationReport(const Drive& drive, const CalibrationResult& result,
+                                                const CalibrationRecord& record,
+                                                const CalibrationReportOptions& options,
+                                                const std::filesystem::path& dir,
+                                                const ProgressCallback& progress = nullptr);
+
+// The same without the drive (it moved or was deleted): the figures that need it are kept from
+// DIR's earlier report when they are there, and the page says which are kept or missing.
+CalibrationReportSummary WriteCalibrationReportWithoutDrive(const CalibrationResult& result,
+                                                            const CalibrationRecord& record,
+                                                            const CalibrationReportOptions& options,
+                                                            const std::filesystem::path& dir,
+                                                            const std::string& why_no_drive,
+                                                            const ProgressCallback& progress = nullptr);
+
+}  // namespace roadcalib

@@ -1,0 +1,210 @@
+#include "report/drive_figures.h"
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+
+#include "calib/cost/cost_image.h"
+#include "calib/cost/edge_alignment_cost.h"
+#include "calib/io/input_error.h"
+#include "calib/map/local_map.h"
+#include "calib/stereo/stereo_drawing.h"
+#include "render/disc_raycaster.h"
+#include "render/embree/embree_device.h"
+#include "report/overlay.h"
+#include "report/plots/map_view.h"
+#include "report/qa_report.h"
+
+namespace roadcalib {
+namespace {
+
+namespace fs = std::filesystem;
+
+void Save(const fs::path& file, const cv::Mat& image) {
+  if (!cv::imwrite(file.string(), image)) throw InputError(file, "could not write the image");
+}
+
+const StereoFrame* FindFrame(const Drive& drive, int frame_index) {
+  for (const StereoFrame& frame : drive.frames) {
+    if (frame.frame_index == frame_index) return &frame;
+  }
+  return nullptr;
+}
+
+// The visible map points (every stride-th, nearer than max_depth) over the image, coloured by
+// normalised LiDAR intensity: painted markings red over white paint when aligned.
+cv::Mat DrawProjection(const cv::Mat& image, const PinholeCamera& camera, const LocalMap& map,
+                       const DiscRaycaster& raycaster, const Eigen::Isometry3d& T_cam_world,
+                       const DriveFigureOptions& options) {
+  const RenderedView view = raycaster.Render(camera, T_cam_world, RenderOptions{});
+  const std::vector<std::uint32_t> visible = view.VisiblePoints();
+  std::vector<Eigen::Vector3f> points_cam;
+  std::vector<float> intensity;
+  const Eigen::Isometry3f T = T_cam_world.cast<float>();
+  for (std::size_t i = 0; i < visible.size(); i += static_cast<std::size_t>(options.overlay_point_stride)) {
+    const Eigen::Vector3f p = T * map.points.points_world[visible[i]];
+    if (p.z() > options.max_depth_m) continue;
+    points_cam.push_back(p);
+    intensity.push_back(map.points.intensity[visible[i]]);
+  }
+  return DrawPointOverlay(image, camera, points_cam, intensity, OverlayOptions{});
+}
+
+// The finest level's camera edges (magenta) and the LiDAR edges of the map rendered with
+// T_cam_vehicle (green), where both coincide white, over the dimmed level image; scaled back to
+// the camera's size. `edge_pixels` receives the number of LiDAR edge pixels.
+cv::Mat DrawEdges(const CostLevelImage& level, const DiscRaycaster& raycaster,
+                  const Eigen::Isometry3d& T_cam_world, const EdgeAlignmentOptions& edge_options,
+                  const cv::Size& size, int* edge_pixels) {
+  const RenderedView view = raycaster.Render(level.camera, T_cam_world, RenderOptions{});
+  cv::Mat lidar_edges = LidarEdges(view, level, edge_options);
+  *edge_pixels = cv::countNonZero(lidar_edges);
+  cv::Mat dim = level.grey * 0.45;
+  std::vector<cv::Mat> channels = {dim.clone(), dim.clone(), dim.clone()};  // B, G, R
+  channels[0].setTo(255, level.camera_edges);
+  channels[2].setTo(255, level.camera_edges);
+  channels[1].setTo(255, lidar_edges);
+  cv::Mat picture;
+  cv::merge(channels, picture);
+  cv::Mat scaled;
+  cv::resize(picture, scaled, size, 0, 0, cv::INTER_NEAREST);
+  return scaled;
+}
+
+}  // namespace
+
+std::vector<std::string> ChosenImageFigures::All() const {
+  return {vanishing_point, road_mask, v_disparity, overlay_initial, overlay_final, edges_initial,
+          edges_final};
+}
+
+ChosenImageFigures ChosenImageFigureNames(int frame_index) {
+  char stem[32];
+  std::snprintf(stem, sizeof(stem), "frame_%06d_", frame_index);
+  const std::string s = stem;
+  ChosenImageFigures names;
+  names.frame_index = frame_index;
+  names.vanishing_point = s + "vanishing_point.png";
+  names.road_mask = s + "road_mask.png";
+  names.v_disparity = s + "v_disparity.png";
+  names.overlay_initial = s + "overlay_initial.png";
+  names.overlay_final = s + "overlay_final.png";
+  names.edges_initial = s + "edges_initial.png";
+  names.edges_final = s + "edges_final.png";
+  return names;
+}
+
+DriveFigures WriteDriveFigures(const Drive& drive, const CalibrationResult& result,
+                               const CalibrationOptions& options,
+                               const DriveFigureOptions& figure_options, const fs::path& folder,
+                               const ProgressCallback& progress) {
+  if (!figure_options.Check()) throw std::invalid_argument("WriteDriveFigures: invalid options");
+  DriveFigures figures;
+  std::vector<const StereoFrame*> chosen;
+  for (const int f : result.frames) {
+    if (const StereoFrame* frame = FindFrame(drive, f)) chosen.push_back(frame);
+  }
+  std::vector<double> times;
+  for (const StereoFrame* frame : chosen) times.push_back(frame->timestamp_s);
+  if (times.empty()) {
+    for (const std::size_t f : SpreadFrames(drive.frames.size(), 3)) times.push_back(drive.frames[f].timestamp_s);
+  }
+  if (times.empty()) return figures;
+  const LocalMap map = BuildLocalMap(drive, times, options.map, progress);
+  figures.map_points = map.points.size();
+  figures.scans_used = map.scans_used;
+  const PinholeCamera& camera = drive.stereo.camera;
+  const cv::Size size(camera.width, camera.height);
+
+  if (!map.points.empty()) {
+    const EmbreeDevice device;
+    const DiscRaycaster raycaster(device, map.points);
+    const PyramidLevel& finest = options.schedule.back();
+    CostLevelOptions level_options;
+    level_options.scale = figure_options.edge_scale > 0 ? figure_options.edge_scale : finest.scale;
+    level_options.blur_sigma_px = finest.blur_sigma_px;
+    for (std::size_t k = 0; k < chosen.size(); ++k) {
+      const StereoFrame& frame = *chosen[k];
+      const ChosenImageFigures names = ChosenImageFigureNames(frame.frame_index);
+      StereoImages stereo;
+      const ImageAnalysis analysis = AnalyseImage(drive, frame, options.selection.analysis, &stereo);
+      Save(folder / names.vanishing_point,
+           DrawVanishingPoint(stereo.image, analysis, options.selection.analysis.vanishing.rho1_deg));
+      Save(folder / names.road_mask, DrawRoadMask(stereo.image, stereo.road_mask, analysis.profile));
+      Save(folder / names.v_disparity, DrawVDisparity(stereo.v_disparity, analysis.profile));
+
+      const Eigen::Isometry3d T_vehicle_world =
+          drive.trajectory.T_world_vehicle(frame.timestamp_s).inverse();
+      const Eigen::Isometry3d initial = result.initial_T_cam_vehicle * T_vehicle_world;
+      const Eigen::Isometry3d final = result.T_cam_vehicle * T_vehicle_world;
+      Save(folder / names.overlay_initial,
+           DrawProjection(stereo.image, camera, map, raycaster, initial, figure_options));
+      Save(folder / names.overlay_final,
+           DrawProjection(stereo.image, camera, map, raycaster, final, figure_options));
+
+      CostImage cost_image;
+      cost_image.frame_index = frame.frame_index;
+      cost_image.T_vehicle_world = T_vehicle_world;
+      cost_image.grey = stereo.image;
+      cost_image.road_mask = stereo.road_mask;
+      const CostLevelImage level = PrepareCostLevel(cost_image, camera, level_options);
+      int before = 0, after = 0;
+      Save(folder / names.edges_initial,
+           DrawEdges(level, raycaster, initial, options.costs.edge, size, &before));
+      Save(folder / names.edges_final, DrawEdges(level, raycaster, final, options.costs.edge, size, &after));
+      figures.lidar_edge_pixels_initial.push_back(before);
+      figures.lidar_edge_pixels_final.push_back(after);
+      figures.images.push_back(names);
+      ReportProgress(progress, "drawing the chosen images", k + 1, chosen.size());
+    }
+  }
+
+  // The 3D view: the map by intensity, the driven path, the camera at each chosen image (final
+  // extrinsic orange, initial grey).
+  plots::MapView view;
+  view.points_world.resize(3, static_cast<Eigen::Index>(map.points.size()));
+  for (std::size_t i = 0; i < map.points.size(); ++i) {
+    view.points_world.col(static_cast<Eigen::Index>(i)) = map.points.points_world[i].cast<double>();
+  }
+  view.point_values.assign(map.points.intensity.begin(), map.points.intensity.end());
+  view.max_points = figure_options.max_map_points;
+  view.point_size_px = 1.5;
+  std::vector<Eigen::Vector3d> path;
+  const double t0 = drive.frames.front().timestamp_s, t1 = drive.frames.back().timestamp_s;
+  const int samples = 200;
+  for (int k = 0; k <= samples; ++k) {
+    const double t = t0 + (t1 - t0) * k / samples;
+    if (drive.trajectory.Covers(t)) path.push_back(drive.trajectory.T_world_vehicle(t).translation());
+  }
+  view.trajectory_world.resize(3, static_cast<Eigen::Index>(path.size()));
+  for (std::size_t i = 0; i < path.size(); ++i) view.trajectory_world.col(static_cast<Eigen::Index>(i)) = path[i];
+  for (const StereoFrame* frame : chosen) {
+    const Eigen::Isometry3d T_world_vehicle = drive.trajectory.T_world_vehicle(frame->timestamp_s);
+    for (const bool final : {false, true}) {
+      plots::Frustum frustum;
+      const Eigen::Isometry3d& T_cam_vehicle = final ? result.T_cam_vehicle : result.initial_T_cam_vehicle;
+      frustum.T_world_cam = (T_world_vehicle * T_cam_vehicle.inverse()).matrix();
+      frustum.fx = camera.fx;
+      frustum.fy = camera.fy;
+      frustum.cx = camera.cx;
+      frustum.cy = camera.cy;
+      frustum.width_px = camera.width;
+      frustum.height_px = camera.height;
+      frustum.depth_m = 3.0;
+      frustum.color_rgb = final ? Eigen::Vector3d(0.90, 0.60, 0.0) : Eigen::Vector3d(0.6, 0.6, 0.6);
+      view.frusta.push_back(frustum);
+    }
+  }
+  view.width_px = figure_options.map_width_px;
+  view.height_px = figure_options.map_height_px;
+  if (map.points.size() > 0 || !path.empty()) {
+    ReportProgress(progress, "drawing the map", 0, 1);
+    plots::WriteMapView(view, folder / MapViewFigureName());
+    figures.map_view = MapViewFigureName();
+    ReportProgress(progress, "drawing the map", 1, 1);
+  }
+  return figures;
+}
+
+}  // namespace roadcalib

@@ -1,0 +1,114 @@
+#include "report/verdict.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "calib/calibration_json.h"
+
+namespace roadcalib {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+const char* const kAxisNames[6] = {"x", "y", "z", "roll", "pitch", "yaw"};
+
+std::string Format(const char* format, double a, double b = 0.0, double c = 0.0, double d = 0.0) {
+  char text[256];
+  std::snprintf(text, sizeof(text), format, a, b, c, d);
+  return text;
+}
+
+// The sweep's half range of an axis (metres or radians), 0 when it was not swept.
+double SweepRange(const CalibrationResult& result, int axis) {
+  double range = 0.0;
+  for (const CostSweep& sweep : result.sweeps) {
+    if (sweep.axis != axis) continue;
+    for (const double offset : sweep.offsets) range = std::max(range, std::abs(offset));
+  }
+  return range;
+}
+
+}  // namespace
+
+std::string ToString(Verdict::Level level) {
+  switch (level) {
+    case Verdict::Level::kUsable: return "usable";
+    case Verdict::Level::kDoubtful: return "doubtful";
+    case Verdict::Level::kFailed: return "failed";
+  }
+  return "unknown";
+}
+
+Verdict JudgeCalibration(const CalibrationResult& result,
+                         const std::optional<Eigen::Isometry3d>& truth,
+                         const std::optional<CalibrationOptions>& options,
+                         const VerdictOptions& verdict_options) {
+  Verdict verdict;
+  if (result.status != CalibrationResult::Status::kConverged) {
+    verdict.level = Verdict::Level::kFailed;
+    verdict.reasons.push_back(
+        (result.status == CalibrationResult::Status::kFailed ? "the calibration failed: "
+                                                             : "it did not converge: ") +
+        (result.message.empty() ? std::string("no reason given") : result.message));
+    return verdict;
+  }
+  std::vector<std::string> doubts;
+  if (result.selection.few_markings) {
+    doubts.push_back("few road markings in the chosen images" +
+                     (result.selection.message.empty() ? std::string() : ": " + result.selection.message));
+  }
+  if (truth) {
+    const ExtrinsicError error = ErrorAgainst(*truth, result.T_cam_vehicle);
+    if (error.translation_m > verdict_options.max_error_m ||
+        error.rotation_rad * kRadToDeg > verdict_options.max_error_deg) {
+      doubts.push_back(Format("the error against the ground truth, %.3f m and %.3f deg, exceeds "
+                              "%.3f m or %.2f deg",
+                              error.translation_m, error.rotation_rad * kRadToDeg,
+                              verdict_options.max_error_m, verdict_options.max_error_deg));
+    }
+  }
+  if (result.sweeps.empty()) {
+    verdict.notes.push_back("no cost curves were computed (--no-sweep): the uncertainty is unknown");
+  } else {
+    for (int axis = 0; axis < 6; ++axis) {
+      const double range = SweepRange(result, axis);
+      const double u = result.uncertainty[axis];
+      const bool rotation = axis >= 3;
+      const double scale = rotation ? kRadToDeg : 1.0;
+      const char* unit = rotation ? "deg" : "m";
+      if (range > 0 && u >= 0.999 * range) {
+        doubts.push_back(std::string("the cost is flat along ") + kAxisNames[axis] +
+                         Format(": it does not rise within +-%.3g ", range * scale) + unit +
+                         " (poorly constrained)");
+      } else if (u * scale > (rotation ? verdict_options.max_uncertainty_deg
+                                       : verdict_options.max_uncertainty_m)) {
+        doubts.push_back(std::string("a large uncertainty along ") + kAxisNames[axis] +
+                         Format(": %.3g ", u * scale) + unit);
+      }
+    }
+  }
+  if (options) {
+    const Vector6d margin =
+        (options->minimizer.upper - result.delta).cwiseMin(result.delta - options->minimizer.lower);
+    for (int axis = 0; axis < 6; ++axis) {
+      if (margin[axis] < verdict_options.bounds_margin) {
+        doubts.push_back(std::string("the estimate lies at the search bounds along ") + kAxisNames[axis]);
+      }
+    }
+  }
+  if (!result.message.empty() && doubts.empty()) verdict.notes.push_back(result.message);
+  if (doubts.empty()) {
+    verdict.level = Verdict::Level::kUsable;
+    verdict.reasons.push_back("the optimiser converged inside its bounds");
+    if (!result.sweeps.empty()) verdict.reasons.push_back("the cost rises along every axis");
+    if (truth) {
+      verdict.reasons.push_back(Format("the error against the ground truth is within %.3f m and %.2f deg",
+                                       verdict_options.max_error_m, verdict_options.max_error_deg));
+    }
+  } else {
+    verdict.level = Verdict::Level::kDoubtful;
+    verdict.reasons = std::move(doubts);
+  }
+  return verdict;
+}
+
+}  // namespace roadcalib

@@ -1,0 +1,129 @@
+// calibration.json written and read back: what the report needs survives the round trip.
+#include "calib/calibration_json.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "calib/io/input_error.h"
+#include "render/geometry/rigid_transform.h"
+#include "tests/test_support.h"
+
+namespace roadcalib {
+namespace {
+
+CalibrationResult SampleResult() {
+  CalibrationResult result;
+  result.status = CalibrationResult::Status::kConverged;
+  result.message = "few road markings";
+  result.initial_T_cam_vehicle = FromXyzRpy((Vector6d() << 0.1, 1.7, -1.5, 1.6, -1.5, 0.0).finished());
+  result.delta << 0.01, -0.02, 0.03, 0.001, -0.002, 0.003;
+  result.T_cam_vehicle = FromXyzRpy((Vector6d() << 0.25, 1.69, -1.71, 1.57, -1.52, 0.01).finished());
+  for (int f = 0; f < 4; ++f) {
+    ImageAnalysis a;
+    a.frame_index = 10 + f;
+    a.timestamp_s = 0.1 * f;
+    a.utility = 100.0 * f;
+    a.vanishing.voting_lines = 20 + f;
+    a.vanishing.found = a.road_found = true;
+    a.message = f == 0 ? "no plane" : "";
+    result.selection.images.push_back(a);
+  }
+  result.selection.selected = {3, 1};
+  result.frames = {13, 11};
+  result.initial_costs = {3.0, {{"edge", 2.0, 1.0, 0}, {"nid", 0.9, 1.0, 1}}};
+  result.final_costs = {2.0, {{"edge", 1.2, 1.0, 0}, {"nid", 0.8, 1.0, 0}}};
+  result.evaluations = 3;
+  result.termination = "converged";
+  result.trace = {{0, 1, Vector6d::Zero(), 3.0}, {0, 2, Vector6d::Constant(0.01), 2.5},
+                  {1, 3, result.delta, 2.0}};
+  result.timings = {{"image selection", 1.5}, {"optimisation", 4.0}};
+  result.uncertainty << 0.1, 0.05, 0.02, 0.01, 0.008, 0.009;
+  CostSweep sweep;
+  sweep.axis = 4;
+  sweep.offsets = {-0.05, 0.0, 0.05};
+  sweep.total = {3.0, 2.0, 3.5};
+  sweep.names = {"edge", "nid"};
+  sweep.terms = {{1.5, 1.2, 1.6}, {0.9, 0.8, 0.95}};
+  result.sweeps = {sweep};
+  return result;
+}
+
+TEST(CalibrationJsonRead, TheReportsInputsSurviveTheRoundTrip) {
+  const CalibrationResult result = SampleResult();
+  CalibrationRecord record;
+  record.drive_name = "sample";
+  record.drive_source = "/data/sample";
+  record.format = "native";
+  record.loader = {"kitti-raw", 2, "5:50", "90:270", ""};
+  record.ground_truth_T_cam_vehicle = result.T_cam_vehicle;
+  record.T_vehicle_lidar = {{"top", FromXyzRpy(Vector6d::Constant(0.2))}};
+  CalibrationOptions options;
+  options.sweep.steps_per_side = 3;
+  options.costs.k_nid = 42.0;
+  options.schedule = {{0.5, 0.0, 77}};
+  record.options = options;
+  record.config_file = "cfg.yaml";
+  const std::filesystem::path file = test::ScratchDir("json_round_trip") / "calibration.json";
+  WriteJsonFile(CalibrationToJson(result, record), file);
+
+  const CalibrationFile back = ReadCalibrationJson(file);
+  EXPECT_EQ(back.result.status, result.status);
+  EXPECT_EQ(back.result.message, result.message);
+  EXPECT_TRUE(test::PosesNear(back.result.T_cam_vehicle, result.T_cam_vehicle, 1e-9, 1e-9));
+  EXPECT_TRUE(test::PosesNear(back.result.initial_T_cam_vehicle, result.initial_T_cam_vehicle, 1e-9, 1e-9));
+  EXPECT_TRUE(back.result.delta.isApprox(result.delta, 1e-12));
+  EXPECT_TRUE(back.result.uncertainty.isApprox(result.uncertainty, 1e-9));
+  EXPECT_EQ(back.result.frames, result.frames);
+  ASSERT_EQ(back.result.selection.images.size(), 4u);
+  EXPECT_EQ(back.result.selection.selected, result.selection.selected);
+  EXPECT_DOUBLE_EQ(back.result.selection.images[2].utility, 200.0);
+  EXPECT_EQ(back.result.selection.images[0].message, "no plane");
+  ASSERT_EQ(back.result.trace.size(), 3u);
+  EXPECT_EQ(back.result.trace[2].level, 1);
+  EXPECT_TRUE(back.result.trace[2].delta.isApprox(result.delta));
+  ASSERT_EQ(back.result.sweeps.size(), 1u);
+  EXPECT_EQ(back.result.sweeps[0].axis, 4);
+  EXPECT_EQ(back.result.sweeps[0].names, result.sweeps[0].names);
+  EXPECT_EQ(back.result.sweeps[0].terms, result.sweeps[0].terms);
+  ASSERT_EQ(back.result.final_costs.terms.size(), 2u);
+  EXPECT_EQ(back.result.final_costs.terms[0].name, "edge");  // the order survives
+  EXPECT_EQ(back.result.initial_costs.terms[1].missing, 1);
+  ASSERT_EQ(back.result.timings.size(), 2u);
+  EXPECT_EQ(back.result.timings[0].stage, "image selection");
+  EXPECT_EQ(back.record.drive_source, "/data/sample");
+  EXPECT_EQ(back.record.loader.format, "kitti-raw");
+  EXPECT_EQ(back.record.loader.camera, 2);
+  EXPECT_EQ(back.record.loader.frames, "5:50");
+  EXPECT_EQ(back.record.loader.lidar_azimuth, "90:270");
+  ASSERT_TRUE(back.record.ground_truth_T_cam_vehicle);
+  ASSERT_EQ(back.record.T_vehicle_lidar.size(), 1u);
+  EXPECT_EQ(back.options.sweep.steps_per_side, 3);
+  EXPECT_DOUBLE_EQ(back.options.costs.k_nid, 42.0);
+  ASSERT_EQ(back.options.schedule.size(), 1u);
+  EXPECT_EQ(back.options.schedule[0].max_evaluations, 77);
+  EXPECT_EQ(back.record.config_file, "cfg.yaml");
+}
+
+TEST(CalibrationJsonRead, ABrokenFileNamesTheFileAndTheField) {
+  const std::filesystem::path dir = test::ScratchDir("json_broken");
+  EXPECT_THROW(ReadCalibrationJson(dir / "absent.json"), InputError);
+  {
+    std::ofstream out(dir / "bad.json");
+    out << "{ not json";
+  }
+  EXPECT_THROW(ReadCalibrationJson(dir / "bad.json"), InputError);
+  nlohmann::json json = CalibrationToJson(SampleResult(), CalibrationRecord{});
+  json.erase("T_cam_vehicle");
+  WriteJsonFile(json, dir / "missing.json");
+  try {
+    ReadCalibrationJson(dir / "missing.json");
+    FAIL() << "no exception";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("missing.json"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("T_cam_vehicle"), std::string::npos) << error.what();
+  }
+}
+
+}  // namespace
+}  // namespace roadcalib

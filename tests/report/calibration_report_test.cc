@@ -1,0 +1,85 @@
+// The calibration report written from a calibration of a small simulated drive.
+#include "report/calibration_report.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/report/report_test_fixture.h"
+#include "tests/test_support.h"
+
+namespace roadcalib::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(CalibrationReport, ShowsEverySectionAndFigureOfACalibration) {
+  const CalibratedDrive& c = CalibratedTestDrive();
+  ASSERT_NE(c.result.status, CalibrationResult::Status::kFailed) << c.result.message;
+  const fs::path dir = ScratchDir("calibration_report_full");
+  const CalibrationReportSummary summary =
+      WriteCalibrationReport(*c.drive, c.result, c.record, {}, dir);
+  std::printf("writing the report: %.2f s\n", summary.seconds);
+  ASSERT_TRUE(fs::exists(dir / "report.html"));
+  EXPECT_FALSE(fs::exists(dir / "report_files.partial"));
+  EXPECT_TRUE(summary.drive_figures_rendered);
+  const std::string html = ReadText(dir / "report.html");
+  for (const char* id : {"verdict", "result", "selection", "overlays", "curves", "convergence", "map",
+                         "provenance", "verdict-rule"}) {
+    EXPECT_NE(html.find(std::string("id=\"") + id + "\""), std::string::npos) << id;
+  }
+  // Every figure: utility, cost curves, convergence, the map, and seven per chosen image.
+  EXPECT_EQ(summary.figures.size(), 4 + 7 * c.result.frames.size());
+  EXPECT_EQ(ImageSources(html).size(), summary.figures.size());
+  EXPECT_TRUE(UnresolvedImages(html, dir).empty());
+  EXPECT_EQ(Count(html, "<img "), Count(html, "<figcaption>"));  // every figure has a caption
+  EXPECT_EQ(html.find("http://"), std::string::npos);  // offline: nothing fetched
+  EXPECT_EQ(html.find("https://"), std::string::npos);
+  // The verdict at the top, as the rule decides it, and the error against the ground truth.
+  const Verdict verdict = JudgeCalibration(c.result, c.record.ground_truth_T_cam_vehicle, c.options);
+  EXPECT_EQ(summary.verdict.level, verdict.level);
+  EXPECT_NE(html.find("data-verdict=\"" + ToString(verdict.level) + "\""), std::string::npos);
+  EXPECT_LT(html.find("id=\"verdict\""), html.find("id=\"result\""));
+  EXPECT_NE(html.find("<b>Error against the ground truth</b>: 0."), std::string::npos);
+  for (const char* part : {"T_vehicle_cam", "T_cam_vehicle", "quaternion xyzw", "Uncertainty",
+                           "evaluations", "writing this report"}) {
+    EXPECT_NE(html.find(part), std::string::npos) << part;
+  }
+  // The overlays differ between the initial and the final extrinsic where the estimate moved.
+  const ChosenImageFigures names = ChosenImageFigureNames(c.result.frames.front());
+  EXPECT_NE(ReadText(dir / "report_files" / names.overlay_initial),
+            ReadText(dir / "report_files" / names.overlay_final));
+}
+
+TEST(CalibrationReport, AFailedCalibrationRendersAndSaysWhy) {
+  const CalibratedDrive& c = FailedTestDrive();
+  ASSERT_EQ(c.result.status, CalibrationResult::Status::kFailed);
+  const fs::path dir = ScratchDir("calibration_report_failed");
+  const CalibrationReportSummary summary = WriteCalibrationReport(*c.drive, c.result, c.record, {}, dir);
+  EXPECT_EQ(summary.verdict.level, Verdict::Level::kFailed);
+  const std::string html = ReadText(dir / "report.html");
+  EXPECT_NE(html.find("data-verdict=\"failed\""), std::string::npos);
+  EXPECT_NE(html.find("too short"), std::string::npos);
+  EXPECT_NE(html.find("No image was chosen"), std::string::npos);
+  EXPECT_TRUE(UnresolvedImages(html, dir).empty());
+  // The map is still shown: it tells how much road the drive covers.
+  EXPECT_NE(html.find("report_files/map_view.png"), std::string::npos);
+}
+
+TEST(CalibrationReport, ADriveWithoutGroundTruth) {
+  const CalibratedDrive& c = CalibratedTestDrive();
+  Drive drive = *c.drive;
+  drive.ground_truth_T_cam_vehicle.reset();
+  CalibrationRecord record = RecordFor(drive, c.options);
+  ASSERT_FALSE(record.ground_truth_T_cam_vehicle);
+  const fs::path dir = ScratchDir("calibration_report_no_truth");
+  const CalibrationReportSummary summary = WriteCalibrationReport(drive, c.result, record, {}, dir);
+  const std::string html = ReadText(dir / "report.html");
+  EXPECT_NE(html.find("unknown, the drive has no ground truth"), std::string::npos);
+  EXPECT_EQ(html.find("<th>error</th>"), std::string::npos);
+  for (const std::string& reason : summary.verdict.reasons) {
+    EXPECT_EQ(reason.find("ground truth"), std::string::npos) << reason;
+  }
+  EXPECT_TRUE(UnresolvedImages(html, dir).empty());
+}
+
+}  // namespace
+}  // namespace roadcalib::test

@@ -1,0 +1,78 @@
+// `roadcalib report DIR`: the report rebuilt from DIR's files, with the drive and without it.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "report/calibration_report.h"
+#include "tests/report/report_test_fixture.h"
+#include "tests/test_support.h"
+
+namespace roadcalib::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+int RunCommand(const std::string& arguments, std::string* output) {
+  const std::string command = std::string(ROADCALIB_EXECUTABLE) + " " + arguments + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return -1;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof(buffer), pipe)) *output += buffer;
+  const int status = pclose(pipe);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(ReportCommand, RebuildsTheReportFromItsFolderWithAndWithoutTheDrive) {
+  const CalibratedDrive& c = CalibratedTestDrive();
+  const fs::path dir = ScratchDir("report_command");
+  WriteJsonFile(CalibrationToJson(c.result, c.record), dir / "calibration.json");
+  const CalibrationReportSummary first = WriteCalibrationReport(*c.drive, c.result, c.record, {}, dir);
+  const std::string original = ReadText(dir / "report.html");
+  fs::remove(dir / "report.html");
+  fs::remove_all(dir / "report_files");
+
+  // From the JSON and the recorded drive: every figure drawn again.
+  std::string output;
+  ASSERT_EQ(RunCommand("report " + dir.string(), &output), 0) << output;
+  const std::string rebuilt = ReadText(dir / "report.html");
+  EXPECT_TRUE(UnresolvedImages(rebuilt, dir).empty());
+  EXPECT_EQ(ImageSources(rebuilt), ImageSources(original));
+  EXPECT_NE(rebuilt.find("data-verdict=\"" + ToString(first.verdict.level) + "\""), std::string::npos);
+  // The numbers come from the JSON: the same estimate is shown.
+  const std::size_t at = original.find("<b>xyz</b>");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_NE(rebuilt.find(original.substr(at, 60)), std::string::npos);
+
+  // The drive is gone: the report is rebuilt, keeping the pictures that need it, and says so.
+  nlohmann::json json = nlohmann::json::parse(ReadText(dir / "calibration.json"));
+  json["drive"]["source"] = (dir / "no_such_drive").string();
+  WriteJsonFile(json, dir / "calibration.json");
+  output.clear();
+  ASSERT_EQ(RunCommand("report " + dir.string(), &output), 0) << output;
+  const std::string kept = ReadText(dir / "report.html");
+  EXPECT_NE(kept.find("the drive could not be read"), std::string::npos);
+  EXPECT_NE(kept.find("kept from the earlier report"), std::string::npos);
+  EXPECT_TRUE(UnresolvedImages(kept, dir).empty());
+  EXPECT_EQ(ImageSources(kept), ImageSources(original));
+
+  // Nothing to keep either: the page still renders, naming what is missing instead of broken links.
+  fs::remove_all(dir / "report_files");
+  output.clear();
+  ASSERT_EQ(RunCommand("report " + dir.string() + " --no-drive", &output), 0) << output;
+  const std::string bare = ReadText(dir / "report.html");
+  EXPECT_TRUE(UnresolvedImages(bare, dir).empty());
+  EXPECT_NE(bare.find("report_files/cost_curves.png"), std::string::npos);
+  EXPECT_EQ(bare.find("report_files/map_view.png"), std::string::npos);
+  EXPECT_NE(bare.find("3D view of the local map: the drive could not be read"), std::string::npos);
+}
+
+TEST(ReportCommand, AFolderWithoutCalibrationIsBadInput) {
+  std::string output;
+  EXPECT_EQ(RunCommand("report " + ScratchDir("report_command_empty").string(), &output), 2) << output;
+  EXPECT_NE(output.find("calibration.json"), std::string::npos) << output;
+}
+
+}  // namespace
+}  // namespace roadcalib::test
