@@ -129,7 +129,10 @@ CalibrationResult Calibrate(const Drive& drive, const Eigen::Isometry3d& initial
   auto start = Clock::now();
   Drive candidates = drive;
   const double ahead = std::min(options.min_path_ahead_m, options.map.window_ahead_m);
-  const double end_m = drive.trajectory.DistanceAtM(drive.trajectory.EndTime());
+  // The map ends with the last scan (KITTI's OXTS may run on well past it).
+  double last_scan_s = drive.trajectory.StartTime();
+  for (const ScanRecord& scan : drive.scans) last_scan_s = std::max(last_scan_s, scan.timestamp_s);
+  const double end_m = drive.trajectory.DistanceAtM(std::min(last_scan_s, drive.trajectory.EndTime()));
   candidates.frames.clear();
   for (const StereoFrame& frame : drive.frames) {
     if (end_m - drive.trajectory.DistanceAtM(frame.timestamp_s) >= ahead) {
@@ -137,8 +140,9 @@ CalibrationResult Calibrate(const Drive& drive, const Eigen::Isometry3d& initial
     }
   }
   if (candidates.frames.empty()) {
-    return Failed(result, "the drive is too short: no image has " + std::to_string(ahead) +
-                              " m of road driven after it, which the map needs");
+    return Failed(result, "the drive is too short: no image has " +
+                              std::to_string(static_cast<int>(ahead)) +
+                              " m of road scanned after it, which the map needs");
   }
   result.selection = SelectImages(candidates, options.selection, callbacks.progress);
   result.timings.push_back({"image selection", Seconds(start)});

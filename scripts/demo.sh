@@ -1,9 +1,21 @@
 #!/usr/bin/env bash
-# The README's first command: installs what is missing, builds, and runs the main job on the
-# embedded default. Until the calibrator lands this is `roadcalib info` on KITTI drive 0002.
+# The README's first command: installs what is missing, builds, then runs the main job on the
+# embedded default: simulates the straight urban road with a crosswalk (assets/scenes), calibrates
+# the camera against its two side LiDARs from the simulator's seeded initial guess, and prints
+# where the report is. Output goes to out/demo (replaced on every run).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build_dir=${BUILD_DIR:-$root/build}
+out=${DEMO_OUT:-$root/out/demo}
 
 "$root/scripts/build.sh"
-"$build_dir/roadcalib" info "$root/../shared/data/kitti_raw/2011_09_26/2011_09_26_drive_0002_sync"
+rm -rf "$out"
+mkdir -p "$out"
+"$build_dir/roadcalib" simulate --scene "$root/assets/scenes/straight_crosswalk.yaml" \
+  --out "$out/drive"
+status=0
+"$build_dir/roadcalib" calibrate "$out/drive" --out "$out/calibration" || status=$?
+echo
+echo "demo: open $out/calibration/report.html (result: $out/calibration/calibration.json)"
+# 3 means the calibration ran but did not converge: the report says why; not a broken demo.
+[ "$status" -eq 0 ] || [ "$status" -eq 3 ]

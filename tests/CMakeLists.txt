@@ -97,6 +97,7 @@ roadcalib_add_test_program(sim_tests
     render/sim/vehicle_path_test.cc
     render/sim/simulate_test.cc
     render/sim/simulate_command_test.cc
+    app/run_roadcalib.cc
   LIBRARIES roadcalib_sim_test_drives opencv_imgcodecs opencv_imgproc)
 target_compile_definitions(sim_tests PRIVATE ROADCALIB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              ROADCALIB_EXECUTABLE="$<TARGET_FILE:roadcalib>")

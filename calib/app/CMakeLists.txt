@@ -10,6 +10,7 @@ add_executable(roadcalib
   select_command.cc
   simulate_command.cc
   terminal_progress.cc
+  transform_text.cc
 )
 target_include_directories(roadcalib PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 roadcalib_target_options(roadcalib)

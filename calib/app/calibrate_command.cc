@@ -114,8 +114,11 @@ int RunCalibrate(const CalibrateArguments& arguments) {
   CalibrationCallbacks callbacks;
   callbacks.progress = progress.Callback();
   callbacks.evaluation = [&](const TraceEntry& entry, const CostBreakdown& costs) {
-    progress.Callback()(Progress{fmt::format("optimising, level {} of {}", entry.level + 1,
-                                             options.schedule.size()),
+    const std::string stage =
+        entry.level < 0 ? std::string("optimising, plane and lateral stages")
+                        : fmt::format("optimising, level {} of {}", entry.level + 1,
+                                      options.schedule.size());
+    progress.Callback()(Progress{stage,
                                  static_cast<std::size_t>(entry.evaluation), 0,
                                  fmt::format("f_sum {:.4f}", costs.total)});
   };

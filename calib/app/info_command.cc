@@ -7,19 +7,12 @@
 
 #include "calib/app/drive_options.h"
 #include "calib/app/terminal_progress.h"
+#include "calib/app/transform_text.h"
 #include "calib/io/drive_summary.h"
 #include "render/geometry/rigid_transform.h"
 
 namespace roadcalib::app {
 namespace {
-
-constexpr double kRadToDeg = 180.0 / M_PI;
-
-std::string XyzRpy(const Eigen::Isometry3d& T) {
-  const Vector6d v = ToXyzRpy(T);
-  return fmt::format("xyz_m [{:.4f} {:.4f} {:.4f}]  rpy_deg [{:.4f} {:.4f} {:.4f}]", v[0], v[1],
-                     v[2], v[3] * kRadToDeg, v[4] * kRadToDeg, v[5] * kRadToDeg);
-}
 
 void PrintMatrix(const std::string& indent, const Eigen::Isometry3d& T) {
   const Eigen::Matrix4d& M = T.matrix();
@@ -45,7 +38,7 @@ void PrintInfo(const Drive& drive, const DriveSummary& summary) {
   for (std::size_t i = 0; i < drive.lidars.size(); ++i) {
     const LidarSummary& lidar = summary.lidars[i];
     fmt::print("  {:<12} T_vehicle_lidar {}\n", drive.lidars[i].name,
-               XyzRpy(drive.lidars[i].T_vehicle_lidar));
+               XyzRpyText(drive.lidars[i].T_vehicle_lidar));
     fmt::print("  {:<12} {} scans, points per scan {} min / {:.0f} mean / {} max, {}\n", "",
                lidar.scans, lidar.min_points, lidar.mean_points, lidar.max_points,
                lidar.point_time ? "with per-point time" : "no per-point time");
@@ -58,15 +51,15 @@ void PrintInfo(const Drive& drive, const DriveSummary& summary) {
   fmt::print("poses          {} samples over {:.3f} s from {}\n", drive.trajectory.size(),
              drive.trajectory.EndTime() - drive.trajectory.StartTime(),
              drive.trajectory_file.string());
-  fmt::print("initial guess  T_cam_vehicle {}\n", XyzRpy(drive.initial_T_cam_vehicle));
+  fmt::print("initial guess  T_cam_vehicle {}\n", XyzRpyText(drive.initial_T_cam_vehicle));
   fmt::print("               from {}\n", drive.initial_guess_source);
   if (!drive.ground_truth_T_cam_vehicle) {
     fmt::print("ground truth   none\n");
     return;
   }
   const Eigen::Isometry3d& T_cam_vehicle = *drive.ground_truth_T_cam_vehicle;
-  fmt::print("ground truth   T_cam_vehicle {}\n", XyzRpy(T_cam_vehicle));
-  fmt::print("               T_vehicle_cam {}\n", XyzRpy(T_cam_vehicle.inverse()));
+  fmt::print("ground truth   T_cam_vehicle {}\n", XyzRpyText(T_cam_vehicle));
+  fmt::print("               T_vehicle_cam {}\n", XyzRpyText(T_cam_vehicle.inverse()));
   for (std::size_t i = 0; i < drive.lidars.size(); ++i) {
     fmt::print("               T_cam_lidar ({}):\n", drive.lidars[i].name);
     PrintMatrix("                 ", drive.T_cam_lidar(i, T_cam_vehicle));

@@ -6,21 +6,11 @@
 #include <string>
 
 #include "calib/app/terminal_progress.h"
+#include "calib/app/transform_text.h"
 #include "render/geometry/rigid_transform.h"
 #include "render/sim/simulate.h"
 
 namespace roadcalib::app {
-namespace {
-
-constexpr double kRadToDeg = 180.0 / M_PI;
-
-std::string XyzRpy(const Eigen::Isometry3d& T) {
-  const Vector6d v = ToXyzRpy(T);
-  return fmt::format("xyz_m [{:.4f} {:.4f} {:.4f}]  rpy_deg [{:.4f} {:.4f} {:.4f}]", v[0], v[1],
-                     v[2], v[3] * kRadToDeg, v[4] * kRadToDeg, v[5] * kRadToDeg);
-}
-
-}  // namespace
 
 void AddSimulateCommand(CLI::App* app) {
   auto options = std::make_shared<sim::SimulationOptions>();
@@ -60,8 +50,8 @@ void AddSimulateCommand(CLI::App* app) {
                result.frames, result.image_width, result.image_height);
     fmt::print("scans          {} scans, {} points\n", result.scans, result.points);
     fmt::print("path length    {:.2f} m\n", result.path_length_m);
-    fmt::print("ground truth   T_cam_vehicle {}\n", XyzRpy(result.T_cam_vehicle));
-    fmt::print("initial guess  T_cam_vehicle {}\n", XyzRpy(result.initial_T_cam_vehicle));
+    fmt::print("ground truth   T_cam_vehicle {}\n", XyzRpyText(result.T_cam_vehicle));
+    fmt::print("initial guess  T_cam_vehicle {}\n", XyzRpyText(result.initial_T_cam_vehicle));
     fmt::print("took           {:.1f} s\n", result.seconds);
   });
 }

@@ -20,3 +20,9 @@ add_executable(select_benchmark select_benchmark.cc)
 roadcalib_target_options(select_benchmark)
 target_compile_definitions(select_benchmark PRIVATE ROADCALIB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(select_benchmark PRIVATE roadcalib_calib roadcalib_sim benchmark::benchmark)
+
+add_executable(calibration_benchmark calibration_benchmark.cc)
+roadcalib_target_options(calibration_benchmark)
+target_compile_definitions(calibration_benchmark PRIVATE
+  ROADCALIB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ROADCALIB_BINARY_DIR="${PROJECT_BINARY_DIR}")
+target_link_libraries(calibration_benchmark PRIVATE roadcalib_calib roadcalib_sim benchmark::benchmark)

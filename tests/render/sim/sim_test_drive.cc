@@ -21,50 +21,37 @@ std::filesystem::path SceneFile(const std::string& name) {
   return std::filesystem::path(ROADCALIB_SOURCE_DIR) / "assets" / "scenes" / (name + ".yaml");
 }
 
+namespace {
+
+TestDrive MakeTestDrive(const std::string& folder, const std::string& scene, std::uint64_t seed,
+                        double duration_s, double image_scale, double start_m) {
+  TestDrive d;
+  d.options.scene_file = SceneFile(scene);
+  d.options.out_folder = DriveFolder(folder);
+  d.options.seed = seed;
+  d.options.duration_s = duration_s;
+  d.options.image_scale = image_scale;
+  d.options.start_m = start_m;
+  d.result = Simulate(d.options);
+  d.drive = LoadNativeDrive(d.result.folder, DriveLoadOptions{});
+  return d;
+}
+
+}  // namespace
+
 const TestDrive& StraightTestDrive() {
-  static const TestDrive drive = [] {
-    TestDrive d;
-    d.options.scene_file = SceneFile("straight_crosswalk");
-    d.options.out_folder = DriveFolder("sim_straight");
-    d.options.seed = 7;
-    d.options.duration_s = 2.5;
-    d.options.image_scale = 0.5;
-    d.options.start_m = 40.0;
-    d.result = Simulate(d.options);
-    d.drive = LoadNativeDrive(d.result.folder, DriveLoadOptions{});
-    return d;
-  }();
+  static const TestDrive drive = MakeTestDrive("sim_straight", "straight_crosswalk", 7, 2.5, 0.5, 40.0);
   return drive;
 }
 
 const TestDrive& CurvedTestDrive() {
-  static const TestDrive drive = [] {
-    TestDrive d;
-    d.options.scene_file = SceneFile("curved_junction");
-    d.options.out_folder = DriveFolder("sim_curved");
-    d.options.seed = 9;
-    d.options.duration_s = 2.0;
-    d.options.image_scale = 0.25;
-    d.options.start_m = 40.0;
-    d.result = Simulate(d.options);
-    d.drive = LoadNativeDrive(d.result.folder, DriveLoadOptions{});
-    return d;
-  }();
+  static const TestDrive drive = MakeTestDrive("sim_curved", "curved_junction", 9, 2.0, 0.25, 40.0);
   return drive;
 }
 
 const TestDrive& CalibrationTestDrive() {
-  static const TestDrive drive = [] {
-    TestDrive d;
-    d.options.scene_file = SceneFile("straight_crosswalk");
-    d.options.out_folder = DriveFolder("sim_calibration");
-    d.options.seed = 3;
-    d.options.duration_s = 6.0;
-    d.options.image_scale = 0.5;
-    d.result = Simulate(d.options);
-    d.drive = LoadNativeDrive(d.result.folder, DriveLoadOptions{});
-    return d;
-  }();
+  static const TestDrive drive =
+      MakeTestDrive("sim_calibration", "straight_crosswalk", 3, 6.0, 0.5, SimulationOptions{}.start_m);
   return drive;
 }
 

@@ -1,36 +1,20 @@
 // `roadcalib simulate` run as a user runs it: what it says it wrote, and how a bad scene file
 // fails.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "tests/app/run_roadcalib.h"
 #include "tests/render/sim/sim_test_drive.h"
 #include "tests/test_support.h"
 
 namespace roadcalib {
 namespace {
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-CommandResult RunRoadcalib(const std::string& arguments) {
-  const std::string command = std::string(ROADCALIB_EXECUTABLE) + " " + arguments + " 2>&1";
-  CommandResult result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return result;
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe)) result.output += buffer.data();
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
+using test::CommandResult;
+using test::RunRoadcalib;
 
 TEST(SimulateCommand, WritesADriveAndSaysWhat) {
   const std::filesystem::path out = test::ScratchDir("sim_command") / "drive";
