@@ -4,8 +4,9 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
-#include <limits>
 #include <stdexcept>
+
+#include "render/embree/ray_query.h"
 
 namespace roadcalib {
 
@@ -84,21 +85,8 @@ RenderedView DiscRaycaster::Render(const PinholeCamera& camera, const Eigen::Iso
         const Eigen::Vector3f d_cam(static_cast<float>((u - scaled.cx) / scaled.fx),
                                     static_cast<float>((v - scaled.cy) / scaled.fy), 1.0F);
         const Eigen::Vector3f d_world = R_world_cam * d_cam;
-        RTCRayHit hit;
-        hit.ray.org_x = origin.x();
-        hit.ray.org_y = origin.y();
-        hit.ray.org_z = origin.z();
-        hit.ray.dir_x = d_world.x();
-        hit.ray.dir_y = d_world.y();
-        hit.ray.dir_z = d_world.z();
-        hit.ray.tnear = static_cast<float>(options.min_depth_m);
-        hit.ray.tfar = static_cast<float>(options.max_depth_m);
-        hit.ray.time = 0.0F;
-        hit.ray.mask = std::numeric_limits<unsigned>::max();
-        hit.ray.id = 0;
-        hit.ray.flags = 0;
-        hit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-        hit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+        RTCRayHit hit = MakeRayQuery(origin, d_world, static_cast<float>(options.min_depth_m),
+                                     static_cast<float>(options.max_depth_m));
         rtcIntersect1(scene, &context, &hit);
         if (hit.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
         intensity[u] = map.intensity[hit.hit.primID];

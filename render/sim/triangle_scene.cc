@@ -3,7 +3,8 @@
 #include <embree3/rtcore.h>
 
 #include <cstring>
-#include <limits>
+
+#include "render/embree/ray_query.h"
 
 namespace roadcalib::sim {
 
@@ -52,21 +53,8 @@ RayHit TriangleScene::Intersect(const Eigen::Vector3d& origin, const Eigen::Vect
                                 double t_near, double t_far) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  RTCRayHit query;
-  query.ray.org_x = static_cast<float>(origin.x());
-  query.ray.org_y = static_cast<float>(origin.y());
-  query.ray.org_z = static_cast<float>(origin.z());
-  query.ray.dir_x = static_cast<float>(direction.x());
-  query.ray.dir_y = static_cast<float>(direction.y());
-  query.ray.dir_z = static_cast<float>(direction.z());
-  query.ray.tnear = static_cast<float>(t_near);
-  query.ray.tfar = static_cast<float>(t_far);
-  query.ray.time = 0.0f;
-  query.ray.mask = std::numeric_limits<unsigned>::max();
-  query.ray.id = 0;
-  query.ray.flags = 0;
-  query.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  query.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  RTCRayHit query = MakeRayQuery(origin, direction, static_cast<float>(t_near),
+                                 static_cast<float>(t_far));
   rtcIntersect1(impl_->scene, &context, &query);
   RayHit hit;
   if (query.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
@@ -89,19 +77,8 @@ bool TriangleScene::Occluded(const Eigen::Vector3d& origin, const Eigen::Vector3
                              double t_near, double t_far) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  RTCRay ray;
-  ray.org_x = static_cast<float>(origin.x());
-  ray.org_y = static_cast<float>(origin.y());
-  ray.org_z = static_cast<float>(origin.z());
-  ray.dir_x = static_cast<float>(direction.x());
-  ray.dir_y = static_cast<float>(direction.y());
-  ray.dir_z = static_cast<float>(direction.z());
-  ray.tnear = static_cast<float>(t_near);
-  ray.tfar = static_cast<float>(t_far);
-  ray.time = 0.0f;
-  ray.mask = std::numeric_limits<unsigned>::max();
-  ray.id = 0;
-  ray.flags = 0;
+  RTCRay ray = MakeRayQuery(origin, direction, static_cast<float>(t_near),
+                            static_cast<float>(t_far)).ray;
   rtcOccluded1(impl_->scene, &context, &ray);
   return ray.tfar < 0.0f;  // Embree sets tfar to -inf when something is hit
 }

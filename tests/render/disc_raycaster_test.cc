@@ -45,12 +45,21 @@ Comparison CompareWithAnalytic(const RenderedView& view, const test::StripedRoad
   return c;
 }
 
+// A scene's map with its ray caster and the small test camera.
+struct RaycastScene {
+  explicit RaycastScene(const test::StripedRoad& scene) : map(scene.Build()), raycaster(device, map) {}
+  PointMap map;
+  EmbreeDevice device;
+  DiscRaycaster raycaster;
+  PinholeCamera camera = test::SmallCamera();
+};
+
 TEST(DiscRaycaster, StripedPlaneMatchesTheAnalyticImage) {
   const test::StripedRoad scene;
-  const PointMap map = scene.Build();
-  const EmbreeDevice device;
-  const DiscRaycaster raycaster(device, map);
-  const PinholeCamera camera = test::SmallCamera();
+  const RaycastScene fixture(scene);
+  const PointMap& map = fixture.map;
+  const DiscRaycaster& raycaster = fixture.raycaster;
+  const PinholeCamera& camera = fixture.camera;
   const Eigen::Isometry3d T_cam_world = test::RoadCameraPose_T_cam_world(12.0);
   const RenderedView view = raycaster.Render(camera, T_cam_world, RenderOptions{});
   const Comparison c = CompareWithAnalytic(view, scene, camera, T_cam_world);
@@ -74,10 +83,9 @@ TEST(DiscRaycaster, StripedPlaneMatchesTheAnalyticImage) {
 TEST(DiscRaycaster, WallHidesTheRoadBehindIt) {
   test::StripedRoad scene;
   scene.wall = true;
-  const PointMap map = scene.Build();
-  const EmbreeDevice device;
-  const DiscRaycaster raycaster(device, map);
-  const PinholeCamera camera = test::SmallCamera();
+  const RaycastScene fixture(scene);
+  const DiscRaycaster& raycaster = fixture.raycaster;
+  const PinholeCamera& camera = fixture.camera;
   const Eigen::Isometry3d T_cam_world = test::RoadCameraPose_T_cam_world(5.0);
   const RenderedView view = raycaster.Render(camera, T_cam_world, RenderOptions{});
   int wall_pixels = 0, wall_shown = 0;
@@ -98,10 +106,9 @@ TEST(DiscRaycaster, WallHidesTheRoadBehindIt) {
 
 TEST(DiscRaycaster, RendersARegionAndReducedScales) {
   const test::StripedRoad scene;
-  const PointMap map = scene.Build();
-  const EmbreeDevice device;
-  const DiscRaycaster raycaster(device, map);
-  const PinholeCamera camera = test::SmallCamera();
+  const RaycastScene fixture(scene);
+  const DiscRaycaster& raycaster = fixture.raycaster;
+  const PinholeCamera& camera = fixture.camera;
   const Eigen::Isometry3d T_cam_world = test::RoadCameraPose_T_cam_world(12.0);
   const RenderedView full = raycaster.Render(camera, T_cam_world, RenderOptions{});
 
