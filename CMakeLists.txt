@@ -13,11 +13,12 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(CompilerOptions)
 include(Dependencies)
 
-# Dependencies point one way: render <- calib <- report <- calib/app.
+# Dependencies point one way: render <- calib <- report <- calib/app; experiments use all.
 add_subdirectory(render)
 add_subdirectory(calib)
 add_subdirectory(render/sim)
 add_subdirectory(report)
+add_subdirectory(experiments/workbench)
 add_subdirectory(calib/app)
 
 if(ROADCALIB_BUILD_TESTS)

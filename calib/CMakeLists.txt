@@ -2,6 +2,8 @@
 # stereo analysis, costs, optimiser and the Calibrator pipeline.
 roadcalib_add_library(roadcalib_calib SOURCES
   calibration_json.cc
+  calibration_options.cc
+  calibration_problem.cc
   calibrator.cc
   cost/cost_function.cc
   cost/cost_image.cc

@@ -132,3 +132,18 @@ roadcalib_add_test_program(calibration_report_tests
 roadcalib_enable_offscreen_gl(calibration_report_tests)
 target_compile_definitions(calibration_report_tests PRIVATE ROADCALIB_EXECUTABLE="$<TARGET_FILE:roadcalib>")
 add_dependencies(calibration_report_tests roadcalib)
+
+# The experiments workbench (issue 8): quick sizes as smoke tests, its helpers, the box plot and
+# `roadcalib experiment`.
+roadcalib_add_test_program(experiments_tests
+  SOURCES
+    experiments/experiments_test.cc
+    experiments/experiment_outputs.cc
+    experiments/output_test.cc
+    experiments/box_plot_test.cc
+    experiments/experiment_command_test.cc
+    app/run_roadcalib.cc
+  LIBRARIES roadcalib_experiments roadcalib_sim_test_drives opencv_imgcodecs)
+roadcalib_enable_offscreen_gl(experiments_tests)
+target_compile_definitions(experiments_tests PRIVATE ROADCALIB_EXECUTABLE="$<TARGET_FILE:roadcalib>")
+add_dependencies(experiments_tests roadcalib)

@@ -4,6 +4,7 @@ add_executable(roadcalib
   main.cc
   calibrate_command.cc
   drive_options.cc
+  experiment_command.cc
   info_command.cc
   qa_command.cc
   report_command.cc
@@ -14,7 +15,7 @@ add_executable(roadcalib
 )
 target_include_directories(roadcalib PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 roadcalib_target_options(roadcalib)
-target_link_libraries(roadcalib PRIVATE roadcalib_report roadcalib_sim roadcalib_calib CLI11::CLI11 fmt::fmt
+target_link_libraries(roadcalib PRIVATE roadcalib_experiments roadcalib_report roadcalib_sim roadcalib_calib CLI11::CLI11 fmt::fmt
                       opencv_imgcodecs)
 # The report draws its charts and 3D view with VTK off-screen (report/plots).
 roadcalib_enable_offscreen_gl(roadcalib)

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "calib/app/calibrate_command.h"
+#include "calib/app/experiment_command.h"
 #include "calib/app/info_command.h"
 #include "calib/app/qa_command.h"
 #include "calib/app/report_command.h"
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("roadcalib ") + roadcalib::kVersion);
   app.require_subcommand(1);
   roadcalib::app::AddCalibrateCommand(&app);
+  roadcalib::app::AddExperimentCommand(&app);
   roadcalib::app::AddInfoCommand(&app);
   roadcalib::app::AddQaCommand(&app);
   roadcalib::app::AddReportCommand(&app);

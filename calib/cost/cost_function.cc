@@ -10,6 +10,7 @@ CostOptions CostOptions::Paper() {
   options.k_nid = 500.0;
   options.k_plane = 0.1;
   options.edge.normalise = false;
+  options.edge.edges = EdgeAlignmentOptions::Edges::kCanny;
   options.plane.form = PlaneFittingOptions::Form::kPaperSignedSum;
   return options;
 }

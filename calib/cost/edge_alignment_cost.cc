@@ -7,8 +7,8 @@
 
 namespace roadcalib {
 
-cv::Mat LidarEdges(const RenderedView& view, const CostLevelImage& image,
-                   const EdgeAlignmentOptions& options) {
+cv::Mat LidarEdgeWeights(const RenderedView& view, const CostLevelImage& image,
+                         const EdgeAlignmentOptions& options) {
   const int border_px = options.border_px;
   // Normalised convolution: blur(I * valid) / blur(valid), so empty pixels do not darken edges.
   const double sigma = std::hypot(options.lidar_smoothing_px, image.options.blur_sigma_px);
@@ -20,10 +20,22 @@ cv::Mat LidarEdges(const RenderedView& view, const CostLevelImage& image,
     cv::GaussianBlur(valid, weight, cv::Size(), sigma);
     cv::divide(weighted, cv::max(weight, 1e-3), smooth);
   }
-  cv::Mat intensity;
-  smooth.convertTo(intensity, CV_8U, 255.0);
   cv::Mat edges;
-  cv::Canny(intensity, edges, options.lidar_canny_low, options.lidar_canny_high);
+  if (options.edges == EdgeAlignmentOptions::Edges::kCanny) {
+    cv::Mat intensity, binary;
+    smooth.convertTo(intensity, CV_8U, 255.0);
+    cv::Canny(intensity, binary, options.lidar_canny_low, options.lidar_canny_high);
+    binary.convertTo(edges, CV_32F, 1.0 / 255.0);
+  } else {
+    cv::Mat gx, gy, magnitude;
+    // Sobel's 3x3 kernel sums to 8x the central difference: divided back to intensity per px.
+    cv::Sobel(smooth, gx, CV_32F, 1, 0, 3, 1.0 / 8.0);
+    cv::Sobel(smooth, gy, CV_32F, 0, 1, 3, 1.0 / 8.0);
+    cv::magnitude(gx, gy, magnitude);
+    const double span = options.gradient_high - options.gradient_low;
+    magnitude.convertTo(edges, CV_32F, 1.0 / span, -options.gradient_low / span);
+    edges = cv::min(cv::max(edges, 0.0), 1.0);
+  }
   cv::Mat keep;
   if (border_px > 0) {
     cv::erode(view.valid, keep, cv::Mat::ones(2 * border_px + 1, 2 * border_px + 1, CV_8U));
@@ -31,9 +43,16 @@ cv::Mat LidarEdges(const RenderedView& view, const CostLevelImage& image,
     keep = view.valid.clone();
   }
   cv::bitwise_and(keep, image.road_mask, keep);
-  cv::Mat kept = cv::Mat::zeros(edges.size(), CV_8U);
+  cv::Mat kept = cv::Mat::zeros(edges.size(), CV_32F);
   edges.copyTo(kept, keep);
   return kept;
+}
+
+cv::Mat LidarEdges(const RenderedView& view, const CostLevelImage& image,
+                   const EdgeAlignmentOptions& options) {
+  cv::Mat edges;
+  LidarEdgeWeights(view, image, options).convertTo(edges, CV_8U, 255.0);
+  return edges;
 }
 
 EdgeAlignmentCost::EdgeAlignmentCost(EdgeAlignmentOptions options) : options_(options) {
@@ -41,21 +60,19 @@ EdgeAlignmentCost::EdgeAlignmentCost(EdgeAlignmentOptions options) : options_(op
 }
 
 std::optional<double> EdgeAlignmentCost::Evaluate(const CostInput& input) const {
-  const cv::Mat edges = LidarEdges(input.view, input.image, options_);
+  const cv::Mat edges = LidarEdgeWeights(input.view, input.image, options_);
   double sum = 0.0;
-  int count = 0;
+  double weight = 0.0;
   for (int v = 0; v < edges.rows; ++v) {
-    const std::uint8_t* e = edges.ptr<std::uint8_t>(v);
+    const float* e = edges.ptr<float>(v);
     const float* g = input.image.edge_distance_px.ptr<float>(v);
     for (int u = 0; u < edges.cols; ++u) {
-      if (e[u]) {
-        sum += g[u];
-        ++count;
-      }
+      sum += e[u] * g[u];
+      weight += e[u];
     }
   }
-  if (count < options_.min_edge_pixels) return std::nullopt;
-  return options_.normalise ? sum / count : sum;
+  if (weight < options_.min_edge_pixels) return std::nullopt;
+  return options_.normalise ? sum / weight : sum;
 }
 
 double EdgeAlignmentCost::WorstValue(const CostLevelImage& image) const {

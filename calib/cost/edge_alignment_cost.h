@@ -1,8 +1,14 @@
-// Edge alignment, the paper's eq. 8: f_edge = sum_p E_L(p) G_{S_L}(p), LiDAR edges E_L (Canny on
-// the rendered intensity) weighted by the distance transform G of the camera's edges on the
-// road. The raw sum falls whenever fewer LiDAR edges are in view (a render that slides off the
-// road scores well), so the default divides it by the number of LiDAR edge pixels: the mean
-// distance, in level pixels, from a LiDAR edge to the nearest camera edge.
+// Edge alignment, the paper's eq. 8: f_edge = sum_p E_L(p) G_{S_L}(p), LiDAR edges E_L of the
+// rendered intensity weighted by the distance transform G of the camera's edges on the road.
+// The raw sum falls whenever fewer LiDAR edges are in view (a render that slides off the road
+// scores well), so the default divides it by the total edge weight: the mean distance, in level
+// pixels, from a LiDAR edge to the nearest camera edge.
+//
+// E_L: the paper's binary Canny edges are an option. By default each pixel's edge weight is its
+// gradient magnitude ramped between two thresholds: Canny's hysteresis connects or breaks whole
+// edge chains when the pose moves by a fraction of a pixel, which made f_edge jump by 5 % between
+// poses 5 mm apart on the simulated drive, noise that moved the optimum by centimetres; the
+// ramp changes only the pixels whose gradient changes.
 #pragma once
 
 #include "calib/cost/cost_term.h"
@@ -10,8 +16,10 @@
 namespace roadcalib {
 
 struct EdgeAlignmentOptions {
+  enum class Edges { kGradientRamp, kCanny };
+  Edges edges = Edges::kGradientRamp;
   bool normalise = true;    // false: the paper's raw sum
-  int min_edge_pixels = 20; // fewer LiDAR edge pixels: not enough overlap
+  int min_edge_pixels = 10; // less LiDAR edge weight than this many pixels: not enough overlap
   int border_px = 2;        // LiDAR edges this close to the render's empty pixels are ignored
   // Each pixel of a render shows one disc, whose intensity is one noisy LiDAR return: the render
   // is smoothed (a Gaussian over the valid pixels only, sigma in level pixels) before Canny.
@@ -21,9 +29,15 @@ struct EdgeAlignmentOptions {
   // count as edges.
   double lidar_canny_low = 40.0;
   double lidar_canny_high = 100.0;
+  // The ramp: Sobel gradient magnitude of the smoothed render (normalised intensity per level
+  // pixel) weighs 0 below `low` and 1 above `high`. A paint edge of contrast 0.5 under the
+  // smoothing peaks near 0.3; asphalt's return noise stays under 0.05.
+  double gradient_low = 0.06;
+  double gradient_high = 0.2;
   bool Check() const {
     return min_edge_pixels > 0 && border_px >= 0 && lidar_smoothing_px >= 0 &&
-           lidar_canny_high >= lidar_canny_low;
+           lidar_canny_high >= lidar_canny_low && gradient_low >= 0 &&
+           gradient_high > gradient_low;
   }
 };
 
@@ -38,8 +52,11 @@ class EdgeAlignmentCost : public CostTerm {
   EdgeAlignmentOptions options_;
 };
 
-// E_L of a rendered view: Canny on its smoothed 8-bit intensity, kept inside the road mask and
-// away from the render's empty pixels. For the report too.
+// E_L of a rendered view as weights in 0..1 (CV_32F, level size): the ramp or Canny on its
+// smoothed intensity, kept inside the road mask and away from the render's empty pixels.
+cv::Mat LidarEdgeWeights(const RenderedView& view, const CostLevelImage& image,
+                         const EdgeAlignmentOptions& options);
+// The same as an 8-bit image (weight 1 = 255), for the report.
 cv::Mat LidarEdges(const RenderedView& view, const CostLevelImage& image,
                    const EdgeAlignmentOptions& options);
 

@@ -41,6 +41,9 @@ std::string ToString(DriveFormat format) {
 
 LidarScan Drive::LoadScan(const ScanRecord& record) const {
   LidarScan scan = ReadScanFile(record.file, record.format);
+  if (!scan.HasPointTime() && record.sweep_period_s > 0) {
+    SynthesiseSweepTime(record.sweep_period_s, &scan);
+  }
   if (lidar_azimuth_deg) CropAzimuth(*lidar_azimuth_deg, &scan);
   return scan;
 }

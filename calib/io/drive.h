@@ -33,6 +33,9 @@ struct ScanRecord {
   double timestamp_s = 0.0;     // seconds; per-point times are offsets from it
   std::filesystem::path file;
   ScanFileFormat format = ScanFileFormat::kBinXyzi;
+  // > 0 when the file has no per-point time but the sensor spun once in this period around the
+  // timestamp (KITTI): LoadScan then gives each point its time from its azimuth.
+  double sweep_period_s = 0.0;
 };
 
 // One rectified stereo pair.

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -27,24 +28,68 @@ long DaysFromCivil(long year, long month, long day) {
   return era * 146097 + day_of_era - 719468;
 }
 
+// One time per line; a blank line inside the file is a sample the recording lost (drive 0009's
+// scanner dropped four), kept as NaN so that line i still belongs to frame i.
 std::vector<double> ReadTimestamps(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw InputError(file, "timestamps file is missing or unreadable");
   std::vector<double> times;
+  double last = -std::numeric_limits<double>::infinity();
   std::string line;
   while (std::getline(in, line)) {
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) {
+      times.push_back(std::numeric_limits<double>::quiet_NaN());
+      continue;
+    }
     double t = 0.0;
     if (!ParseKittiTimestamp(line, &t)) {
       throw InputError(file, "line " + std::to_string(times.size() + 1) + " ('" + line +
                                  "') is not a timestamp YYYY-MM-DD HH:MM:SS.fff");
     }
-    if (!times.empty() && !(t > times.back())) {
+    if (!(t > last)) {
       throw InputError(file, "timestamps out of order at line " + std::to_string(times.size() + 1));
     }
+    last = t;
     times.push_back(t);
   }
+  while (!times.empty() && std::isnan(times.back())) times.pop_back();  // trailing blank lines
   return times;
+}
+
+// The time of sample i, which must exist (its data file does).
+double TimeOf(const std::vector<double>& times, std::size_t i, const std::filesystem::path& file,
+              const std::filesystem::path& data) {
+  if (i >= times.size() || std::isnan(times[i])) {
+    throw InputError(file, "has no time for " + data.filename().string() + " (line " +
+                               std::to_string(i + 1) + ")");
+  }
+  return times[i];
+}
+
+constexpr double kVelodynePeriodS = 0.1;  // the HDL-64E at 10 Hz, when the drive does not say
+
+// The sweep's period: the mean of end - start over the scans.
+double MeanSweepPeriod(const std::filesystem::path& start_file,
+                       const std::filesystem::path& end_file, std::size_t count) {
+  const std::vector<double> starts = ReadTimestamps(start_file);
+  const std::vector<double> ends = ReadTimestamps(end_file);
+  if (starts.size() != count || ends.size() != count) {
+    throw InputError(starts.size() != count ? start_file : end_file,
+                     "lists a different number of samples than the scans: not a sync drive");
+  }
+  double sum = 0.0;
+  int sweeps = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    if (std::isnan(starts[i]) || std::isnan(ends[i])) continue;
+    sum += ends[i] - starts[i];
+    ++sweeps;
+  }
+  const double period = sweeps > 0 ? sum / sweeps : 0.0;
+  if (!(period > 0.01 && period < 1.0)) {
+    throw InputError(end_file, "sweeps last " + std::to_string(period) +
+                                   " s on average: not a spinning LiDAR's start and end times");
+  }
+  return period;
 }
 
 Eigen::Isometry3d RigidFromKeys(const KeyValueFile& calib) {
@@ -145,11 +190,34 @@ Drive LoadKittiRawDrive(const std::filesystem::path& drive_folder,
                                   ? drive_folder / "image_00" / "timestamps.txt"
                                   : image_dir / "timestamps.txt";
   const std::vector<double> frame_times = ReadTimestamps(clock_file);
+  // Each sensor on its own clock (the devkit's readme): OXTS samples at oxts/timestamps.txt;
+  // a scan at velodyne_points/timestamps.txt, the instant the spinning head faced forward, its
+  // points spread over the sweep by azimuth (timestamps_start/end give the sweep's period). The
+  // scanner faces forward about 17 ms before image_00's stamp: stamping the scans with the
+  // image's time would move a map built at 10 m/s by 17 cm along the road.
   const fs::path oxts_times_file = drive_folder / "oxts" / "timestamps.txt";
-  if (ReadTimestamps(oxts_times_file).size() != frame_times.size()) {
-    throw InputError(oxts_times_file, "lists a different number of samples than " +
-                                          clock_file.string() +
-                                          ": not a sync drive");
+  const std::vector<double> oxts_times = ReadTimestamps(oxts_times_file);
+  const auto check_count = [&](const fs::path& file, const std::vector<double>& times) {
+    if (times.size() != frame_times.size()) {
+      throw InputError(file, "lists a different number of samples than " + clock_file.string() +
+                                 ": not a sync drive");
+    }
+  };
+  check_count(oxts_times_file, oxts_times);
+  const fs::path velodyne_dir = drive_folder / "velodyne_points";
+  // Older copies of a drive lack the scanner's own times: its scans then take image_00's.
+  fs::path scan_times_file = clock_file;
+  std::vector<double> scan_times = frame_times;
+  double sweep_period_s = kVelodynePeriodS;
+  if (fs::exists(velodyne_dir / "timestamps.txt")) {
+    scan_times_file = velodyne_dir / "timestamps.txt";
+    scan_times = ReadTimestamps(scan_times_file);
+    check_count(scan_times_file, scan_times);
+    if (fs::exists(velodyne_dir / "timestamps_start.txt") &&
+        fs::exists(velodyne_dir / "timestamps_end.txt")) {
+      sweep_period_s = MeanSweepPeriod(velodyne_dir / "timestamps_start.txt",
+                                       velodyne_dir / "timestamps_end.txt", frame_times.size());
+    }
   }
 
   std::vector<double> pose_times;
@@ -167,23 +235,29 @@ Drive LoadKittiRawDrive(const std::filesystem::path& drive_folder,
         mercator_scale = std::cos(latitude_deg * M_PI / 180.0);
         T_mercator_world = OxtsPose(oxts_file, mercator_scale, nullptr);
       }
-      pose_times.push_back(frame_times[i]);
+      pose_times.push_back(TimeOf(oxts_times, i, oxts_times_file, oxts_file));
       poses.push_back(T_mercator_world.inverse() * OxtsPose(oxts_file, mercator_scale, nullptr));
     }
     const fs::path image = image_dir / "data" / (name + ".png");
     if (fs::exists(image)) {
       const fs::path partner = partner_dir / "data" / (name + ".png");
       if (!fs::exists(partner)) throw InputError(partner, "stereo partner image is missing");
-      drive.frames.push_back({number, frame_times[i], image, partner});
+      drive.frames.push_back({number, TimeOf(frame_times, i, clock_file, image), image, partner});
     }
-    const fs::path scan = drive_folder / "velodyne_points" / "data" / (name + ".bin");
+    const fs::path scan = velodyne_dir / "data" / (name + ".bin");
     if (fs::exists(scan)) {
-      drive.scans.push_back({number, 0, frame_times[i], scan, ScanFileFormat::kBinXyzi});
+      drive.scans.push_back(
+          {number, 0, TimeOf(scan_times, i, scan_times_file, scan), scan, ScanFileFormat::kBinXyzi,
+           sweep_period_s});
     }
   }
   drive.trajectory_file = drive_folder / "oxts" / "data";
   try {
     drive.trajectory = Trajectory(std::move(pose_times), std::move(poses));
+    // The cameras, the scanner and the OXTS run on their own clocks: the first image and scan
+    // may be stamped a little before the first OXTS sample, and a scan's sweep reaches 50 ms
+    // beyond its stamp.
+    drive.trajectory.set_end_tolerance_s(kVelodynePeriodS);
   } catch (const std::invalid_argument& error) {
     throw InputError(drive.trajectory_file, error.what());
   }

@@ -80,4 +80,13 @@ void CropAzimuth(const AzimuthRange& range, LidarScan* scan) {
   scan->Filter(keep);
 }
 
+void SynthesiseSweepTime(double period_s, LidarScan* scan) {
+  scan->time_offset_s.resize(scan->size());
+  for (std::size_t i = 0; i < scan->size(); ++i) {
+    const Eigen::Vector3f& p = scan->points_lidar[i];
+    const double azimuth = std::atan2(static_cast<double>(p.y()), static_cast<double>(p.x()));
+    scan->time_offset_s[i] = static_cast<float>(-azimuth / (2.0 * M_PI) * period_s);
+  }
+}
+
 }  // namespace roadcalib

@@ -38,4 +38,11 @@ struct AzimuthRange {
 // Removes from `scan` the points whose azimuth lies outside `range`.
 void CropAzimuth(const AzimuthRange& range, LidarScan* scan);
 
+// Per-point times for a scan file that has none, from the way a spinning LiDAR takes them: the
+// head turns clockwise seen from above (as a Velodyne's does) once per period_s, and the scan's
+// timestamp is the instant it faces forward (+x, KITTI's timestamps.txt), so a point at azimuth
+// az = atan2(y, x) was taken at t = -az / 2pi * period_s, from -period/2 (behind, at the start
+// of the sweep) through 0 (ahead) to +period/2 (behind again).
+void SynthesiseSweepTime(double period_s, LidarScan* scan);
+
 }  // namespace roadcalib

@@ -165,6 +165,13 @@ Drive LoadNativeDrive(const fs::path& folder, const DriveLoadOptions& options) {
   } catch (const std::invalid_argument& error) {
     throw InputError(drive.trajectory_file, error.what());
   }
+  if (manifest.Has("poses_end_tolerance_s")) {
+    const double tolerance = manifest["poses_end_tolerance_s"].Number();
+    if (!(tolerance >= 0.0 && tolerance <= 1.0)) {
+      manifest["poses_end_tolerance_s"].Fail("expected 0 to 1 seconds");
+    }
+    drive.trajectory.set_end_tolerance_s(tolerance);
+  }
 
   const fs::path frames_file = folder / manifest["frames"].Text();
   std::ifstream frames_in = OpenList(frames_file, "frame list");
@@ -358,6 +365,10 @@ fs::path NativeDriveWriter::Finish() {
     out << YAML::EndMap;
   }
   out << YAML::Key << "poses" << YAML::Value << "poses.txt";
+  if (description_.trajectory.end_tolerance_s() > 0.0) {
+    out << YAML::Key << "poses_end_tolerance_s" << YAML::Value
+        << description_.trajectory.end_tolerance_s();
+  }
   out << YAML::Key << "frames" << YAML::Value << "frames.txt";
   out << YAML::Key << "scans" << YAML::Value << "scans.txt";
   out << YAML::EndMap;

@@ -36,7 +36,15 @@ Trajectory::Trajectory(std::vector<double> times_s, std::vector<Eigen::Isometry3
 }
 
 bool Trajectory::Covers(double t_s) const {
-  return !empty() && t_s >= times_s_.front() && t_s <= times_s_.back();
+  return !empty() && t_s >= times_s_.front() - end_tolerance_s_ &&
+         t_s <= times_s_.back() + end_tolerance_s_;
+}
+
+void Trajectory::set_end_tolerance_s(double seconds) {
+  if (!(seconds >= 0.0 && std::isfinite(seconds))) {
+    throw std::invalid_argument("trajectory end tolerance must be finite and >= 0");
+  }
+  end_tolerance_s_ = seconds;
 }
 
 Eigen::Isometry3d Trajectory::T_world_vehicle(double t_s) const {
@@ -51,9 +59,12 @@ Eigen::Isometry3d Trajectory::T_world_vehicle(double t_s) const {
     }
     throw std::out_of_range(message.str());
   }
+  if (size() == 1) return T_world_vehicle_.front();
+  // Inside: the segment around t_s; within the tolerance beyond an end: the end segment, whose
+  // interpolation parameter then lies outside [0, 1].
   const auto upper = std::upper_bound(times_s_.begin(), times_s_.end(), t_s);
-  if (upper == times_s_.end()) return T_world_vehicle_.back();
-  const std::size_t i1 = static_cast<std::size_t>(upper - times_s_.begin());
+  const std::size_t i1 = std::clamp<std::size_t>(static_cast<std::size_t>(upper - times_s_.begin()),
+                                                 1, size() - 1);
   const std::size_t i0 = i1 - 1;
   const double s = (t_s - times_s_[i0]) / (times_s_[i1] - times_s_[i0]);
   return Interpolate(T_world_vehicle_[i0], T_world_vehicle_[i1], s);

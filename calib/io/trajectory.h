@@ -1,6 +1,9 @@
 // The vehicle trajectory T_world_vehicle(t): time-stamped poses from odometry, interpolated on
 // SE(3) (slerp + lerp) at any time inside them. Asking outside them is an error, not an
-// extrapolation: the local map (paper eq. 2) must not be built from invented poses.
+// extrapolation: the local map (paper eq. 2) must not be built from invented poses. The one
+// exception is a loader's end tolerance, for sensors on their own clocks (KITTI: the first
+// image and scan are stamped a few milliseconds before the first OXTS sample): within it, the
+// end segments' motion is continued.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -20,8 +23,13 @@ class Trajectory {
   double StartTime() const { return times_s_.front(); }
   double EndTime() const { return times_s_.back(); }
   bool Covers(double t_s) const;
+  // Queries up to this far beyond the first and last pose are answered by continuing the end
+  // segment's motion (0 by default: none are).
+  void set_end_tolerance_s(double seconds);
+  double end_tolerance_s() const { return end_tolerance_s_; }
 
-  // The pose at time t_s; throws std::out_of_range when t_s lies outside [StartTime, EndTime].
+  // The pose at time t_s; throws std::out_of_range when t_s lies outside [StartTime, EndTime]
+  // widened by the end tolerance.
   Eigen::Isometry3d T_world_vehicle(double t_s) const;
 
   // Length of the path driven between t0_s and t1_s (clamped to the trajectory), metres.
@@ -37,6 +45,7 @@ class Trajectory {
   std::vector<double> times_s_;
   std::vector<Eigen::Isometry3d> T_world_vehicle_;
   std::vector<double> distance_m_;  // DistanceAtM at each sample
+  double end_tolerance_s_ = 0.0;
 };
 
 }  // namespace roadcalib

@@ -19,22 +19,32 @@ struct WorldPoints {
   std::vector<Eigen::Vector3f> points;
   std::vector<float> intensity;
   std::size_t read = 0;
+  std::size_t outside_poses = 0;
 };
 
 WorldPoints AccumulateScan(const Drive& drive, const ScanRecord& record,
                            const LocalMapOptions& options) {
   const LidarScan scan = drive.LoadScan(record);
+  const Trajectory& trajectory = drive.trajectory;
   const Eigen::Isometry3d T_vehicle_lidar = drive.lidars[record.lidar_index].T_vehicle_lidar;
-  const Eigen::Isometry3d T_world_lidar =
-      drive.trajectory.T_world_vehicle(record.timestamp_s) * T_vehicle_lidar;
   const bool deskew = options.deskew && scan.HasPointTime();
+  WorldPoints out;
+  out.read = scan.size();
+  // Without de-skewing every point takes the pose at the scan's timestamp; a sweep that only
+  // begins inside the poses (KITTI's first scan starts before the first OXTS sample) then has
+  // none, and is left out whole.
+  if (!deskew && !trajectory.Covers(record.timestamp_s)) {
+    out.outside_poses = scan.size();
+    return out;
+  }
+  const Eigen::Isometry3d T_world_lidar =
+      deskew ? Eigen::Isometry3d::Identity()
+             : trajectory.T_world_vehicle(record.timestamp_s) * T_vehicle_lidar;
   // De-skewing: poses on a 0.5 ms grid over the scan (5 mm at 10 m/s), not one per point.
   constexpr double kPoseStepS = 5e-4;
   std::unordered_map<long, Eigen::Isometry3d> pose_cache;
   const float min_range2 = static_cast<float>(options.min_range_m * options.min_range_m);
   const float max_range2 = static_cast<float>(options.max_range_m * options.max_range_m);
-  WorldPoints out;
-  out.read = scan.size();
   out.points.reserve(scan.size());
   out.intensity.reserve(scan.size());
   for (std::size_t i = 0; i < scan.size(); ++i) {
@@ -44,13 +54,15 @@ WorldPoints AccumulateScan(const Drive& drive, const ScanRecord& record,
     const Eigen::Isometry3d* T = &T_world_lidar;
     if (deskew) {
       const long step = std::lround(scan.time_offset_s[i] / kPoseStepS);
+      const double t_s = record.timestamp_s + static_cast<double>(step) * kPoseStepS;
+      // Points the poses do not reach are left out, not given invented poses.
+      if (!trajectory.Covers(t_s)) {
+        ++out.outside_poses;
+        continue;
+      }
       auto found = pose_cache.find(step);
       if (found == pose_cache.end()) {
-        found = pose_cache
-                    .emplace(step, drive.trajectory.T_world_vehicle(record.timestamp_s +
-                                                                    step * kPoseStepS) *
-                                       T_vehicle_lidar)
-                    .first;
+        found = pose_cache.emplace(step, trajectory.T_world_vehicle(t_s) * T_vehicle_lidar).first;
       }
       T = &found->second;
     }
@@ -155,6 +167,7 @@ LocalMap BuildLocalMap(const Drive& drive, const std::vector<double>& image_time
   for (std::size_t k = 0; k < scans.size(); ++k) {
     WorldPoints& w = per_scan[k];
     result.points_read += w.read;
+    result.points_outside_poses += w.outside_poses;
     points.insert(points.end(), w.points.begin(), w.points.end());
     intensity.insert(intensity.end(), w.intensity.begin(), w.intensity.end());
     lidar.insert(lidar.end(), w.points.size(), static_cast<std::uint8_t>(scans[k]->lidar_index));

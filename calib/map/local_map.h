@@ -36,6 +36,7 @@ struct LocalMap {
   PointMap points;               // world frame
   std::size_t scans_used = 0;
   std::size_t points_read = 0;   // before range filtering and voxel down-sampling
+  std::size_t points_outside_poses = 0;  // taken where the trajectory does not reach: left out
   std::vector<LidarIntensityScale> intensity_scales;  // one per LiDAR
   double window_start_m = 0.0;   // the path-distance window(s) covered, from the trajectory start
   double window_end_m = 0.0;
@@ -43,7 +44,7 @@ struct LocalMap {
 
 // Builds the map around the images taken at `image_times_s` (the union of their windows). Scans
 // are read in parallel; the result does not depend on the thread schedule. Throws InputError for
-// unreadable scans and std::out_of_range when a point's time lies outside the trajectory.
+// unreadable scans; points taken outside the trajectory are left out and counted.
 LocalMap BuildLocalMap(const Drive& drive, const std::vector<double>& image_times_s,
                        const LocalMapOptions& options, const ProgressCallback& progress = nullptr);
 

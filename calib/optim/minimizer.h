@@ -17,8 +17,10 @@ struct MinimizerOptions {
   Vector6d lower = (Vector6d() << -0.6, -0.6, -0.6, -0.105, -0.105, -0.105).finished();  // m, rad
   Vector6d upper = -lower;
   Vector6d initial_step = (Vector6d() << 0.05, 0.05, 0.05, 0.009, 0.009, 0.009).finished();
-  Vector6d x_tolerance = (Vector6d() << 1e-4, 1e-4, 1e-4, 2e-5, 2e-5, 2e-5).finished();  // absolute
-  double f_tolerance = 1e-7;  // relative
+  // Absolute: 0.5 mm and 0.003 degree, a tenth of the accuracy the calibration aims at (finer
+  // steps only chase the renders' pixel noise).
+  Vector6d x_tolerance = (Vector6d() << 5e-4, 5e-4, 5e-4, 5e-5, 5e-5, 5e-5).finished();
+  double f_tolerance = 1e-6;  // relative
   int max_evaluations = 400;
   bool Check() const;
 };

@@ -3,6 +3,7 @@
 # standard and Eigen types. Executables that plot call roadcalib_enable_offscreen_gl()
 # (report/CMakeLists.txt), which also links this target.
 roadcalib_add_library(roadcalib_plots SOURCES
+  box_plot.cc
   gl_interpose.cc
   line_plot.cc
   map_view.cc

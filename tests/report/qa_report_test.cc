@@ -9,6 +9,7 @@
 
 #include "calib/io/input_error.h"
 #include "calib/io/kitti_raw.h"
+#include "calib/stereo/disparity.h"
 #include "render/disc_raycaster.h"
 #include "render/geometry/rigid_transform.h"
 #include "tests/test_support.h"
@@ -106,13 +107,9 @@ double RenderImageInformationDistance(const cv::Mat& image, const RenderedView& 
 
 // What the QA overlays show, measured over several frames: the accumulated map rendered with
 // KITTI's calibration is nearer the images in information than when the camera is turned by
-// 2 degrees or moved by 0.4 m about any axis. (Single frames at 1 degree are not reliable: the
-// KITTI scans are not de-skewed, which blurs the map by up to +-0.05 s of motion.)
-void ExpectTruthAlignsBest(const std::string& drive_number, const char* crop,
-                           const std::vector<std::size_t>& frames) {
-  DriveLoadOptions load;
-  if (crop) load.lidar_azimuth_deg = AzimuthRange::Parse(crop);
-  const Drive drive = LoadKittiRawDrive(test::KittiRawDrive(drive_number), load);
+// 2 degrees or moved by 0.4 m about any axis.
+void ExpectTruthAlignsBest(const std::string& drive_number, const std::vector<std::size_t>& frames) {
+  const Drive drive = LoadKittiRawDrive(test::KittiRawDrive(drive_number), DriveLoadOptions{});
   std::vector<double> times;
   for (std::size_t f : frames) times.push_back(drive.frames[f].timestamp_s);
   const LocalMap map = BuildLocalMap(drive, times, LocalMapOptions{});
@@ -145,8 +142,6 @@ void ExpectTruthAlignsBest(const std::string& drive_number, const char* crop,
 
 // With the LiDAR cropped to the rear half no scan sees what the camera sees at its instant, yet
 // the map built from the scans taken after an image covers most of the road in it.
-// (Its alignment is not checked here: on drive 0009 the NID of the rear-cropped map is not
-// lowest at KITTI's calibration, a known limitation of the un-de-skewed KITTI scans; see README.)
 TEST(QaReport, KittiRearCroppedMapCoversTheRoadAheadFromLaterScans) {
   DriveLoadOptions load;
   load.lidar_azimuth_deg = AzimuthRange::Parse("90:270");
@@ -165,7 +160,69 @@ TEST(QaReport, KittiRearCroppedMapCoversTheRoadAheadFromLaterScans) {
 }
 
 TEST(QaReport, KittiUncroppedMapAlignsWithTheImageAtTheTruth) {
-  ExpectTruthAlignsBest("0002", nullptr, {0, 3, 6, 9});
+  ExpectTruthAlignsBest("0002", {0, 3, 6, 9});
+}
+
+// The rear-cropped map is built only from scans taken after each image, up to 3 s later, each
+// placed at its own time and de-skewed over its sweep (KITTI's scans carry no per-point time;
+// the loader gives it from azimuth). Information distance over whole frames of drive 0009 (trees,
+// deep shadows) is too weak a measure there, so geometry is compared: the map's depth, rendered
+// by ray casting, against the depth the stereo pair measures (SGBM), as the median relative
+// difference over the pixels both have between 4 and 25 m. Measured: 5.4 % at KITTI's
+// calibration, lower than at any offset of 1 m or 5 degrees. Not at every offset of 0.4 m or
+// 2 degrees: a lateral shift or a yaw barely changes depth on a flat road, and the map also
+// depends on KITTI's IMU-to-velodyne calibration, which a single scan does not (see README).
+TEST(QaReport, KittiRearCroppedMapMatchesStereoDepthAtTheTruth) {
+  DriveLoadOptions load;
+  load.lidar_azimuth_deg = AzimuthRange::Parse("90:270");
+  const Drive drive = LoadKittiRawDrive(test::KittiRawDrive("0009"), load);
+  const std::vector<std::size_t> frames = {4, 14, 24};
+  std::vector<double> times;
+  std::vector<cv::Mat> stereo_depth;
+  for (std::size_t f : frames) {
+    const StereoFrame& frame = drive.frames[f];
+    times.push_back(frame.timestamp_s);
+    const cv::Mat disparity = ComputeDisparity(drive.LoadImage(frame), drive.LoadImage(frame, true),
+                                               drive.stereo.PartnerIsRight(), DisparityOptions{});
+    cv::Mat depth(disparity.size(), CV_32F, cv::Scalar(0));
+    for (int v = 0; v < depth.rows; ++v) {
+      for (int u = 0; u < depth.cols; ++u) {
+        const float d = disparity.at<float>(v, u);
+        if (d > 0) depth.at<float>(v, u) = static_cast<float>(drive.stereo.DepthFromDisparity(d));
+      }
+    }
+    stereo_depth.push_back(depth);
+  }
+  const LocalMap map = BuildLocalMap(drive, times, LocalMapOptions{});
+  const EmbreeDevice device;
+  const DiscRaycaster raycaster(device, map.points);
+  const auto depth_error_at = [&](const Eigen::Isometry3d& T_cam_vehicle) {
+    std::vector<float> relative;
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+      const Eigen::Isometry3d T_cam_world =
+          T_cam_vehicle * drive.trajectory.T_world_vehicle(times[k]).inverse();
+      const RenderedView view = raycaster.Render(drive.stereo.camera, T_cam_world, RenderOptions{});
+      for (int v = 0; v < view.valid.rows; ++v) {
+        for (int u = 0; u < view.valid.cols; ++u) {
+          const float stereo = stereo_depth[k].at<float>(v, u);
+          if (!view.valid.at<uchar>(v, u) || stereo < 4.0F || stereo > 25.0F) continue;
+          relative.push_back(std::abs(view.depth_m.at<float>(v, u) - stereo) / stereo);
+        }
+      }
+    }
+    std::nth_element(relative.begin(), relative.begin() + relative.size() / 2, relative.end());
+    return relative[relative.size() / 2];
+  };
+  const double truth = depth_error_at(*drive.ground_truth_T_cam_vehicle);
+  EXPECT_LT(truth, 0.06);
+  for (int axis = 0; axis < 6; ++axis) {
+    for (double sign : {-1.0, 1.0}) {
+      Vector6d delta = Vector6d::Zero();
+      delta[axis] = sign * (axis < 3 ? 1.0 : 5.0 * M_PI / 180.0);
+      EXPECT_LT(truth, depth_error_at(FromXyzRpy(delta) * *drive.ground_truth_T_cam_vehicle))
+          << "axis " << axis << " sign " << sign;
+    }
+  }
 }
 
 }  // namespace

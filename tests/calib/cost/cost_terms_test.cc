@@ -54,7 +54,8 @@ class CostTerms : public testing::Test {
         const CostBreakdown off = At(f, delta);
         EXPECT_GT(off.Find(term)->value, truth)
             << term << " along " << kAxes[axis] << (sign > 0 ? "+" : "-");
-        EXPECT_EQ(off.Find(term)->missing, 0) << term << " lost the overlap";
+        EXPECT_EQ(off.Find(term)->missing, 0)
+            << term << " lost the overlap along " << kAxes[axis] << (sign > 0 ? "+" : "-");
       }
     }
   }

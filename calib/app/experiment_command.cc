@@ -1,0 +1,131 @@
+#include "calib/app/experiment_command.h"
+
+#include <fmt/core.h>
+#include <tbb/global_control.h>
+
+#include <memory>
+#include <optional>
+#include <stdexcept>
+
+#include "calib/app/drive_options.h"
+#include "calib/app/terminal_progress.h"
+#include "experiments/workbench/experiment.h"
+#include "experiments/workbench/workbench.h"
+
+namespace roadcalib::app {
+namespace {
+
+struct ExperimentArguments {
+  std::string name;
+  std::string out;
+  std::string size = "quick";
+  DriveArguments drive;  // folder empty: a simulated drive
+  int threads = 0;       // 0: all cores
+  bool list = false;
+};
+
+std::string ExperimentNames() {
+  std::string names;
+  for (const experiments::ExperimentInfo& info : experiments::Experiments()) {
+    names += (names.empty() ? "" : ", ") + info.name;
+  }
+  return names;
+}
+
+// The other camera of the rectified pair: native 0 <-> 1, KITTI 0 <-> 1 and 2 <-> 3.
+int PartnerCamera(int camera, DriveFormat format) {
+  return format == DriveFormat::kNative ? 1 - camera : camera ^ 1;
+}
+
+int RunExperiment(const ExperimentArguments& arguments) {
+  if (arguments.list) {
+    for (const experiments::ExperimentInfo& info : experiments::Experiments()) {
+      fmt::print("{:20} {}\n", info.name, info.description);
+    }
+    return 0;
+  }
+  const experiments::ExperimentInfo* info = experiments::FindExperiment(arguments.name);
+  if (info == nullptr) {
+    throw std::invalid_argument("unknown experiment '" + arguments.name +
+                                "'; expected one of: " + ExperimentNames());
+  }
+  if (arguments.out.empty()) throw std::invalid_argument("--out DIR is required");
+  const experiments::ExperimentSize size = experiments::ParseExperimentSize(arguments.size);
+  std::optional<tbb::global_control> threads;
+  if (arguments.threads > 0) {
+    threads.emplace(tbb::global_control::max_allowed_parallelism,
+                    static_cast<std::size_t>(arguments.threads));
+  }
+  std::filesystem::create_directories(arguments.out);
+  TerminalProgress progress;
+
+  DriveArguments drive_arguments = arguments.drive;
+  if (drive_arguments.folder.empty()) {
+    const sim::SimulationOptions simulation =
+        experiments::SimulatedDriveOptions(size, std::filesystem::path(arguments.out) / "drive");
+    const sim::SimulationResult simulated = sim::Simulate(simulation, progress.Callback());
+    progress.Finish();
+    fmt::print("simulated      {} ({} frames, {:.1f} s)\n", simulated.folder.string(),
+               simulated.frames, simulated.seconds);
+    drive_arguments.folder = simulated.folder.string();
+    drive_arguments.format = "native";
+  }
+  const Drive drive = LoadDriveFromArguments(drive_arguments);
+  std::optional<Drive> partner;
+  if (info->needs_partner) {
+    DriveArguments partner_arguments = drive_arguments;
+    partner_arguments.camera = PartnerCamera(drive_arguments.camera, drive.format);
+    partner = LoadDriveFromArguments(partner_arguments);
+  }
+
+  experiments::ExperimentInput input;
+  input.drive = &drive;
+  input.partner_drive = partner ? &*partner : nullptr;
+  input.size = size;
+  input.out = arguments.out;
+  input.progress = progress.Callback();
+  const experiments::ExperimentOutput output = info->run(input);
+  progress.Finish();
+
+  fmt::print("experiment     {} ({}) on {}\n", info->name, ToString(size), drive.name);
+  for (const std::string& line : output.summary) fmt::print("  {}\n", line);
+  fmt::print("took           {:.1f} s\n", output.seconds);
+  fmt::print("page           {}\n", output.html.string());
+  for (const auto& csv : output.csv) fmt::print("data           {}\n", csv.string());
+  return 0;
+}
+
+}  // namespace
+
+void AddExperimentCommand(CLI::App* app) {
+  auto arguments = std::make_shared<ExperimentArguments>();
+  CLI::App* command = app->add_subcommand(
+      "experiment",
+      "Run one experiment of the workbench (paper Fig. 8, Fig. 9, Table I, ablations) and write "
+      "its CSV data and HTML page");
+  command->add_option("NAME", arguments->name, "experiment name (--list shows them)");
+  command->add_flag("--list", arguments->list, "list the experiments and exit");
+  command->add_option("--out", arguments->out, "output folder");
+  command->add_option("--size", arguments->size, "quick (smoke test) or full (the paper's size)")
+      ->capture_default_str();
+  command->add_option("--drive", arguments->drive.folder,
+                      "drive folder (default: simulate one into OUT/drive)");
+  command->add_option("--format", arguments->drive.format,
+                      "auto | native | kitti-raw | kitti-odometry")
+      ->capture_default_str();
+  command->add_option("--camera", arguments->drive.camera,
+                      "calibrated camera: KITTI 0-3, native 0 or 1 (its partner)")
+      ->capture_default_str();
+  command->add_option("--frames", arguments->drive.frames, "frame numbers A:B");
+  command->add_option("--lidar-azimuth", arguments->drive.lidar_azimuth,
+                      "keep LiDAR points with azimuth MIN:MAX degrees");
+  command->add_option("--poses", arguments->drive.poses, "KITTI odometry: the poses file");
+  command->add_option("--threads", arguments->threads, "worker threads (default: all cores)")
+      ->check(CLI::PositiveNumber);
+  command->callback([arguments]() {
+    const int code = RunExperiment(*arguments);
+    if (code != 0) throw CLI::RuntimeError(code);
+  });
+}
+
+}  // namespace roadcalib::app

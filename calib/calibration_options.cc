@@ -1,0 +1,20 @@
+#include "calib/calibration_options.h"
+
+namespace roadcalib {
+
+bool CalibrationOptions::Check() const {
+  if (schedule.empty()) return false;
+  for (const PyramidLevel& level : schedule) {
+    if (!(level.scale > 0 && level.scale <= 1) || level.blur_sigma_px < 0 ||
+        level.max_evaluations <= 0) {
+      return false;
+    }
+  }
+  return max_restarts >= 0 && restart_improvement >= 0 && min_path_ahead_m >= 0 &&
+         lateral_grid_steps > 0 && plane_first_evaluations > 0 &&
+         selection.Check() && map.Check() && road.Check() && costs.Check() &&
+         minimizer.Check() && visibility_margin_px >= 0 && visibility_refresh_m > 0 &&
+         visibility_refresh_rad > 0 && splat.Check() && sweep.Check();
+}
+
+}  // namespace roadcalib

@@ -1,0 +1,160 @@
+#include "calib/calibration_problem.h"
+
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
+
+#include "calib/map/local_map.h"
+#include "calib/map/road_points.h"
+#include "render/visibility.h"
+
+namespace roadcalib {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point since) {
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+}  // namespace
+
+CalibrationProblem::CalibrationProblem(const Drive& drive, const CalibrationOptions& options,
+                                       const ProgressCallback& progress)
+    : camera_(drive.stereo.camera) {
+  if (!options.Check()) throw std::invalid_argument("CalibrationProblem: invalid options");
+  // 1. Informative images (paper IV-A), among those with road mapped ahead of them.
+  auto start = Clock::now();
+  Drive candidates = drive;
+  const double ahead = std::min(options.min_path_ahead_m, options.map.window_ahead_m);
+  // The map ends with the last scan (KITTI's OXTS may run on well past it).
+  double last_scan_s = drive.trajectory.StartTime();
+  for (const ScanRecord& scan : drive.scans) last_scan_s = std::max(last_scan_s, scan.timestamp_s);
+  const double end_m =
+      drive.trajectory.DistanceAtM(std::min(last_scan_s, drive.trajectory.EndTime()));
+  candidates.frames.clear();
+  for (const StereoFrame& frame : drive.frames) {
+    if (end_m - drive.trajectory.DistanceAtM(frame.timestamp_s) >= ahead) {
+      candidates.frames.push_back(frame);
+    }
+  }
+  if (candidates.frames.empty()) {
+    failure_ = "the drive is too short: no image has " + std::to_string(static_cast<int>(ahead)) +
+               " m of road scanned after it, which the map needs";
+    return;
+  }
+  selection_ = SelectImages(candidates, options.selection, progress);
+  timings_.push_back({"image selection", Seconds(start)});
+  if (!selection_.IsUsable()) {
+    failure_ = "no usable image: " + (selection_.message.empty()
+                                          ? std::string("no road or vanishing point found")
+                                          : selection_.message);
+    return;
+  }
+  start = Clock::now();
+  std::vector<double> times;
+  for (std::size_t k : selection_.selected) {
+    const ImageAnalysis& chosen = selection_.images[k];
+    const auto frame = std::find_if(drive.frames.begin(), drive.frames.end(),
+                                    [&](const StereoFrame& f) {
+                                      return f.frame_index == chosen.frame_index;
+                                    });
+    StereoImages stereo;
+    const ImageAnalysis analysis = AnalyseImage(drive, *frame, options.selection.analysis, &stereo);
+    CostImage image;
+    image.frame_index = frame->frame_index;
+    image.T_vehicle_world = drive.trajectory.T_world_vehicle(frame->timestamp_s).inverse();
+    image.grey = stereo.image;
+    image.road_mask = stereo.road_mask;
+    if (analysis.plane.found) {
+      image.plane = RoadPlaneModel{analysis.plane.normal, analysis.plane.distance_m};
+    }
+    images_.push_back(std::move(image));
+    times.push_back(frame->timestamp_s);
+    frames_.push_back(frame->frame_index);
+    ReportProgress(progress, "preparing images", images_.size(), selection_.selected.size());
+  }
+  timings_.push_back({"image preparation", Seconds(start)});
+
+  // 2. The local map and its road (paper III-B, IV-B).
+  start = Clock::now();
+  const LocalMap map = BuildLocalMap(drive, times, options.map, progress);
+  map_points_ = map.points.size();
+  timings_.push_back({"local map", Seconds(start)});
+  start = Clock::now();
+  ReportProgress(progress, "finding road points", 0, 1);
+  RoadPoints road = ExtractRoadPoints(map.points, drive.trajectory, drive.trajectory.StartTime(),
+                                      drive.trajectory.EndTime(), options.road);
+  ReportProgress(progress, "finding road points", 1, 1);
+  timings_.push_back({"road points", Seconds(start)});
+  if (road.empty()) {
+    failure_ = "no road in the local map: " + road.message;
+    return;
+  }
+  road_map_ = SubsetOf(map.points, road.map_indices);
+  road_voxels_world_ = std::move(road.voxels_world);
+  device_ = std::make_unique<EmbreeDevice>();
+  raycaster_ = std::make_unique<DiscRaycaster>(*device_, road_map_);
+}
+
+CalibrationObjective::CalibrationObjective(const CalibrationProblem& problem,
+                                           const CostOptions& costs, const PyramidLevel& level,
+                                           const CalibrationOptions& options,
+                                           std::vector<std::size_t> image_indices)
+    : problem_(&problem), options_(&options), cost_(costs, problem.road_voxels_world()),
+      renders_(costs.use_edge || costs.use_nid) {
+  if (!problem.usable()) throw std::invalid_argument("CalibrationObjective: " + problem.failure());
+  if (image_indices.empty()) {
+    for (std::size_t i = 0; i < problem.images().size(); ++i) image_indices.push_back(i);
+  }
+  CostLevelOptions level_options;
+  level_options.scale = level.scale;
+  level_options.blur_sigma_px = level.blur_sigma_px;
+  for (std::size_t i : image_indices) {
+    if (i >= problem.images().size()) {
+      throw std::out_of_range("CalibrationObjective: no image " + std::to_string(i));
+    }
+    levels_.push_back(PrepareCostLevel(problem.images()[i], problem.camera(), level_options));
+    if (renders_ && !options.ray_cast) {
+      splats_.push_back(std::make_unique<SplatRenderer>(problem.road_map(), options.splat));
+    }
+  }
+}
+
+CostBreakdown CalibrationObjective::Evaluate(const Eigen::Isometry3d& T_cam_vehicle) {
+  views_.assign(levels_.size(), RenderedView{});
+  if (renders_) {
+    if (!options_->ray_cast) RefreshVisibilityIfFar(T_cam_vehicle);
+    for (std::size_t i = 0; i < levels_.size(); ++i) {
+      RenderOptions render;
+      render.scale = levels_[i].options.scale;
+      render.region = levels_[i].render_region;
+      const Eigen::Isometry3d T_cam_world = T_cam_vehicle * levels_[i].source->T_vehicle_world;
+      views_[i] = options_->ray_cast
+                      ? problem_->raycaster().Render(problem_->camera(), T_cam_world, render)
+                      : splats_[i]->Render(problem_->camera(), T_cam_world, render);
+    }
+  }
+  return cost_.Evaluate(levels_, views_, T_cam_vehicle);
+}
+
+void CalibrationObjective::RefreshVisibilityIfFar(const Eigen::Isometry3d& T_cam_vehicle) {
+  if (visibility_pose_) {
+    const Eigen::Isometry3d moved = visibility_pose_->inverse() * T_cam_vehicle;
+    if (moved.translation().norm() < options_->visibility_refresh_m &&
+        RotationAngle(moved) < options_->visibility_refresh_rad) {
+      return;
+    }
+  }
+  VisibilityOptions visibility;
+  visibility.scale = levels_.front().options.scale;
+  visibility.margin_px = options_->visibility_margin_px;
+  for (std::size_t i = 0; i < levels_.size(); ++i) {
+    splats_[i]->SetVisiblePoints(FindVisiblePoints(problem_->raycaster(), problem_->camera(),
+                                                   T_cam_vehicle * levels_[i].source->T_vehicle_world,
+                                                   visibility));
+  }
+  visibility_pose_ = T_cam_vehicle;
+}
+
+}  // namespace roadcalib

@@ -1,0 +1,89 @@
+// The calibration problem apart from its search: the chosen images, the road of the local map,
+// and f_sum at any candidate extrinsic. The Calibrator (calibrator.h) prepares it once and
+// minimises over it; experiments evaluate it anywhere (cost curves, subsets of the images,
+// other cost options) without preparing it again.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "calib/calibration_options.h"
+#include "calib/cost/cost_function.h"
+#include "calib/io/drive.h"
+#include "render/disc_raycaster.h"
+#include "render/embree/embree_device.h"
+#include "render/splat_renderer.h"
+
+namespace roadcalib {
+
+// Steps 1 and 2 of the Calibrator's recipe. Neither copyable nor movable: the ray caster holds
+// the road map by address.
+class CalibrationProblem {
+ public:
+  // Chooses the images (among those with enough road mapped ahead of them), prepares them,
+  // builds the local map and keeps its road. A drive where that cannot work gives a problem
+  // whose failure() says why; bad input throws as the loaders do.
+  CalibrationProblem(const Drive& drive, const CalibrationOptions& options,
+                     const ProgressCallback& progress = {});
+  CalibrationProblem(const CalibrationProblem&) = delete;
+  CalibrationProblem& operator=(const CalibrationProblem&) = delete;
+
+  const std::string& failure() const { return failure_; }
+  bool usable() const { return failure_.empty(); }
+
+  const PinholeCamera& camera() const { return camera_; }
+  const ImageSelection& selection() const { return selection_; }
+  const std::vector<CostImage>& images() const { return images_; }  // selection order
+  const std::vector<int>& frames() const { return frames_; }
+  std::size_t map_points() const { return map_points_; }
+  const PointMap& road_map() const { return road_map_; }
+  const std::vector<Eigen::Vector3f>& road_voxels_world() const { return road_voxels_world_; }
+  const DiscRaycaster& raycaster() const { return *raycaster_; }
+  const std::vector<StageTiming>& timings() const { return timings_; }
+
+ private:
+  std::string failure_;
+  PinholeCamera camera_;
+  ImageSelection selection_;
+  std::vector<CostImage> images_;
+  std::vector<int> frames_;
+  std::size_t map_points_ = 0;
+  PointMap road_map_;
+  std::vector<Eigen::Vector3f> road_voxels_world_;
+  std::unique_ptr<EmbreeDevice> device_;
+  std::unique_ptr<DiscRaycaster> raycaster_;
+  std::vector<StageTiming> timings_;
+};
+
+// f_sum (eq. 11) at one pyramid level over some of the problem's images: renders the road map
+// into each by splat, over the road points visible near the estimate (found again by ray casting
+// when the estimate has moved far), and sums the costs. A cost set that needs no render (the
+// plane alone) renders nothing.
+class CalibrationObjective {
+ public:
+  // image_indices: into problem.images(); empty means all of them.
+  CalibrationObjective(const CalibrationProblem& problem, const CostOptions& costs,
+                       const PyramidLevel& level, const CalibrationOptions& options,
+                       std::vector<std::size_t> image_indices = {});
+  CostBreakdown Evaluate(const Eigen::Isometry3d& T_cam_vehicle);
+  // The renders of the last evaluation (empty when the costs need none).
+  const std::vector<RenderedView>& views() const { return views_; }
+  const std::vector<CostLevelImage>& levels() const { return levels_; }
+
+ private:
+  void RefreshVisibilityIfFar(const Eigen::Isometry3d& T_cam_vehicle);
+
+  const CalibrationProblem* problem_;
+  const CalibrationOptions* options_;
+  CostFunction cost_;
+  bool renders_;
+  std::vector<CostLevelImage> levels_;
+  std::vector<std::unique_ptr<SplatRenderer>> splats_;
+  std::vector<RenderedView> views_;
+  std::optional<Eigen::Isometry3d> visibility_pose_;
+};
+
+}  // namespace roadcalib

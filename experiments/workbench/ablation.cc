@@ -1,0 +1,206 @@
+// Ablations for cost design (issue 8, item 4): the same calibrations from the same seeded
+// offsets (within 0.3 m and 3 deg, as Fig. 9) with one thing changed at a time, errors against
+// the same reference. Each study writes the runs, a per-variant summary and error box plots.
+#include <fmt/core.h>
+
+#include <chrono>
+
+#include "experiments/workbench/experiments.h"
+#include "experiments/workbench/run_table.h"
+
+namespace roadcalib::experiments {
+namespace {
+
+struct Variant {
+  std::string name;
+  CalibrationOptions options;
+  int global_evaluations = 0;  // > 0: a DIRECT-L first stage (CalibrateFromOffset)
+  int first_images = 0;        // > 0: only the first k images of the base problem
+  bool own_problem = false;    // the selection differs from the base: prepared on its own
+};
+
+struct Study {
+  std::string name;  // file prefix and page name
+  std::string title;
+  std::string introduction;
+  std::vector<Variant> variants;
+};
+
+int RunsFor(ExperimentSize size) { return size == ExperimentSize::kQuick ? 1 : 20; }
+
+ExperimentOutput RunStudy(const ExperimentInput& input, const Study& study,
+                          const CalibrationOptions& base) {
+  const auto start = std::chrono::steady_clock::now();
+  const CalibrationProblem problem(*input.drive, base, input.progress);
+  RequireUsable(problem, *input.drive, study.name);
+  const Reference reference = FindReference(*input.drive, problem, base, input.progress);
+  const int runs = RunsFor(input.size);
+  const std::vector<Vector6d> offsets = UniformOffsets(runs, 0.3, 3.0 * kDegToRad, 1);
+
+  std::vector<RunGroup> groups;
+  for (std::size_t v = 0; v < study.variants.size(); ++v) {
+    const Variant& variant = study.variants[v];
+    std::unique_ptr<CalibrationProblem> own;
+    if (variant.own_problem) {
+      own = std::make_unique<CalibrationProblem>(*input.drive, variant.options, input.progress);
+      RequireUsable(*own, *input.drive, variant.name);
+    } else if (variant.first_images > 0 &&
+               static_cast<std::size_t>(variant.first_images) < problem.images().size()) {
+      own = FirstImages(*input.drive, problem, static_cast<std::size_t>(variant.first_images),
+                        variant.options, input.progress);
+    }
+    const CalibrationProblem& used = own ? *own : problem;
+    RunGroup group{variant.name, {}};
+    const std::string stage =
+        fmt::format("{}, variant {} of {} ({})", study.name, v + 1, study.variants.size(),
+                    variant.name);
+    for (int i = 0; i < runs; ++i) {
+      RunRecord run = CalibrateFromOffset(used, reference, offsets[i], variant.options,
+                                          variant.global_evaluations);
+      run.seed = static_cast<std::uint64_t>(i + 1);
+      ReportRun(input.progress, stage, i + 1, runs, run);
+      group.runs.push_back(run);
+    }
+    groups.push_back(std::move(group));
+  }
+
+  ExperimentOutput output;
+  std::filesystem::create_directories(input.out);
+  output.csv = {input.out / (study.name + "_runs.csv"), input.out / (study.name + "_summary.csv")};
+  RunsCsv(groups).Write(output.csv[0]);
+  const SuccessCriterion success;
+  SummaryCsv(groups, success).Write(output.csv[1]);
+  output.png = WriteErrorBoxPlots(groups, "variant", study.title, input.out, study.name);
+
+  ExperimentPage page(study.title,
+                      study.introduction +
+                          fmt::format(" Drive {}: {} calibrations per variant from the same "
+                                      "random offsets within 0.3 m and 3 deg per axis; errors "
+                                      "against {}. Size: {}.",
+                                      input.drive->name, runs, reference.source,
+                                      ToString(input.size)));
+  page.Section("Errors");
+  page.Figure(output.png[0].filename().string(), "Translation error per variant");
+  page.Figure(output.png[1].filename().string(), "Rotation error per variant");
+  page.Section("Summary");
+  page.Paragraph(fmt::format("Success: within {} m and {} deg of the reference.",
+                             success.translation_m, success.rotation_rad * kRadToDeg));
+  page.Table(SummaryHeader(), SummaryRows(groups, success));
+  page.DataFiles(output.csv);
+  output.html = input.out / (study.name + ".html");
+  page.Write(output.html);
+  for (const auto& row : SummaryRows(groups, success)) {
+    output.summary.push_back(fmt::format("{}: median error {} m, {} deg, success {}, {} s a run",
+                                         row[0], row[3], row[7], row[2], row[11]));
+  }
+  output.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return output;
+}
+
+Variant WithCosts(const std::string& name, const CalibrationOptions& base, bool edge, bool nid,
+                  bool plane) {
+  Variant variant{name, base};
+  variant.options.costs.use_edge = edge;
+  variant.options.costs.use_nid = nid;
+  variant.options.costs.use_plane = plane;
+  return variant;
+}
+
+Variant WithWeight(const std::string& name, const CalibrationOptions& base, double CostOptions::*k,
+                   double factor) {
+  Variant variant{name, base};
+  variant.options.costs.*k *= factor;
+  return variant;
+}
+
+}  // namespace
+
+ExperimentOutput RunCostAblation(const ExperimentInput& input) {
+  const CalibrationOptions base = BaseOptions(input.size);
+  Study study{"ablation_costs", "Ablation: costs, their forms and weights",
+              "Each cost of f_sum (eq. 11) alone and in pairs, the paper's raw edge sum and "
+              "signed plane sum with its weights k = (2, 500, 0.1) (CostOptions::Paper), and "
+              "each default weight divided and multiplied by 5.",
+              {}};
+  study.variants = {
+      WithCosts("all (default)", base, true, true, true),
+      WithCosts("edge", base, true, false, false),
+      WithCosts("NID", base, false, true, false),
+      WithCosts("plane", base, false, false, true),
+      WithCosts("edge+NID", base, true, true, false),
+      WithCosts("edge+plane", base, true, false, true),
+      WithCosts("NID+plane", base, false, true, true),
+  };
+  Variant paper{"paper forms", base};
+  paper.options.costs = CostOptions::Paper();
+  study.variants.push_back(paper);
+  for (const auto& [label, k] : {std::pair{"k_edge", &CostOptions::k_edge},
+                                 std::pair{"k_nid", &CostOptions::k_nid},
+                                 std::pair{"k_plane", &CostOptions::k_plane}}) {
+    study.variants.push_back(WithWeight(std::string(label) + " /5", base, k, 0.2));
+    study.variants.push_back(WithWeight(std::string(label) + " x5", base, k, 5.0));
+  }
+  return RunStudy(input, study, base);
+}
+
+ExperimentOutput RunOptimiserAblation(const ExperimentInput& input) {
+  const CalibrationOptions base = BaseOptions(input.size);
+  Study study{"ablation_optimiser", "Ablation: the optimiser",
+              "The paper's downhill simplex (Nelder-Mead, eq. 12) against NLopt's Sbplx and "
+              "BOBYQA in every stage of the calibrator, and a global first stage (DIRECT-L over "
+              "the search bounds at the coarsest level) before the default local search.",
+              {}};
+  for (const auto& [label, algorithm] :
+       {std::pair{"Nelder-Mead", "LN_NELDERMEAD"}, std::pair{"Sbplx", "LN_SBPLX"},
+        std::pair{"BOBYQA", "LN_BOBYQA"}}) {
+    Variant variant{label, base};
+    variant.options.minimizer.algorithm = algorithm;
+    study.variants.push_back(variant);
+  }
+  Variant global{"DIRECT-L + Nelder-Mead", base};
+  global.global_evaluations = input.size == ExperimentSize::kQuick ? 30 : 400;
+  study.variants.push_back(global);
+  return RunStudy(input, study, base);
+}
+
+ExperimentOutput RunRendererAblation(const ExperimentInput& input) {
+  const CalibrationOptions base = BaseOptions(input.size);
+  Study study{"ablation_renderer", "Ablation: the renderer",
+              "The road map rendered for every evaluation by the z-buffered splat (the default) "
+              "or by Embree ray casting of its surface discs (the reference, slower).",
+              {}};
+  study.variants.push_back(Variant{"splat", base});
+  Variant ray_cast{"ray cast", base};
+  ray_cast.options.ray_cast = true;
+  study.variants.push_back(ray_cast);
+  return RunStudy(input, study, base);
+}
+
+ExperimentOutput RunImagesAblation(const ExperimentInput& input) {
+  CalibrationOptions base = BaseOptions(input.size);
+  const int most = input.size == ExperimentSize::kQuick ? 2 : 5;
+  base.selection.choice.count = most;
+  Study study{"ablation_images", "Ablation: number, spacing and choice of images",
+              "The first k informative images (utility order), the paper's choice of the K "
+              "highest utilities without spacing (often neighbouring frames of one stretch of "
+              "road), and K images chosen at random (the paper's last row of Fig. 8).",
+              {}};
+  for (int k = 1; k <= most; ++k) {
+    Variant variant{fmt::format("{} spaced", k), base};
+    variant.first_images = k;
+    study.variants.push_back(variant);
+  }
+  Variant unspaced{fmt::format("{} unspaced", most), base};
+  unspaced.options.selection.choice.min_spacing_s = 0.0;
+  unspaced.options.selection.choice.min_spacing_m = 0.0;
+  unspaced.own_problem = true;
+  study.variants.push_back(unspaced);
+  Variant random{fmt::format("{} random", most), base};
+  random.options.selection.choice.random = true;
+  random.own_problem = true;
+  study.variants.push_back(random);
+  return RunStudy(input, study, base);
+}
+
+}  // namespace roadcalib::experiments

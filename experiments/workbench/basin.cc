@@ -1,0 +1,129 @@
+// The basin of convergence (issue 8, item 4): the success rate of the calibration against the
+// size of the initial offset, from 0.1 m and 1 deg to 1 m and 10 deg (the two grow together).
+// Offsets have exactly that size in random directions; the search bounds are widened to hold
+// them (the defaults, +-0.6 m and +-6 deg, would cut the larger ones off).
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <chrono>
+
+#include "experiments/workbench/experiments.h"
+#include "experiments/workbench/run_table.h"
+#include "report/plots/line_plot.h"
+
+namespace roadcalib::experiments {
+namespace {
+
+struct BasinConfig {
+  std::vector<double> sizes = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0};  // m
+  double deg_per_m = 10.0;  // rotation offset per metre of translation offset
+  int runs = 20;            // per size
+};
+
+BasinConfig ConfigFor(ExperimentSize size) {
+  BasinConfig config;
+  if (size == ExperimentSize::kQuick) {
+    config.sizes = {0.1, 0.5};
+    config.runs = 1;
+  }
+  return config;
+}
+
+}  // namespace
+
+ExperimentOutput RunBasin(const ExperimentInput& input) {
+  const auto start = std::chrono::steady_clock::now();
+  const BasinConfig config = ConfigFor(input.size);
+  const CalibrationOptions base = BaseOptions(input.size);
+  const CalibrationProblem problem(*input.drive, base, input.progress);
+  RequireUsable(problem, *input.drive, "basin");
+  const Reference reference = FindReference(*input.drive, problem, base, input.progress);
+
+  std::vector<RunGroup> groups;
+  for (std::size_t s = 0; s < config.sizes.size(); ++s) {
+    const double t_m = config.sizes[s];
+    const double r_rad = t_m * config.deg_per_m * kDegToRad;
+    CalibrationOptions options = base;
+    for (int a = 0; a < 6; ++a) {
+      const double reach = 1.5 * (a < 3 ? t_m : r_rad);
+      options.minimizer.upper[a] = std::max(options.minimizer.upper[a], reach);
+      options.minimizer.lower[a] = -options.minimizer.upper[a];
+    }
+    RunGroup group{fmt::format("{:.1f} m {:.0f} deg", t_m, r_rad * kRadToDeg), {}};
+    const std::string stage = fmt::format("basin, offset {} of {} ({})", s + 1,
+                                          config.sizes.size(), group.label);
+    const std::vector<Vector6d> offsets = OffsetsOfSize(config.runs, t_m, r_rad, 1);
+    for (int i = 0; i < config.runs; ++i) {
+      RunRecord run = CalibrateFromOffset(problem, reference, offsets[i], options);
+      run.seed = static_cast<std::uint64_t>(i + 1);
+      ReportRun(input.progress, stage, i + 1, config.runs, run);
+      group.runs.push_back(run);
+    }
+    groups.push_back(std::move(group));
+  }
+
+  ExperimentOutput output;
+  std::filesystem::create_directories(input.out);
+  output.csv = {input.out / "basin_runs.csv", input.out / "basin_summary.csv"};
+  RunsCsv(groups).Write(output.csv[0]);
+  const SuccessCriterion success;
+  SummaryCsv(groups, success).Write(output.csv[1]);
+
+  plots::LinePlot rate;
+  rate.title = "Basin of convergence";
+  rate.x_label = fmt::format("initial offset [m] (and {} deg per m)", config.deg_per_m);
+  rate.y_label = "success rate";
+  rate.legend_position = plots::LegendPosition::kTopRight;
+  plots::Series series;
+  series.markers = true;
+  for (std::size_t s = 0; s < groups.size(); ++s) {
+    int successes = 0;
+    for (const RunRecord& run : groups[s].runs) successes += success.Accepts(run.error) ? 1 : 0;
+    series.x.push_back(config.sizes[s]);
+    series.y.push_back(static_cast<double>(successes) / static_cast<double>(groups[s].runs.size()));
+  }
+  // The line of every run succeeding keeps the axis at 0..1 even when the rate is flat.
+  plots::Series all;
+  all.name = "every run";
+  all.x = {config.sizes.front(), config.sizes.back()};
+  all.y = {1.0, 1.0};
+  all.color_rgb = Eigen::Vector3d(0.7, 0.7, 0.7);
+  all.line_width_px = 1.0;
+  series.name = "success rate";
+  rate.series = {series, all};
+  output.png = {input.out / "basin_success.png"};
+  plots::WriteLinePlot(rate, output.png[0]);
+  for (const auto& png : WriteErrorBoxPlots(groups, "initial offset", "Basin", input.out,
+                                            "basin")) {
+    output.png.push_back(png);
+  }
+
+  ExperimentPage page(
+      "Basin of convergence",
+      fmt::format("Drive {}: {} calibrations per offset size from offsets of exactly that size "
+                  "(translation norm, and rotation angle at {} deg per m) in random directions; "
+                  "the search bounds are widened to 1.5 times the offset where the defaults are "
+                  "smaller. Errors against {}. Size: {}.",
+                  input.drive->name, config.runs, config.deg_per_m, reference.source,
+                  ToString(input.size)));
+  page.Section("Success rate");
+  page.Paragraph(fmt::format("Success: within {} m and {} deg of the reference.",
+                             success.translation_m, success.rotation_rad * kRadToDeg));
+  page.Figure(output.png[0].filename().string(), "Success rate against the initial offset");
+  page.Section("Errors");
+  page.Figure(output.png[1].filename().string(), "Translation error per offset size");
+  page.Figure(output.png[2].filename().string(), "Rotation error per offset size");
+  page.Table(SummaryHeader(), SummaryRows(groups, success));
+  page.DataFiles(output.csv);
+  output.html = input.out / "basin.html";
+  page.Write(output.html);
+  for (const auto& row : SummaryRows(groups, success)) {
+    output.summary.push_back(fmt::format("offset {}: success {}, median error {} m, {} deg",
+                                         row[0], row[2], row[3], row[7]));
+  }
+  output.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return output;
+}
+
+}  // namespace roadcalib::experiments

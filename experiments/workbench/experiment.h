@@ -1,0 +1,54 @@
+// The experiments workbench (issue 8): programs that reproduce the paper's evaluation (Fig. 8,
+// Fig. 9, Table I) and ablations for cost design. Each experiment runs on one drive (a simulated
+// one unless the user gives another), writes its data as CSV and an HTML page with its plots
+// into one folder, and reports progress through a callback (the library never prints).
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "calib/io/drive.h"
+#include "render/common/progress.h"
+
+namespace roadcalib::experiments {
+
+// quick: a smoke test's size (seconds to a minute on 2 cores, numbers not meaningful);
+// full: the paper's size (hours; docs/experiments.md gives each one's estimated run time).
+enum class ExperimentSize { kQuick, kFull };
+ExperimentSize ParseExperimentSize(const std::string& text);  // throws std::invalid_argument
+std::string ToString(ExperimentSize size);
+
+struct ExperimentInput {
+  const Drive* drive = nullptr;  // the calibrated camera
+  // The same drive with the stereo partner as the calibrated camera (Table I needs both);
+  // only set for experiments whose needs_partner is true.
+  const Drive* partner_drive = nullptr;
+  ExperimentSize size = ExperimentSize::kQuick;
+  std::filesystem::path out;  // created when missing; files in it are overwritten
+  ProgressCallback progress;
+};
+
+struct ExperimentOutput {
+  std::filesystem::path html;
+  std::vector<std::filesystem::path> csv;
+  std::vector<std::filesystem::path> png;
+  std::vector<std::string> summary;  // a few lines worth printing at the end
+  double seconds = 0.0;              // wall time
+};
+
+struct ExperimentInfo {
+  std::string name;  // the command's NAME
+  std::string description;
+  bool needs_partner = false;
+  std::function<ExperimentOutput(const ExperimentInput&)> run;
+};
+
+// Every experiment, in the order of docs/experiments.md.
+const std::vector<ExperimentInfo>& Experiments();
+// nullptr when no experiment has that name.
+const ExperimentInfo* FindExperiment(const std::string& name);
+
+}  // namespace roadcalib::experiments

@@ -1,0 +1,17 @@
+// The experiments, one function each (experiment.h lists them by name for the command).
+#pragma once
+
+#include "experiments/workbench/experiment.h"
+
+namespace roadcalib::experiments {
+
+ExperimentOutput RunSensitivity(const ExperimentInput& input);         // Fig. 8
+ExperimentOutput RunRepeatability(const ExperimentInput& input);       // Fig. 9
+ExperimentOutput RunStereoConsistency(const ExperimentInput& input);   // Table I
+ExperimentOutput RunCostAblation(const ExperimentInput& input);        // costs, forms, weights
+ExperimentOutput RunOptimiserAblation(const ExperimentInput& input);   // NLopt algorithms
+ExperimentOutput RunRendererAblation(const ExperimentInput& input);    // splat or ray cast
+ExperimentOutput RunImagesAblation(const ExperimentInput& input);      // number, spacing, choice
+ExperimentOutput RunBasin(const ExperimentInput& input);               // success vs offset size
+
+}  // namespace roadcalib::experiments

@@ -1,0 +1,104 @@
+#include "experiments/workbench/output.h"
+
+#include <fmt/core.h>
+
+#include <fstream>
+#include <stdexcept>
+
+#include "report/html.h"
+
+namespace roadcalib::experiments {
+namespace {
+
+// CSV quoting (RFC 4180): only cells with a comma, a quote or a line break.
+std::string CsvCell(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (const char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+void WriteText(const std::string& text, const std::filesystem::path& file) {
+  std::ofstream out(file);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + file.string());
+}
+
+}  // namespace
+
+// value + 0.0 turns -0 (a negated zero) into 0, which reads better in a table.
+std::string Number(double value) { return fmt::format("{:.9g}", value + 0.0); }
+
+std::string Fixed(double value, int decimals) {
+  return fmt::format("{:.{}f}", value + 0.0, decimals);
+}
+
+CsvTable::CsvTable(std::vector<std::string> header) : header_(std::move(header)) {}
+
+void CsvTable::AddRow(std::vector<std::string> row) {
+  if (row.size() != header_.size()) {
+    throw std::invalid_argument("CsvTable: a row of " + std::to_string(row.size()) +
+                                " cells for " + std::to_string(header_.size()) + " columns");
+  }
+  rows_.push_back(std::move(row));
+}
+
+void CsvTable::Write(const std::filesystem::path& file) const {
+  std::string text;
+  const auto line = [&](const std::vector<std::string>& cells) {
+    for (std::size_t i = 0; i < cells.size(); ++i) text += (i ? "," : "") + CsvCell(cells[i]);
+    text += "\n";
+  };
+  line(header_);
+  for (const auto& row : rows_) line(row);
+  WriteText(text, file);
+}
+
+ExperimentPage::ExperimentPage(const std::string& title, const std::string& introduction)
+    : title_(title) {
+  body_ += "<h1>" + HtmlEscape(title) + "</h1>\n";
+  Paragraph(introduction);
+}
+
+void ExperimentPage::Section(const std::string& heading) {
+  body_ += "<h2>" + HtmlEscape(heading) + "</h2>\n";
+}
+
+void ExperimentPage::Paragraph(const std::string& text) {
+  body_ += "<p>" + HtmlEscape(text) + "</p>\n";
+}
+
+void ExperimentPage::Figure(const std::string& png, const std::string& caption) {
+  body_ += "<figure><img src=\"" + HtmlEscape(png) + "\" alt=\"" + HtmlEscape(caption) +
+           "\"><figcaption>" + HtmlEscape(caption) + "</figcaption></figure>\n";
+}
+
+void ExperimentPage::Table(const std::vector<std::string>& header,
+                           const std::vector<std::vector<std::string>>& rows) {
+  body_ += "<table>\n<tr>";
+  for (const std::string& cell : header) body_ += "<th>" + HtmlEscape(cell) + "</th>";
+  body_ += "</tr>\n";
+  for (const auto& row : rows) {
+    body_ += "<tr>";
+    for (const std::string& cell : row) body_ += "<td>" + HtmlEscape(cell) + "</td>";
+    body_ += "</tr>\n";
+  }
+  body_ += "</table>\n";
+}
+
+void ExperimentPage::DataFiles(const std::vector<std::filesystem::path>& csv) {
+  Section("Data");
+  body_ += "<ul>\n";
+  for (const std::filesystem::path& file : csv) {
+    const std::string name = file.filename().string();
+    body_ += "<li><a href=\"" + HtmlEscape(name) + "\">" + HtmlEscape(name) + "</a></li>\n";
+  }
+  body_ += "</ul>\n";
+}
+
+void ExperimentPage::Write(const std::filesystem::path& html) const {
+  WriteText(HtmlHead(title_) + "<body>\n" + body_ + "</body>\n</html>\n", html);
+}
+
+}  // namespace roadcalib::experiments

@@ -1,0 +1,47 @@
+// The experiments' files: CSV tables of the measured numbers and one HTML page per experiment
+// with its plots, tables and links to the CSV (relative links: the folder works offline).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace roadcalib::experiments {
+
+// A number as CSV and page text: 9 significant digits ("nan"/"inf" are kept visible, so that
+// the smoke tests catch them).
+std::string Number(double value);
+std::string Fixed(double value, int decimals);
+
+class CsvTable {
+ public:
+  explicit CsvTable(std::vector<std::string> header);
+  // Throws std::invalid_argument when the row's width differs from the header's.
+  void AddRow(std::vector<std::string> row);
+  std::size_t rows() const { return rows_.size(); }
+  // Writes the header and the rows; throws std::runtime_error naming the file on failure.
+  void Write(const std::filesystem::path& file) const;
+
+ private:
+  std::vector<std::string> header_;
+  std::vector<std::vector<std::string>> rows_;
+};
+
+class ExperimentPage {
+ public:
+  ExperimentPage(const std::string& title, const std::string& introduction);
+  void Section(const std::string& heading);
+  void Paragraph(const std::string& text);  // escaped
+  // `png` is a file name in the page's folder.
+  void Figure(const std::string& png, const std::string& caption);
+  void Table(const std::vector<std::string>& header,
+             const std::vector<std::vector<std::string>>& rows);
+  void DataFiles(const std::vector<std::filesystem::path>& csv);  // links by file name
+  void Write(const std::filesystem::path& html) const;
+
+ private:
+  std::string title_;
+  std::string body_;
+};
+
+}  // namespace roadcalib::experiments

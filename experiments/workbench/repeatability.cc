@@ -1,0 +1,98 @@
+// Repeatability (the paper's Fig. 9): N calibrations from random initial offsets within 0.3 m
+// and 3 degrees per axis, for 1 to K of the informative images (the first k of the selection,
+// in utility order); box plots of the translation and rotation errors per number of images.
+#include <fmt/core.h>
+
+#include <chrono>
+
+#include "experiments/workbench/experiments.h"
+#include "experiments/workbench/run_table.h"
+
+namespace roadcalib::experiments {
+namespace {
+
+struct RepeatabilityConfig {
+  int runs = 40;       // the paper: 40
+  int max_images = 5;  // the paper: 1 to 5
+  double offset_m = 0.3;
+  double offset_rad = 3.0 * kDegToRad;
+  std::uint64_t first_seed = 1;
+};
+
+RepeatabilityConfig ConfigFor(ExperimentSize size) {
+  RepeatabilityConfig config;
+  if (size == ExperimentSize::kQuick) {
+    config.runs = 2;
+    config.max_images = 2;
+  }
+  return config;
+}
+
+}  // namespace
+
+ExperimentOutput RunRepeatability(const ExperimentInput& input) {
+  const auto start = std::chrono::steady_clock::now();
+  const RepeatabilityConfig config = ConfigFor(input.size);
+  CalibrationOptions options = BaseOptions(input.size);
+  options.selection.choice.count = config.max_images;
+  const CalibrationProblem all(*input.drive, options, input.progress);
+  RequireUsable(all, *input.drive, "repeatability");
+  const Reference reference = FindReference(*input.drive, all, options, input.progress);
+  const std::vector<Vector6d> offsets =
+      UniformOffsets(config.runs, config.offset_m, config.offset_rad, config.first_seed);
+
+  std::vector<RunGroup> groups;
+  const std::size_t images = all.images().size();
+  for (std::size_t k = 1; k <= images; ++k) {
+    const std::unique_ptr<CalibrationProblem> subset =
+        k == images ? nullptr : FirstImages(*input.drive, all, k, options, input.progress);
+    const CalibrationProblem& problem = subset ? *subset : all;
+    RunGroup group{std::to_string(k), {}};
+    const std::string stage = fmt::format("repeatability, {} of {} images", k, images);
+    for (int i = 0; i < config.runs; ++i) {
+      RunRecord run = CalibrateFromOffset(problem, reference, offsets[i], options);
+      run.seed = config.first_seed + static_cast<std::uint64_t>(i);
+      ReportRun(input.progress, stage, i + 1, config.runs, run);
+      group.runs.push_back(run);
+    }
+    groups.push_back(std::move(group));
+  }
+
+  ExperimentOutput output;
+  std::filesystem::create_directories(input.out);
+  output.csv = {input.out / "repeatability_runs.csv", input.out / "repeatability_summary.csv"};
+  RunsCsv(groups).Write(output.csv[0]);
+  const SuccessCriterion success;
+  SummaryCsv(groups, success).Write(output.csv[1]);
+  output.png = WriteErrorBoxPlots(groups, "number of images", "Repeatability", input.out,
+                                  "repeatability");
+
+  ExperimentPage page(
+      "Repeatability against the number of images (Fig. 9)",
+      fmt::format("Drive {}: {} calibrations from random initial offsets within {} m and {} deg "
+                  "per axis, for 1 to {} of the informative images (the first k of the "
+                  "selection, in utility order). Errors are measured against {}. The box spans "
+                  "the 25th to 75th percentile, the red line is the median. Size: {}.",
+                  input.drive->name, config.runs, config.offset_m, config.offset_rad * kRadToDeg,
+                  images, reference.source, ToString(input.size)));
+  page.Section("Errors");
+  page.Figure(output.png[0].filename().string(), "Translation error per number of images");
+  page.Figure(output.png[1].filename().string(), "Rotation error per number of images");
+  page.Section("Summary");
+  page.Paragraph(fmt::format("Success: within {} m and {} deg of the reference.",
+                             success.translation_m, success.rotation_rad * kRadToDeg));
+  page.Table(SummaryHeader(), SummaryRows(groups, success));
+  page.DataFiles(output.csv);
+  output.html = input.out / "repeatability.html";
+  page.Write(output.html);
+
+  for (const auto& row : SummaryRows(groups, success)) {
+    output.summary.push_back(fmt::format("{} images: median error {} m, {} deg, success {}",
+                                         row[0], row[3], row[7], row[2]));
+  }
+  output.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return output;
+}
+
+}  // namespace roadcalib::experiments

@@ -1,0 +1,61 @@
+// `roadcalib experiment` as a user runs it: the list, bad input, and one quick experiment on a
+// drive given on the command line.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "tests/app/run_roadcalib.h"
+#include "tests/render/sim/sim_test_drive.h"
+#include "tests/test_support.h"
+
+namespace roadcalib {
+namespace {
+
+using test::RunRoadcalib;
+
+TEST(ExperimentCommand, ListsTheExperiments) {
+  const auto result = RunRoadcalib("experiment --list");
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  for (const char* name : {"sensitivity", "repeatability", "stereo", "ablation-costs",
+                           "ablation-optimiser", "ablation-renderer", "ablation-images", "basin"}) {
+    EXPECT_NE(result.output.find(name), std::string::npos) << name;
+  }
+}
+
+TEST(ExperimentCommand, AnUnknownExperimentNamesTheKnownOnesAndExitsTwo) {
+  const auto out = test::ScratchDir("experiment_command_unknown");
+  const auto result = RunRoadcalib("experiment fig10 --out " + out.string());
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("unknown experiment 'fig10'; expected one of: sensitivity"),
+            std::string::npos)
+      << result.output;
+}
+
+TEST(ExperimentCommand, AMissingDriveOrSizeExitsTwo) {
+  const auto out = test::ScratchDir("experiment_command_missing");
+  auto result = RunRoadcalib("experiment repeatability --out " + out.string() + " --drive " +
+                             (out / "no_such_drive").string());
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("no_such_drive"), std::string::npos) << result.output;
+  result = RunRoadcalib("experiment repeatability --out " + out.string() + " --size huge");
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("size 'huge' is not quick or full"), std::string::npos)
+      << result.output;
+}
+
+TEST(ExperimentCommand, RunsTheRendererAblationOnTheDriveGiven) {
+  const auto& drive = sim::test::CalibrationTestDrive();
+  const auto out = test::ScratchDir("experiment_command_renderer");
+  const auto result = RunRoadcalib("experiment ablation-renderer --threads 2 --drive " +
+                                   drive.result.folder.string() + " --out " + out.string());
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("ablation_renderer, variant 2 of 2 (ray cast)"), std::string::npos)
+      << result.output;
+  EXPECT_NE(result.output.find("page           "), std::string::npos) << result.output;
+  EXPECT_TRUE(std::filesystem::is_regular_file(out / "ablation_renderer.html"));
+  EXPECT_TRUE(std::filesystem::is_regular_file(out / "ablation_renderer_runs.csv"));
+  EXPECT_TRUE(std::filesystem::is_regular_file(out / "ablation_renderer_translation.png"));
+}
+
+}  // namespace
+}  // namespace roadcalib

@@ -1,0 +1,172 @@
+// Smoke tests of the experiments at their quick size on the shared 6 s simulated drive: each
+// writes its page, plots and CSV, with the rows expected and finite numbers. What the numbers
+// say is the full size's business (docs/experiments.md), not a test's.
+#include <gtest/gtest.h>
+
+#include "calib/io/native_drive.h"
+#include "experiments/workbench/experiment.h"
+#include "experiments/workbench/workbench.h"
+#include "tests/experiments/experiment_outputs.h"
+#include "tests/render/sim/sim_test_drive.h"
+#include "tests/test_support.h"
+
+namespace roadcalib::experiments {
+namespace {
+
+using test::Csv;
+using test::NumbersAreFinite;
+using test::PageShowsOutputs;
+using test::ReadCsv;
+
+const std::vector<std::string> kRunNumbers = {
+    "offset_x_m", "offset_yaw_deg", "initial_translation_error_m", "initial_rotation_error_deg",
+    "translation_error_m", "rotation_error_deg", "error_x_m", "error_y_m", "error_z_m",
+    "error_roll_deg", "error_pitch_deg", "error_yaw_deg", "evaluations", "final_cost", "seconds"};
+const std::vector<std::string> kSummaryNumbers = {
+    "runs", "success_rate", "translation_error_median_m", "translation_error_max_m",
+    "rotation_error_median_deg", "rotation_error_max_deg", "mean_seconds"};
+
+ExperimentOutput RunQuick(const std::string& name, const std::string& folder,
+                          const Drive* partner = nullptr) {
+  const ExperimentInfo* info = FindExperiment(name);
+  EXPECT_NE(info, nullptr) << name;
+  ExperimentInput input;
+  input.drive = &sim::test::CalibrationTestDrive().drive;
+  input.partner_drive = partner;
+  input.size = ExperimentSize::kQuick;
+  input.out = roadcalib::test::ScratchDir(folder);
+  return info->run(input);
+}
+
+// Errors are distances: >= 0, and a success rate lies in [0, 1].
+void ExpectSaneRuns(const ExperimentOutput& output, std::size_t runs, std::size_t groups) {
+  ASSERT_EQ(output.csv.size(), 2u);
+  const Csv csv = ReadCsv(output.csv[0]);
+  EXPECT_EQ(csv.rows.size(), runs);
+  EXPECT_TRUE(NumbersAreFinite(csv, kRunNumbers));
+  for (const auto& row : csv.rows) {
+    EXPECT_GE(std::stod(row[csv.Column("translation_error_m")]), 0.0);
+    EXPECT_GE(std::stod(row[csv.Column("rotation_error_deg")]), 0.0);
+    EXPECT_GT(std::stoi(row[csv.Column("evaluations")]), 0);
+  }
+  const Csv summary = ReadCsv(output.csv[1]);
+  EXPECT_EQ(summary.rows.size(), groups);
+  EXPECT_TRUE(NumbersAreFinite(summary, kSummaryNumbers));
+  for (const auto& row : summary.rows) {
+    const double rate = std::stod(row[summary.Column("success_rate")]);
+    EXPECT_GE(rate, 0.0);
+    EXPECT_LE(rate, 1.0);
+  }
+  EXPECT_TRUE(PageShowsOutputs(output));
+  EXPECT_GT(output.seconds, 0.0);
+}
+
+TEST(Experiments, EveryNameIsFoundAndUnknownOnesAreNot) {
+  EXPECT_EQ(Experiments().size(), 8u);
+  for (const ExperimentInfo& info : Experiments()) EXPECT_EQ(FindExperiment(info.name), &info);
+  EXPECT_EQ(FindExperiment("no-such-experiment"), nullptr);
+  EXPECT_THROW(ParseExperimentSize("medium"), std::invalid_argument);
+}
+
+TEST(Experiments, RepeatabilityQuick) {
+  // 2 runs for each of 1 and 2 images.
+  ExpectSaneRuns(RunQuick("repeatability", "experiment_repeatability"), 4, 2);
+}
+
+TEST(Experiments, SensitivityQuick) {
+  const ExperimentOutput output = RunQuick("sensitivity", "experiment_sensitivity");
+  ASSERT_EQ(output.csv.size(), 1u);
+  const Csv csv = ReadCsv(output.csv[0]);
+  // 2 selections x 2 image counts x 6 axes x (2 * 2 + 1) offsets.
+  EXPECT_EQ(csv.rows.size(), 2u * 2 * 6 * 5);
+  EXPECT_TRUE(NumbersAreFinite(csv, {"images", "offset", "edge", "nid", "plane", "f_sum"}));
+  EXPECT_EQ(output.png.size(), 4u);
+  EXPECT_TRUE(PageShowsOutputs(output));
+}
+
+TEST(Experiments, StereoQuick) {
+  const auto& test_drive = sim::test::CalibrationTestDrive();
+  DriveLoadOptions right;
+  right.camera = 1;
+  const Drive partner = LoadNativeDrive(test_drive.result.folder, right);
+  const ExperimentOutput output = RunQuick("stereo", "experiment_stereo", &partner);
+  ASSERT_EQ(output.csv.size(), 3u);
+  const Csv table = ReadCsv(output.csv[0]);
+  EXPECT_EQ(table.rows.size(), 5u);
+  EXPECT_TRUE(NumbersAreFinite(table, {"x_m", "y_m", "z_m", "roll_deg", "pitch_deg", "yaw_deg"}));
+  // The expected difference is the baseline: its length in the vehicle frame.
+  const auto& expected = table.rows[3];
+  const double baseline = std::hypot(std::stod(expected[1]), std::stod(expected[2]),
+                                     std::stod(expected[3]));
+  EXPECT_NEAR(baseline, test_drive.drive.stereo.BaselineM(), 1e-6);
+  const Csv summary = ReadCsv(output.csv[1]);
+  EXPECT_EQ(summary.rows.size(), 2u);
+  EXPECT_TRUE(NumbersAreFinite(summary, {"evaluations", "final_cost", "seconds",
+                                         "translation_error_vs_truth_m"}));
+  const Csv relative = ReadCsv(output.csv[2]);
+  ASSERT_EQ(relative.rows.size(), 1u);
+  EXPECT_TRUE(NumbersAreFinite(relative, {"translation_error_m", "rotation_error_deg"}));
+  EXPECT_GE(std::stod(relative.rows[0][0]), 0.0);
+  EXPECT_TRUE(PageShowsOutputs(output));
+}
+
+TEST(Experiments, StereoWithoutThePartnerDriveIsRefused) {
+  const Drive drive;
+  ExperimentInput input;
+  input.drive = &drive;
+  input.out = roadcalib::test::ScratchDir("experiment_stereo_no_partner");
+  EXPECT_THROW(FindExperiment("stereo")->run(input), std::invalid_argument);
+}
+
+TEST(Experiments, CostAblationQuick) {
+  // all, 3 alone, 3 pairs, paper forms, 3 weights x 2; one run each.
+  ExpectSaneRuns(RunQuick("ablation-costs", "experiment_ablation_costs"), 14, 14);
+}
+
+TEST(Experiments, OptimiserAblationQuick) {
+  ExpectSaneRuns(RunQuick("ablation-optimiser", "experiment_ablation_optimiser"), 4, 4);
+}
+
+TEST(Experiments, RendererAblationQuick) {
+  ExpectSaneRuns(RunQuick("ablation-renderer", "experiment_ablation_renderer"), 2, 2);
+}
+
+TEST(Experiments, ImagesAblationQuick) {
+  // 1 and 2 spaced, 2 unspaced, 2 random.
+  ExpectSaneRuns(RunQuick("ablation-images", "experiment_ablation_images"), 4, 4);
+}
+
+TEST(Experiments, BasinQuick) {
+  const ExperimentOutput output = RunQuick("basin", "experiment_basin");
+  ExpectSaneRuns(output, 2, 2);
+  // The offsets have the sizes asked for: 0.1 m and 0.5 m.
+  const Csv runs = ReadCsv(output.csv[0]);
+  EXPECT_NEAR(std::stod(runs.rows[0][runs.Column("initial_translation_error_m")]), 0.1, 1e-6);
+  EXPECT_NEAR(std::stod(runs.rows[1][runs.Column("initial_translation_error_m")]), 0.5, 1e-6);
+}
+
+TEST(Experiments, WithFramesKeepsOnlyThoseFrames) {
+  const Drive& drive = sim::test::CalibrationTestDrive().drive;
+  const std::vector<int> frames = {drive.frames[2].frame_index, drive.frames[5].frame_index};
+  const Drive subset = WithFrames(drive, frames);
+  ASSERT_EQ(subset.frames.size(), 2u);
+  EXPECT_EQ(subset.frames[0].frame_index, frames[0]);
+  EXPECT_EQ(subset.scans.size(), drive.scans.size());
+  EXPECT_THROW(WithFrames(drive, {-5}), std::invalid_argument);
+}
+
+TEST(Experiments, OffsetsOfSizeHaveThatSize) {
+  for (const Vector6d& offset : OffsetsOfSize(5, 0.4, 0.07, 3)) {
+    EXPECT_NEAR(offset.head<3>().norm(), 0.4, 1e-12);
+    EXPECT_NEAR(offset.tail<3>().norm(), 0.07, 1e-12);
+  }
+  const auto a = UniformOffsets(3, 0.3, 0.05, 1);
+  EXPECT_EQ(a, UniformOffsets(3, 0.3, 0.05, 1));  // seeded: the same runs every time
+  for (const Vector6d& offset : a) {
+    EXPECT_LE(offset.head<3>().cwiseAbs().maxCoeff(), 0.3);
+    EXPECT_LE(offset.tail<3>().cwiseAbs().maxCoeff(), 0.05);
+  }
+}
+
+}  // namespace
+}  // namespace roadcalib::experiments
