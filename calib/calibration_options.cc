@@ -2,13 +2,19 @@
 
 namespace roadcalib {
 
+namespace {
+
+bool LevelValid(const PyramidLevel& level) {
+  return level.scale > 0 && level.scale <= 1 && level.blur_sigma_px >= 0 &&
+         level.max_evaluations > 0;
+}
+
+}  // namespace
+
 bool CalibrationOptions::Check() const {
-  if (schedule.empty()) return false;
+  if (schedule.empty() || !LevelValid(lateral_grid_level)) return false;
   for (const PyramidLevel& level : schedule) {
-    if (!(level.scale > 0 && level.scale <= 1) || level.blur_sigma_px < 0 ||
-        level.max_evaluations <= 0) {
-      return false;
-    }
+    if (!LevelValid(level)) return false;
   }
   return max_restarts >= 0 && restart_improvement >= 0 && min_path_ahead_m >= 0 &&
          lateral_grid_steps > 0 && plane_first_evaluations > 0 &&

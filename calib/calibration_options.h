@@ -26,7 +26,10 @@ struct SweepOptions {
   double range_m = 0.3;               // each translation swept over +-range
   double range_rad = 3.0 * M_PI / 180.0;
   int steps_per_side = 6;
-  double rise = 0.02;  // uncertainty: half-width at which f_sum rises by this fraction
+  // Uncertainty: the half-width at which f_sum has risen by this much above the optimum. The
+  // default weights make a typical misalignment (1 px of edge distance, 0.01 of NID) worth
+  // about 1; half of that. (A fraction of f_sum would depend on NID's large constant part.)
+  double rise = 0.5;
   bool Check() const { return range_m > 0 && range_rad > 0 && steps_per_side > 0 && rise > 0; }
 };
 
@@ -40,13 +43,16 @@ struct CalibrationOptions {
   // no rendering, is smooth, and takes out half of the initial error before edges and NID look.
   bool plane_first = true;
   int plane_first_evaluations = 150;
-  // Then a grid over lateral offset and yaw at the finest level: the two trade off along a long
-  // valley (a turn moves far paint sideways as a shift moves near paint), where the simplex
+  // Then a grid over lateral offset and yaw, unblurred at half scale: the two trade off along a
+  // long valley (a turn moves far paint sideways as a shift moves near paint), where the simplex
   // stalls, and repeated markings (the crosswalk) make the lateral cost periodic.
   bool lateral_grid = true;
   int lateral_grid_steps = 6;  // per side, over the minimizer's bounds on y and yaw (halved)
-  // Coarse to fine: blurred quarter-scale renders first, then half scale.
-  std::vector<PyramidLevel> schedule = {{0.25, 1.0, 250}, {0.5, 0.0, 250}};
+  PyramidLevel lateral_grid_level = {0.5, 0.0, 1};
+  // Coarse to fine: blurred quarter-scale renders first, then half and full scale. The full
+  // scale level halves the rotation error of a half-scale finish (0.05 against 0.1 degree on the
+  // simulated drive): paint edges are a pixel or two wide at half scale.
+  std::vector<PyramidLevel> schedule = {{0.25, 1.0, 250}, {0.5, 0.0, 200}, {1.0, 0.0, 120}};
   // Nelder-Mead's simplex collapses in narrow valleys: each level restarts it from its best point
   // until a restart no longer lowers f_sum by this fraction (at most max_restarts times).
   int max_restarts = 3;
@@ -55,8 +61,9 @@ struct CalibrationOptions {
   // image sees is mapped by the scans taken after it (min of this and the map window ahead).
   double min_path_ahead_m = 30.0;
   int visibility_margin_px = 60;
-  double visibility_refresh_m = 0.1;   // the visible road points are found again when the
-  double visibility_refresh_rad = 0.015;  // estimate has moved this far since
+  double visibility_refresh_m = 0.25;  // the visible road points are found again when the
+  double visibility_refresh_rad = 0.035;  // estimate has moved this far since (the margin
+  // covers 4 degrees; the road map hides little of itself)
   SplatOptions splat;
   // Ablation: render every evaluation by Embree ray casting (the reference, about 8x slower)
   // instead of the splat.

@@ -1,5 +1,7 @@
 #include "calib/calibration_problem.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <chrono>
 #include <stdexcept>
@@ -125,7 +127,7 @@ CostBreakdown CalibrationObjective::Evaluate(const Eigen::Isometry3d& T_cam_vehi
   views_.assign(levels_.size(), RenderedView{});
   if (renders_) {
     if (!options_->ray_cast) RefreshVisibilityIfFar(T_cam_vehicle);
-    for (std::size_t i = 0; i < levels_.size(); ++i) {
+    tbb::parallel_for(std::size_t{0}, levels_.size(), [&](std::size_t i) {
       RenderOptions render;
       render.scale = levels_[i].options.scale;
       render.region = levels_[i].render_region;
@@ -133,7 +135,7 @@ CostBreakdown CalibrationObjective::Evaluate(const Eigen::Isometry3d& T_cam_vehi
       views_[i] = options_->ray_cast
                       ? problem_->raycaster().Render(problem_->camera(), T_cam_world, render)
                       : splats_[i]->Render(problem_->camera(), T_cam_world, render);
-    }
+    });
   }
   return cost_.Evaluate(levels_, views_, T_cam_vehicle);
 }

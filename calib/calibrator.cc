@@ -87,8 +87,7 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
     delta = plane.x;
   }
   if (options.lateral_grid) {
-    // At the finest level: the blurred coarse renders shift the lateral optimum.
-    CalibrationObjective objective(problem, options.costs, options.schedule.back(), options);
+    CalibrationObjective objective(problem, options.costs, options.lateral_grid_level, options);
     const int n = options.lateral_grid_steps;
     const double y_range = 0.5 * options.minimizer.upper[1];
     const double yaw_range = 0.5 * options.minimizer.upper[5];
@@ -116,8 +115,8 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
     CalibrationObjective objective(problem, options.costs, level, options);
     MinimizerOptions minimizer = options.minimizer;
     minimizer.max_evaluations = level.max_evaluations;
-    // Finer levels start near the coarse optimum: a smaller first simplex.
-    if (level_index > 0) minimizer.initial_step *= 0.5;
+    // Finer levels start near the coarser optimum: a first simplex half as large per level.
+    minimizer.initial_step *= std::pow(0.5, static_cast<double>(level_index));
     const auto f = [&](const Vector6d& x) {
       const CostBreakdown costs = objective.Evaluate(PerturbExtrinsic(initial_T_cam_vehicle, x));
       const TraceEntry entry{static_cast<int>(level_index), ++evaluations, x, costs.total};
@@ -166,20 +165,6 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
       CostSweep sweep;
       sweep.axis = axis;
       const double range = axis < 3 ? options.sweep.range_m : options.sweep.range_rad;
-      double width_sum = 0.0;
-      for (int side : {-1, 1}) {
-        double width = range;
-        for (int k = 1; k <= n && width == range; ++k) {
-          Vector6d x = delta;
-          x[axis] += side * range * k / n;
-          if (objective.Evaluate(PerturbExtrinsic(initial_T_cam_vehicle, x)).total >
-              f_best + options.sweep.rise * std::abs(f_best)) {
-            width = range * k / n;
-          }
-        }
-        width_sum += width;
-      }
-      result.uncertainty[axis] = width_sum / 2.0;
       for (int k = -n; k <= n; ++k) {
         Vector6d x = delta;
         x[axis] += range * k / n;
@@ -192,6 +177,26 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
         }
         for (std::size_t t = 0; t < costs.terms.size(); ++t) sweep.terms[t].push_back(costs.terms[t].value);
       }
+      // Each side: the first sample above f_best + rise, the crossing interpolated linearly from
+      // the sample before it; the whole range when the curve never gets there.
+      double width_sum = 0.0;
+      for (int side : {-1, 1}) {
+        double width = range;
+        double below = 0.0;  // offset and rise of the last sample under the threshold
+        double below_rise = 0.0;
+        for (int k = 1; k <= n; ++k) {
+          const double rise = sweep.total[static_cast<std::size_t>(n + side * k)] - f_best;
+          const double offset = range * k / n;
+          if (rise > options.sweep.rise) {
+            width = below + (offset - below) * (options.sweep.rise - below_rise) / (rise - below_rise);
+            break;
+          }
+          below = offset;
+          below_rise = std::max(0.0, rise);
+        }
+        width_sum += width;
+      }
+      result.uncertainty[axis] = width_sum / 2.0;
       result.sweeps.push_back(std::move(sweep));
       ReportProgress(callbacks.progress, "sweeping the cost", static_cast<std::size_t>(axis + 1), 6);
     }

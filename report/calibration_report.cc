@@ -161,8 +161,9 @@ void WriteResultSection(const CalibrationResult& result, const CalibrationRecord
     html << "</tr>\n";
   }
   html << "</table>\n<p>Uncertainty: the distance from the optimum at which f_sum has risen by "
-       << Fixed(100.0 * options.sweep.rise, 1) << " % (mean of both sides); when it equals the swept "
-          "range the cost never rose: the axis is poorly constrained.</p>\n";
+       << Fixed(options.sweep.rise, 2) << " (interpolated between the curve's samples, mean of both "
+          "sides; the default weights make a typical misalignment worth about 1); when it equals "
+          "the swept range the cost never rose that much: the axis is poorly constrained.</p>\n";
   if (error) {
     html << "<p><b>Error against the ground truth</b>: " << Fixed(error->translation_m, 4) << " m and "
          << Fixed(error->rotation_rad * kRadToDeg, 4) << " deg (initial guess: "
@@ -315,7 +316,7 @@ void WriteProvenance(const CalibrationResult& result, const CalibrationRecord& r
        << "<li><b>doubtful</b>: it converged, but most chosen images have few road markings; or the "
           "error against a known ground truth exceeds " << Fixed(100.0 * verdict_options.max_error_m, 1)
        << " cm or " << Fixed(verdict_options.max_error_deg, 2) << " deg; or the cost is flat along an "
-          "axis (it never rises by " << Fixed(100.0 * options.sweep.rise, 1) << " % within the sweep); or "
+          "axis (it never rises by " << Fixed(options.sweep.rise, 2) << " within the sweep); or "
           "an axis' uncertainty exceeds " << Fixed(100.0 * verdict_options.max_uncertainty_m, 1) << " cm or "
        << Fixed(verdict_options.max_uncertainty_deg, 2) << " deg; or the estimate lies at the search bounds.</li>\n"
        << "<li><b>usable</b>: it converged and none of these holds.</li>\n</ul>\n";

@@ -54,6 +54,16 @@ void ApplyConfig(const std::string& file, CalibrationOptions* options) {
     if (costs.Has("use_edge")) options->costs.use_edge = costs["use_edge"].Flag();
     if (costs.Has("use_nid")) options->costs.use_nid = costs["use_nid"].Flag();
     if (costs.Has("use_plane")) options->costs.use_plane = costs["use_plane"].Flag();
+    if (costs.Has("edges")) {
+      const std::string edges = costs["edges"].Text();
+      if (edges == "gradient") {
+        options->costs.edge.edges = EdgeAlignmentOptions::Edges::kGradientRamp;
+      } else if (edges == "canny") {
+        options->costs.edge.edges = EdgeAlignmentOptions::Edges::kCanny;
+      } else {
+        costs["edges"].Fail("expected gradient or canny");
+      }
+    }
   }
   if (config.Has("optimizer")) {
     const YamlField optimizer = config["optimizer"];

@@ -1,5 +1,7 @@
 #include "calib/cost/cost_function.h"
 
+#include <tbb/parallel_for.h>
+
 #include <stdexcept>
 
 namespace roadcalib {
@@ -48,15 +50,21 @@ CostBreakdown CostFunction::Evaluate(const std::vector<CostLevelImage>& images,
   if (images.size() != views.size() || images.empty()) {
     throw std::invalid_argument("CostFunction::Evaluate: one view per image is needed");
   }
+  // The images are independent: each thread evaluates every term on its images; the sums are
+  // then taken in a fixed order, so the result does not depend on the schedule.
+  std::vector<std::vector<std::optional<double>>> values(images.size());
+  tbb::parallel_for(std::size_t{0}, images.size(), [&](std::size_t i) {
+    const Eigen::Isometry3d T_cam_world = T_cam_vehicle * images[i].source->T_vehicle_world;
+    for (const auto& term : terms_) {
+      values[i].push_back(term->Evaluate(CostInput{images[i], views[i], T_cam_vehicle, T_cam_world}));
+    }
+  });
   CostBreakdown breakdown;
   for (std::size_t t = 0; t < terms_.size(); ++t) {
     TermValue value{terms_[t]->Name(), 0.0, weights_[t], 0};
     for (std::size_t i = 0; i < images.size(); ++i) {
-      const Eigen::Isometry3d T_cam_world = T_cam_vehicle * images[i].source->T_vehicle_world;
-      const std::optional<double> v =
-          terms_[t]->Evaluate(CostInput{images[i], views[i], T_cam_vehicle, T_cam_world});
-      if (v) {
-        value.value += *v;
+      if (values[i][t]) {
+        value.value += *values[i][t];
       } else {
         value.value += terms_[t]->WorstValue(images[i]);
         ++value.missing;

@@ -18,12 +18,15 @@ struct CostOptions {
   bool use_edge = true;
   bool use_nid = true;
   bool use_plane = true;
-  // Default weights, chosen so that each term moves f_sum by about 1 per typical misalignment
-  // near the optimum: edge in level pixels (about 1 px), NID (about 0.01), plane in metres
-  // (about 0.01 m, Huber). The paper's weights suit its raw forms: CostOptions::Paper().
+  // Default weights, chosen so that edge and NID move f_sum by about 1 per typical misalignment
+  // near the optimum: edge in level pixels (about 1 px), NID (about 0.01). The plane term (in
+  // metres, Huber) weighs a tenth of that: the stereo road plane M is itself off by about 2.7 cm
+  // and 0.1 degree of pitch on the simulated drive, and at k_plane 100 it pulled the optimum by
+  // 1.5 cm in height; the calibrator's plane-first stage still uses it alone to start. The
+  // paper's weights suit its raw forms: CostOptions::Paper().
   double k_edge = 1.0;
   double k_nid = 100.0;
-  double k_plane = 100.0;
+  double k_plane = 10.0;
   EdgeAlignmentOptions edge;
   NidOptions nid;
   PlaneFittingOptions plane;

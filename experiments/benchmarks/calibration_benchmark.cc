@@ -1,5 +1,5 @@
 // A whole calibration on the default simulated drive (issue 6's budget: under a minute on 2
-// cores): selection, map, road points, plane and lateral stages, two pyramid levels, cost sweeps.
+// cores): selection, map, road points, plane and lateral stages, three pyramid levels, sweeps.
 // The drive is simulated once into the build tree. Run: build/experiments/benchmarks/calibration_benchmark
 #include <benchmark/benchmark.h>
 

@@ -3,6 +3,7 @@
 # so executables that link it call roadcalib_enable_offscreen_gl().
 roadcalib_add_library(roadcalib_experiments SOURCES
   ablation.cc
+  accuracy.cc
   basin.cc
   experiment.cc
   output.cc

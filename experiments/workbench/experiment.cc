@@ -18,6 +18,10 @@ std::string ToString(ExperimentSize size) {
 
 const std::vector<ExperimentInfo>& Experiments() {
   static const std::vector<ExperimentInfo> experiments = {
+      {"accuracy",
+       "the default calibration from 20 seeded offsets within 0.3 m / 3 deg, errors against the "
+       "truth and the verdict against the accuracy target",
+       false, RunAccuracy},
       {"sensitivity",
        "cost curves around the optimum per parameter, cost and number of images, informative "
        "and random selection (Fig. 8)",

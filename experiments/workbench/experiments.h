@@ -5,6 +5,7 @@
 
 namespace roadcalib::experiments {
 
+ExperimentOutput RunAccuracy(const ExperimentInput& input);            // the target of issue 6
 ExperimentOutput RunSensitivity(const ExperimentInput& input);         // Fig. 8
 ExperimentOutput RunRepeatability(const ExperimentInput& input);       // Fig. 9
 ExperimentOutput RunStereoConsistency(const ExperimentInput& input);   // Table I

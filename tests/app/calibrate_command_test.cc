@@ -37,7 +37,7 @@ TEST(CalibrateCommand, CalibratesASimulatedDriveAndWritesTheResult) {
   const auto result = RunRoadcalib("calibrate " + drive.result.folder.string() + " --out " +
                                    out.string() + " --init-perturb 0.1,1 --seed 4 --no-sweep");
   ASSERT_TRUE(result.exit_code == 0 || result.exit_code == 3) << result.output;
-  EXPECT_NE(result.output.find("optimising, level 2 of 2"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("optimising, level 3 of 3"), std::string::npos) << result.output;
   EXPECT_NE(result.output.find("error          "), std::string::npos) << result.output;
   const nlohmann::json json = ReadJson(out / "calibration.json");
   EXPECT_EQ(json["T_vehicle_cam"]["xyz_m"].size(), 3u);
@@ -62,6 +62,12 @@ TEST(CalibrateCommand, BadArgumentsExitWithStatusTwo) {
                         out.string() + " --config " + (out / "config.yaml").string());
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_NE(result.output.find("field 'costs.preset': expected default or paper"), std::string::npos)
+      << result.output;
+  std::ofstream(out / "config.yaml") << "costs: {edges: sobel}\n";
+  result = RunRoadcalib("calibrate " + test::KittiRawDrive("0002").string() + " --out " +
+                        out.string() + " --config " + (out / "config.yaml").string());
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.output.find("field 'costs.edges': expected gradient or canny"), std::string::npos)
       << result.output;
 }
 

@@ -20,8 +20,9 @@ CalibrationOptions FastOptions() {
 
 TEST(Calibrator, StartedAtTheTruthItStaysNearIt) {
   // The costs' minimum over the whole pipeline (selection, map, road, splat renders) lies near
-  // the truth: started there, the optimiser moves by little. Measured on this half-resolution
-  // drive: about 5 cm and 0.6 degree, the lateral grid's step; a tighter optimum is work ahead.
+  // the truth: started there, the optimiser moves by little. This short half-resolution drive is
+  // checked loosely; the accuracy target is measured on the full-resolution default drive
+  // (`roadcalib experiment accuracy`, README).
   const Drive& drive = sim::test::CalibrationTestDrive().drive;
   const CalibrationResult result =
       Calibrate(drive, *drive.ground_truth_T_cam_vehicle, FastOptions());
@@ -48,9 +49,9 @@ TEST(Calibrator, StartedAtTheTruthItStaysNearIt) {
 }
 
 TEST(Calibrator, FromASeededOffsetItLowersTheCostAndTheRotationError) {
-  // A loose bound, as far as the optimiser gets today from 0.27 m and 2 degrees off: the cost
+  // A loose bound from 0.27 m and 2 degrees off on this short half-resolution drive: the cost
   // falls and the rotation error shrinks; translations stay within the start's range. (The
-  // accuracy the issue asks for, 2 cm and 0.1 degree, is not reached yet: see the README.)
+  // accuracy target is measured on the full-resolution default drive: see the README.)
   const Drive& drive = sim::test::CalibrationTestDrive().drive;
   const Vector6d offset = RandomOffset(0.3, 3.0 / kRadToDeg, 11);
   const Eigen::Isometry3d start = PerturbExtrinsic(*drive.ground_truth_T_cam_vehicle, offset);
@@ -66,10 +67,10 @@ TEST(Calibrator, FromASeededOffsetItLowersTheCostAndTheRotationError) {
   EXPECT_LT(result.final_costs.total, result.initial_costs.total);
   EXPECT_LT(after.rotation_rad, before.rotation_rad);
   EXPECT_LT(after.translation_m, 0.5);
-  // Every evaluation went through the callback and into the trace, over both levels.
+  // Every evaluation went through the callback and into the trace, down to the finest level.
   EXPECT_EQ(seen.size(), result.trace.size());
   EXPECT_EQ(static_cast<int>(seen.size()), result.evaluations);
-  EXPECT_EQ(result.trace.back().level, 1);
+  EXPECT_EQ(result.trace.back().level, static_cast<int>(options.schedule.size()) - 1);
 }
 
 TEST(Calibrator, ADriveTooShortToMapTheRoadAheadFailsWithAReason) {

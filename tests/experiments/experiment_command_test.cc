@@ -26,7 +26,7 @@ TEST(ExperimentCommand, AnUnknownExperimentNamesTheKnownOnesAndExitsTwo) {
   const auto out = test::ScratchDir("experiment_command_unknown");
   const auto result = RunRoadcalib("experiment fig10 --out " + out.string());
   EXPECT_EQ(result.exit_code, 2) << result.output;
-  EXPECT_NE(result.output.find("unknown experiment 'fig10'; expected one of: sensitivity"),
+  EXPECT_NE(result.output.find("unknown experiment 'fig10'; expected one of: accuracy, sensitivity"),
             std::string::npos)
       << result.output;
 }

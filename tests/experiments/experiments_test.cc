@@ -62,10 +62,28 @@ void ExpectSaneRuns(const ExperimentOutput& output, std::size_t runs, std::size_
 }
 
 TEST(Experiments, EveryNameIsFoundAndUnknownOnesAreNot) {
-  EXPECT_EQ(Experiments().size(), 8u);
+  EXPECT_EQ(Experiments().size(), 9u);
   for (const ExperimentInfo& info : Experiments()) EXPECT_EQ(FindExperiment(info.name), &info);
   EXPECT_EQ(FindExperiment("no-such-experiment"), nullptr);
   EXPECT_THROW(ParseExperimentSize("medium"), std::invalid_argument);
+}
+
+TEST(Experiments, AccuracyQuick) {
+  const ExperimentOutput output = RunQuick("accuracy", "experiment_accuracy");
+  ASSERT_EQ(output.csv.size(), 2u);
+  const Csv runs = ReadCsv(output.csv[0]);
+  EXPECT_EQ(runs.rows.size(), 2u);
+  EXPECT_TRUE(NumbersAreFinite(runs, kRunNumbers));
+  const Csv summary = ReadCsv(output.csv[1]);
+  ASSERT_EQ(summary.rows.size(), 1u);
+  EXPECT_TRUE(NumbersAreFinite(summary, {"worst_translation_m", "worst_rotation_deg",
+                                         "median_translation_m", "median_rotation_deg"}));
+  // The worst run is no better than the median, and the verdict is one of the two words.
+  EXPECT_GE(std::stod(summary.rows[0][summary.Column("worst_translation_m")]),
+            std::stod(summary.rows[0][summary.Column("median_translation_m")]));
+  const std::string met = summary.rows[0][summary.Column("target_met")];
+  EXPECT_TRUE(met == "yes" || met == "no") << met;
+  EXPECT_TRUE(PageShowsOutputs(output));
 }
 
 TEST(Experiments, RepeatabilityQuick) {
