@@ -25,6 +25,7 @@ roadcalib_add_library(roadcalib_calib SOURCES
   io/trajectory.cc
   io/yaml_field.cc
   map/local_map.cc
+  map/plane_fit.cc
   map/road_points.cc
   map/surface_discs.cc
   optim/extrinsic_perturbation.cc

@@ -25,17 +25,20 @@ std::uint64_t PackDepthIndex(float depth, std::uint32_t index) {
   return (static_cast<std::uint64_t>(bits) << 32) | index;
 }
 
-float UnpackDepth(std::uint64_t key) {
-  const auto bits = static_cast<std::uint32_t>(key >> 32);
-  float depth = 0.0F;
-  std::memcpy(&depth, &bits, sizeof(depth));
-  return depth;
-}
-
 void AtomicMin(std::atomic<std::uint64_t>& cell, std::uint64_t key) {
   std::uint64_t current = cell.load(std::memory_order_relaxed);
   while (key < current && !cell.compare_exchange_weak(current, key, std::memory_order_relaxed)) {
   }
+}
+
+// Where the ray (ray_x, ray_y, 1) meets the plane of a disc with camera-frame normal n_cam,
+// n . p = n_dot_p, centre depth z and radius r, as the ray caster finds it; edge-on discs stay
+// on the disc (within z +- r).
+float DiscDepth(const Eigen::Vector3f& n_cam, float n_dot_p, float ray_x, float ray_y, float z,
+                float r) {
+  const float n_dot_d = n_cam.x() * ray_x + n_cam.y() * ray_y + n_cam.z();
+  const float depth = std::abs(n_dot_d) > 1e-6F ? n_dot_p / n_dot_d : z;
+  return std::clamp(depth, z - r, z + r);
 }
 
 // Two unit vectors spanning the plane orthogonal to n.
@@ -94,6 +97,7 @@ RenderedView SplatRenderer::Render(const PinholeCamera& camera, const Eigen::Iso
   const float min_depth = static_cast<float>(options.min_depth_m);
   const float max_depth = static_cast<float>(options.max_depth_m);
   const float max_half = static_cast<float>(options_.max_half_extent_px * options.scale);
+  const float centre_preference = static_cast<float>(options_.centre_preference_per_m);
   double blur = options_.blur_px;
   if (sampling_scale_ > 0.0) {
     blur = std::max(blur, options_.gap_fill * options.scale / sampling_scale_);
@@ -134,8 +138,9 @@ RenderedView SplatRenderer::Render(const PinholeCamera& camera, const Eigen::Iso
       const int v_begin = std::max(0, static_cast<int>(std::ceil(v0 - half_v)));
       const int v_end = std::min(height - 1, static_cast<int>(std::floor(v0 + half_v)));
       if (u_begin > u_end || v_begin > v_end) continue;
-      // Each pixel gets the depth where its ray meets the disc's plane, as the ray caster does:
-      // with d = ((u - cx) / fx, (v - cy) / fy, 1), depth = (n . p) / (n . d).
+      // Each pixel's depth test uses the depth where its ray meets the disc's plane, as the ray
+      // caster does (d = ((u - cx) / fx, (v - cy) / fy, 1), depth = (n . p) / (n . d)), plus the
+      // centre preference.
       const float n_dot_p = n_cam.dot(p);
       for (int v = v_begin; v <= v_end; ++v) {
         const std::uint8_t* mask_row = region.empty() ? nullptr : region.ptr<std::uint8_t>(v);
@@ -145,11 +150,13 @@ RenderedView SplatRenderer::Render(const PinholeCamera& camera, const Eigen::Iso
           if (mask_row && mask_row[u] == 0) continue;
           const float du = static_cast<float>(u) - u0;
           if (Q(0, 0) * du * du + 2.0F * Q(0, 1) * du * dv + Q(1, 1) * dv * dv > 1.0F) continue;
-          const float n_dot_d =
-              n_cam.x() * (static_cast<float>(u) - cx) / fx + n_cam.y() * ray_y + n_cam.z();
-          float depth = std::abs(n_dot_d) > 1e-6F ? n_dot_p / n_dot_d : z;
-          depth = std::clamp(depth, z - r, z + r);  // edge-on discs: stay on the disc
-          AtomicMin(zbuffer[static_cast<std::size_t>(v) * width + u], PackDepthIndex(depth, index));
+          const float ray_x = (static_cast<float>(u) - cx) / fx;
+          const float depth = DiscDepth(n_cam, n_dot_p, ray_x, ray_y, z, r);
+          const Eigen::Vector3f from_centre(depth * ray_x - p.x(), depth * ray_y - p.y(),
+                                            depth - p.z());
+          const float key_depth = depth + centre_preference * from_centre.squaredNorm();
+          AtomicMin(zbuffer[static_cast<std::size_t>(v) * width + u],
+                    PackDepthIndex(key_depth, index));
         }
       }
     }
@@ -168,7 +175,11 @@ RenderedView SplatRenderer::Render(const PinholeCamera& camera, const Eigen::Iso
         if (key == kEmpty) continue;
         const auto point = static_cast<std::uint32_t>(key & 0xffffffffU);
         intensity[u] = map.intensity[point];
-        depth[u] = UnpackDepth(key);
+        // The key's depth carries the centre preference: the winner's own depth at this pixel.
+        const Eigen::Vector3f p = R * map.points_world[point] + t;
+        const Eigen::Vector3f n_cam = R * map.normals_world[point];
+        depth[u] = DiscDepth(n_cam, n_cam.dot(p), (static_cast<float>(u) - cx) / fx,
+                             (static_cast<float>(v) - cy) / fy, p.z(), map.radius_m[point]);
         valid[u] = 255;
         index[u] = static_cast<std::int32_t>(point);
       }

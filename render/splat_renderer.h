@@ -22,7 +22,18 @@ struct SplatOptions {
   // render_scale / sampling_scale output pixels apart; footprints then grow to this fraction of
   // that spacing (> 1/sqrt 2 closes the gaps between the discs the set left out).
   double gap_fill = 0.75;
-  bool Check() const { return max_half_extent_px > 0.0 && blur_px >= 0.0 && gap_fill >= 0.0; }
+  // Where discs of one surface overlap, a pixel goes to the disc whose centre is nearest to the
+  // surface point it sees (nearest-neighbour interpolation on the surface): the depth test adds
+  // this times the squared distance, in metres, from the ray's hit to the disc's centre (3 mm at
+  // 8 cm). Without it, coplanar discs (a road whose range noise the map removed) tie, and float
+  // rounding picks the winner: pixels flip between discs as the pose moves by a micrometre and
+  // the costs jitter. Measured in metres on the surface, not in pixels, so that near discs, whose
+  // footprints are larger, do not win more than their share.
+  double centre_preference_per_m = 0.5;
+  bool Check() const {
+    return max_half_extent_px > 0.0 && blur_px >= 0.0 && gap_fill >= 0.0 &&
+           centre_preference_per_m >= 0.0;
+  }
 };
 
 class SplatRenderer : public MapRenderer {

@@ -20,10 +20,10 @@ struct CostOptions {
   bool use_plane = true;
   // Default weights, chosen so that edge and NID move f_sum by about 1 per typical misalignment
   // near the optimum: edge in level pixels (about 1 px), NID (about 0.01). The plane term (in
-  // metres, Huber) weighs a tenth of that: the stereo road plane M is itself off by about 2.7 cm
-  // and 0.1 degree of pitch on the simulated drive, and at k_plane 100 it pulled the optimum by
-  // 1.5 cm in height; the calibrator's plane-first stage still uses it alone to start. The
-  // paper's weights suit its raw forms: CostOptions::Paper().
+  // metres, Huber) weighs a tenth of that. It constrains only height, pitch and roll, which the
+  // image terms already fix well, and the stereo plane of a single image is off by up to 0.4 cm
+  // and 0.06 degree on the simulated drive; the calibrator's plane-first stage uses it alone to
+  // start. The paper's weights suit its raw forms: CostOptions::Paper().
   double k_edge = 1.0;
   double k_nid = 100.0;
   double k_plane = 10.0;

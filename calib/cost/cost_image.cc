@@ -20,13 +20,14 @@ CostLevelImage PrepareCostLevel(const CostImage& image, const PinholeCamera& cam
   cv::resize(image.road_mask, level.road_mask, size, 0, 0, cv::INTER_NEAREST);
 
   // Eq. 8: camera edges of the road-masked image and their distance transform. The mask's own
-  // border is not an edge of the road's paint: edges are kept inside the eroded mask only.
+  // border is not an edge of the road's paint: edges are kept inside the eroded mask only, and
+  // so are the LiDAR's (edge_alignment_cost.cc), or a LiDAR edge near the border (a curb, an edge
+  // line) would meet no camera edge and pull the pose sideways.
   cv::Mat edges;
   cv::Canny(level.grey, edges, options.canny_low, options.canny_high);
-  cv::Mat inner;
-  cv::erode(level.road_mask, inner, cv::Mat::ones(5, 5, CV_8U));
+  cv::erode(level.road_mask, level.edge_region, cv::Mat::ones(5, 5, CV_8U));
   level.camera_edges = cv::Mat::zeros(size, CV_8U);
-  edges.copyTo(level.camera_edges, inner);
+  edges.copyTo(level.camera_edges, level.edge_region);
   cv::Mat not_edges = level.camera_edges == 0;
   cv::distanceTransform(not_edges, level.edge_distance_px, cv::DIST_L2, cv::DIST_MASK_PRECISE);
   cv::min(level.edge_distance_px, options.max_edge_distance_px, level.edge_distance_px);

@@ -43,6 +43,7 @@ struct CostLevelImage {
   CostLevelOptions options;
   cv::Mat grey;               // CV_8U, blurred, scaled
   cv::Mat road_mask;          // CV_8U, scaled
+  cv::Mat edge_region;        // CV_8U, scaled: the road mask eroded by 2 px, where edges count
   cv::Mat camera_edges;       // CV_8U, Canny of the road-masked grey image (eq. 8's E_{S_L})
   cv::Mat edge_distance_px;   // CV_32F, G_{S_L}: distance to the nearest camera edge, clipped
   cv::Mat render_region;      // CV_8U at full camera size: the dilated road mask, where to render

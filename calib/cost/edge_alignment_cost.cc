@@ -42,7 +42,7 @@ cv::Mat LidarEdgeWeights(const RenderedView& view, const CostLevelImage& image,
   } else {
     keep = view.valid.clone();
   }
-  cv::bitwise_and(keep, image.road_mask, keep);
+  cv::bitwise_and(keep, image.edge_region, keep);
   cv::Mat kept = cv::Mat::zeros(edges.size(), CV_32F);
   edges.copyTo(kept, keep);
   return kept;

@@ -8,9 +8,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <stdexcept>
 #include <unordered_map>
 
+#include "calib/map/plane_fit.h"
 #include "calib/map/voxel_key.h"
 
 namespace roadcalib {
@@ -36,12 +39,61 @@ bool UnderPath(const Eigen::Vector3f& p, const std::vector<PathSample>& path,
   return false;
 }
 
+// Marks the road voxels within options.max_step_m of the surface the vehicle drives on: for each
+// path sample (about a metre apart), the plane of the road voxels under the path within
+// surface_window_m of it, refitted once on its own inliers; each voxel is judged by the plane of
+// its nearest sample.
+std::vector<std::uint8_t> OnDrivenSurface(const std::vector<Eigen::Vector3f>& voxels,
+                                          const std::vector<PathSample>& path,
+                                          const RoadPointOptions& options) {
+  std::vector<int> nearest(voxels.size(), 0);
+  std::vector<std::uint8_t> under(voxels.size(), 0);
+  for (std::size_t k = 0; k < voxels.size(); ++k) {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      const Eigen::Vector3d d = voxels[k].cast<double>() - path[i].position;
+      const double horizontal = (d - d.dot(path[i].up) * path[i].up).norm();
+      if (horizontal < best) {
+        best = horizontal;
+        nearest[k] = static_cast<int>(i);
+      }
+    }
+    under[k] = best <= options.path_radius_m;
+  }
+  const int window = std::max(1, static_cast<int>(std::lround(options.surface_window_m)));
+  std::vector<std::vector<std::size_t>> by_sample(path.size());
+  for (std::size_t k = 0; k < voxels.size(); ++k) by_sample[nearest[k]].push_back(k);
+  std::vector<std::uint8_t> on(voxels.size(), 0);
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    if (by_sample[i].empty()) continue;
+    std::vector<Eigen::Vector3d> support;
+    const std::size_t from = i >= static_cast<std::size_t>(window) ? i - window : 0;
+    const std::size_t to = std::min(path.size() - 1, i + window);
+    for (std::size_t j = from; j <= to; ++j) {
+      for (const std::size_t k : by_sample[j]) {
+        if (under[k]) support.push_back(voxels[k].cast<double>());
+      }
+    }
+    std::optional<FittedPlane> plane = FitPlane(support, path[i].up);
+    if (!plane) continue;
+    std::vector<Eigen::Vector3d> inliers;
+    for (const auto& p : support) {
+      if (std::abs(plane->normal.dot(p) + plane->d) <= options.max_step_m) inliers.push_back(p);
+    }
+    if (auto refit = FitPlane(inliers, path[i].up)) plane = refit;
+    for (const std::size_t k : by_sample[i]) {
+      on[k] = std::abs(plane->normal.dot(voxels[k].cast<double>()) + plane->d) <= options.max_step_m;
+    }
+  }
+  return on;
+}
+
 }  // namespace
 
 bool RoadPointOptions::Check() const {
   return voxel_m > 0 && normal_neighbours >= 3 && smoothness_deg > 0 && curvature > 0 &&
          min_region_voxels > 0 && max_tilt_deg > 0 && path_radius_m > 0 &&
-         max_depth_below_path_m > 0;
+         max_depth_below_path_m > 0 && surface_window_m > 0 && max_step_m > 0;
 }
 
 PointMap SubsetOf(const PointMap& map, const std::vector<std::uint32_t>& indices) {
@@ -153,8 +205,18 @@ RoadPoints ExtractRoadPoints(const PointMap& map, const Trajectory& trajectory, 
       result.map_indices.push_back(static_cast<std::uint32_t>(i));
     }
   }
+  // 5. The plane cost's points: the road voxels on the driven surface.
+  std::vector<Eigen::Vector3f> road_voxels;
   for (std::size_t k = 0; k < sums.size(); ++k) {
-    if (road_voxel[k]) result.voxels_world.push_back((*cloud)[k].getVector3fMap());
+    if (road_voxel[k]) road_voxels.push_back((*cloud)[k].getVector3fMap());
+  }
+  const std::vector<std::uint8_t> on_surface = OnDrivenSurface(road_voxels, thinned, options);
+  for (std::size_t k = 0; k < road_voxels.size(); ++k) {
+    if (on_surface[k]) {
+      result.voxels_world.push_back(road_voxels[k]);
+    } else {
+      ++result.off_surface_voxels;
+    }
   }
   return result;
 }

@@ -1,9 +1,14 @@
 // Road points of the local map (paper section IV-B): the map is thinned on a voxel grid, PCL
 // estimates normals and curvature and grows regions of smoothly varying normals (Rabbani et al.,
 // the paper's citation), and the large, near-horizontal regions lying just under the vehicle's
-// path are the road. Edge and NID costs render only these points; the plane cost measures them.
-// Known behaviour: where points on a low curb are sparse, a region can grow across it and take a
-// strip of sidewalk with it (4 % of the road points on the simulator's straight scene).
+// path are the road. Edge and NID costs render only these points.
+// A region can grow across a low curb and take the sidewalk with it (on the simulator's straight
+// scene, about a quarter of the road points are sidewalk, 15 cm up, since the map snaps flat
+// neighbourhoods onto their planes and so smooths the curb for the normals). Rendered, that is only
+// more texture; but the plane cost (eq. 10) compares heights, and there those voxels pulled the
+// camera 2.8 cm up and 0.1 deg in pitch. So the plane cost measures only the voxels on the
+// surface the vehicle drives on: within max_step_m of a plane fitted, every metre of the path,
+// to the road voxels under it (path_radius_m across, surface_window_m along).
 #pragma once
 
 #include <cstdint>
@@ -24,12 +29,16 @@ struct RoadPointOptions {
   double max_tilt_deg = 12.0;      // region normal against the vehicle's up axis
   double path_radius_m = 2.5;      // a road region has voxels within this of the path ...
   double max_depth_below_path_m = 3.0;  // ... at most this far below the vehicle frame's origin
+  double surface_window_m = 5.0;   // along the path, each side, for the driven-surface plane
+  double max_step_m = 0.06;        // plane-cost voxels farther off that plane are left out
   bool Check() const;
 };
 
 struct RoadPoints {
   std::vector<std::uint32_t> map_indices;      // road points of the map, ascending
-  std::vector<Eigen::Vector3f> voxels_world;   // road voxel centres (the plane cost's points)
+  std::vector<Eigen::Vector3f> voxels_world;   // centroids of the road voxels on the driven
+                                               // surface (the plane cost's points)
+  int off_surface_voxels = 0;                  // road voxels left out of voxels_world
   int regions = 0;                             // found by region growing
   int road_regions = 0;                        // kept as road
   std::string message;                         // why no road was found; empty otherwise

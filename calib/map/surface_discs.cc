@@ -22,9 +22,9 @@ struct Moments {
 
 }  // namespace
 
-void EstimateSurfaceDiscs(const std::vector<Eigen::Vector3f>& points,
-                          const SurfaceDiscOptions& options, std::vector<Eigen::Vector3f>* normals,
-                          std::vector<float>* radii) {
+void EstimateSurfaceDiscs(const SurfaceDiscOptions& options, std::vector<Eigen::Vector3f>* points_io,
+                          std::vector<Eigen::Vector3f>* normals, std::vector<float>* radii) {
+  std::vector<Eigen::Vector3f>& points = *points_io;
   if (!options.Check()) throw std::invalid_argument("EstimateSurfaceDiscs: invalid options");
   const float inverse_cell = static_cast<float>(1.0 / options.cell_m);
   std::unordered_map<std::uint64_t, Moments> cells;
@@ -48,6 +48,8 @@ void EstimateSurfaceDiscs(const std::vector<Eigen::Vector3f>& points,
   struct Disc {
     Eigen::Vector3f normal;
     float radius;
+    bool flat;                    // the neighbourhood passes the snapping test
+    Eigen::Vector3d plane_point;  // its mean, relative to the cell's centre
   };
   std::unordered_map<std::uint64_t, Disc> discs;
   discs.reserve(cells.size());
@@ -71,7 +73,8 @@ void EstimateSurfaceDiscs(const std::vector<Eigen::Vector3f>& points,
         }
       }
     }
-    Disc disc{Eigen::Vector3f::UnitZ(), static_cast<float>(options.max_radius_m)};
+    Disc disc{Eigen::Vector3f::UnitZ(), static_cast<float>(options.max_radius_m), false,
+              Eigen::Vector3d::Zero()};
     if (count >= options.min_points) {
       const Eigen::Vector3d mean = sum / count;
       const Eigen::Matrix3d covariance = sum_outer / count - mean * mean.transpose();
@@ -82,6 +85,8 @@ void EstimateSurfaceDiscs(const std::vector<Eigen::Vector3f>& points,
       const double spacing = std::sqrt(area / count);
       disc.radius = static_cast<float>(
           std::clamp(options.radius_factor * spacing, options.min_radius_m, options.max_radius_m));
+      disc.flat = std::sqrt(eigenvalues[0]) <= options.snap_max_rms_m;
+      disc.plane_point = mean;
     }
     discs.emplace(key, disc);
   }
@@ -92,6 +97,14 @@ void EstimateSurfaceDiscs(const std::vector<Eigen::Vector3f>& points,
     const Disc& disc = discs.at(point_cell[i]);
     (*normals)[i] = disc.normal;
     (*radii)[i] = disc.radius;
+    if (!options.snap_to_plane || !disc.flat) continue;
+    const Moments& cell = cells.at(point_cell[i]);
+    const Eigen::Vector3d normal = disc.normal.cast<double>();
+    const double offset =
+        normal.dot(points[i].cast<double>() - cell.origin - disc.plane_point);
+    if (std::abs(offset) <= options.snap_max_offset_m) {
+      points[i] = (points[i].cast<double>() - offset * normal).cast<float>();
+    }
   }
 }
 

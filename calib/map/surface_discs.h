@@ -6,6 +6,13 @@
 // A = 12 sqrt(l1 l2) from the two in-plane variances (a uniform square of side L has variance
 // L^2 / 12). PCL's k-nearest-neighbour NormalEstimation gives similar normals but takes about
 // 25 s for 5M points on 2 cores (dependencies.md); this grid takes well under a second.
+//
+// The same plane fit also removes range noise: a point near a flat neighbourhood's plane is moved
+// onto it along the normal. Without this, where coplanar discs overlap the renderer's depth test
+// keeps the one that noise lifted towards the camera, so road texture is drawn from points a
+// little nearer than the pixel's own ground point. On the simulated drive (2 cm range noise) that
+// selection biased the minimum of both image costs by 1-2 cm in x and 0.02-0.03 deg in pitch and
+// yaw; with noise-free scans the bias is gone, and with snapping it is too (README, accuracy).
 #pragma once
 
 #include <Eigen/Core>
@@ -19,14 +26,21 @@ struct SurfaceDiscOptions {
   double min_radius_m = 0.02;
   double max_radius_m = 0.25;
   int min_points = 5;              // fewer in the neighbourhood: normal up, radius max
+  // Snapping onto the local plane: only where the neighbourhood is flat (its RMS distance from
+  // the plane at most snap_max_rms_m, so curbs, poles and edges keep their shape) and only points
+  // within snap_max_offset_m of it (a sidewalk point above a mostly-road neighbourhood stays).
+  bool snap_to_plane = true;
+  double snap_max_rms_m = 0.03;
+  double snap_max_offset_m = 0.06;
   bool Check() const {
     return cell_m > 0 && radius_factor > 0 && min_radius_m > 0 && max_radius_m >= min_radius_m &&
-           min_points >= 3;
+           min_points >= 3 && snap_max_rms_m >= 0 && snap_max_offset_m >= 0;
   }
 };
 
-// Fills normals (unit) and radii (metres), one per point.
-void EstimateSurfaceDiscs(const std::vector<Eigen::Vector3f>& points, const SurfaceDiscOptions& options,
+// Fills normals (unit) and radii (metres), one per point, and with snap_to_plane moves the
+// points of flat neighbourhoods onto their plane (in place).
+void EstimateSurfaceDiscs(const SurfaceDiscOptions& options, std::vector<Eigen::Vector3f>* points,
                           std::vector<Eigen::Vector3f>* normals, std::vector<float>* radii);
 
 }  // namespace roadcalib

@@ -1,11 +1,12 @@
 #include "calib/stereo/road_plane.h"
 
-#include <Eigen/Eigenvalues>
 #include <opencv2/core.hpp>
 #include <cmath>
 #include <random>
 #include <stdexcept>
 #include <vector>
+
+#include "calib/map/plane_fit.h"
 
 namespace roadcalib {
 
@@ -14,31 +15,6 @@ bool RoadPlaneOptions::Check() const {
          inlier_distance_m > 0.0 && min_points >= 3;
 }
 
-namespace {
-
-// The plane through the points' centroid with the normal of least variance, oriented so that
-// the camera (the origin) lies on its positive side.
-bool FitLeastSquares(const std::vector<Eigen::Vector3d>& points, Eigen::Vector3d* normal,
-                     double* distance) {
-  if (points.size() < 3) return false;
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const auto& p : points) mean += p;
-  mean /= static_cast<double>(points.size());
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for (const auto& p : points) covariance += (p - mean) * (p - mean).transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
-  Eigen::Vector3d n = solver.eigenvectors().col(0);
-  double d = -n.dot(mean);
-  if (d < 0.0) {
-    n = -n;
-    d = -d;
-  }
-  *normal = n;
-  *distance = d;
-  return true;
-}
-
-}  // namespace
 
 RoadPlane FitRoadPlane(const cv::Mat& disparity, const cv::Mat& road_mask, const StereoRig& rig,
                        const RoadPlaneOptions& options) {
@@ -103,7 +79,15 @@ RoadPlane FitRoadPlane(const cv::Mat& disparity, const cv::Mat& road_mask, const
     for (const auto& p : points) {
       if (std::abs(normal.dot(p) + distance) <= options.inlier_distance_m) inliers.push_back(p);
     }
-    if (!FitLeastSquares(inliers, &normal, &distance)) break;
+    // Oriented so that the camera (the origin) lies on the plane's positive side.
+    const std::optional<FittedPlane> fitted = FitPlane(inliers, -Eigen::Vector3d::UnitY());
+    if (!fitted) break;
+    normal = fitted->normal;
+    distance = fitted->d;
+    if (distance < 0.0) {
+      normal = -normal;
+      distance = -distance;
+    }
   }
   double sum_sq = 0.0;
   int count = 0;

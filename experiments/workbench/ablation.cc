@@ -65,11 +65,8 @@ ExperimentOutput RunStudy(const ExperimentInput& input, const Study& study,
   }
 
   ExperimentOutput output;
-  std::filesystem::create_directories(input.out);
-  output.csv = {input.out / (study.name + "_runs.csv"), input.out / (study.name + "_summary.csv")};
-  RunsCsv(groups).Write(output.csv[0]);
   const SuccessCriterion success;
-  SummaryCsv(groups, success).Write(output.csv[1]);
+  output.csv = WriteRunCsvs(groups, success, input.out, study.name);
   output.png = WriteErrorBoxPlots(groups, "variant", study.title, input.out, study.name);
 
   ExperimentPage page(study.title,
@@ -79,14 +76,7 @@ ExperimentOutput RunStudy(const ExperimentInput& input, const Study& study,
                                       "against {}. Size: {}.",
                                       input.drive->name, runs, reference.source,
                                       ToString(input.size)));
-  page.Section("Errors");
-  page.Figure(output.png[0].filename().string(), "Translation error per variant");
-  page.Figure(output.png[1].filename().string(), "Rotation error per variant");
-  page.Section("Summary");
-  page.Paragraph(fmt::format("Success: within {} m and {} deg of the reference.",
-                             success.translation_m, success.rotation_rad * kRadToDeg));
-  page.Table(SummaryHeader(), SummaryRows(groups, success));
-  page.DataFiles(output.csv);
+  AddRunSections(groups, success, output.png, "variant", output.csv, &page);
   output.html = input.out / (study.name + ".html");
   page.Write(output.html);
   for (const auto& row : SummaryRows(groups, success)) {

@@ -63,11 +63,8 @@ ExperimentOutput RunBasin(const ExperimentInput& input) {
   }
 
   ExperimentOutput output;
-  std::filesystem::create_directories(input.out);
-  output.csv = {input.out / "basin_runs.csv", input.out / "basin_summary.csv"};
-  RunsCsv(groups).Write(output.csv[0]);
   const SuccessCriterion success;
-  SummaryCsv(groups, success).Write(output.csv[1]);
+  output.csv = WriteRunCsvs(groups, success, input.out, "basin");
 
   plots::LinePlot rate;
   rate.title = "Basin of convergence";

@@ -59,11 +59,8 @@ ExperimentOutput RunRepeatability(const ExperimentInput& input) {
   }
 
   ExperimentOutput output;
-  std::filesystem::create_directories(input.out);
-  output.csv = {input.out / "repeatability_runs.csv", input.out / "repeatability_summary.csv"};
-  RunsCsv(groups).Write(output.csv[0]);
   const SuccessCriterion success;
-  SummaryCsv(groups, success).Write(output.csv[1]);
+  output.csv = WriteRunCsvs(groups, success, input.out, "repeatability");
   output.png = WriteErrorBoxPlots(groups, "number of images", "Repeatability", input.out,
                                   "repeatability");
 
@@ -75,14 +72,7 @@ ExperimentOutput RunRepeatability(const ExperimentInput& input) {
                   "the 25th to 75th percentile, the red line is the median. Size: {}.",
                   input.drive->name, config.runs, config.offset_m, config.offset_rad * kRadToDeg,
                   images, reference.source, ToString(input.size)));
-  page.Section("Errors");
-  page.Figure(output.png[0].filename().string(), "Translation error per number of images");
-  page.Figure(output.png[1].filename().string(), "Rotation error per number of images");
-  page.Section("Summary");
-  page.Paragraph(fmt::format("Success: within {} m and {} deg of the reference.",
-                             success.translation_m, success.rotation_rad * kRadToDeg));
-  page.Table(SummaryHeader(), SummaryRows(groups, success));
-  page.DataFiles(output.csv);
+  AddRunSections(groups, success, output.png, "number of images", output.csv, &page);
   output.html = input.out / "repeatability.html";
   page.Write(output.html);
 

@@ -1,5 +1,7 @@
 #include "experiments/workbench/run_table.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 
 #include "report/plots/box_plot.h"
@@ -128,6 +130,31 @@ std::vector<std::filesystem::path> WriteErrorBoxPlots(const std::vector<RunGroup
   plots::WriteBoxPlot(translation, t_png);
   plots::WriteBoxPlot(rotation, r_png);
   return {t_png, r_png};
+}
+
+std::vector<std::filesystem::path> WriteRunCsvs(const std::vector<RunGroup>& groups,
+                                                const SuccessCriterion& success,
+                                                const std::filesystem::path& folder,
+                                                const std::string& prefix) {
+  std::filesystem::create_directories(folder);
+  const std::vector<std::filesystem::path> csv = {folder / (prefix + "_runs.csv"),
+                                                  folder / (prefix + "_summary.csv")};
+  RunsCsv(groups).Write(csv[0]);
+  SummaryCsv(groups, success).Write(csv[1]);
+  return csv;
+}
+
+void AddRunSections(const std::vector<RunGroup>& groups, const SuccessCriterion& success,
+                    const std::vector<std::filesystem::path>& box_pngs, const std::string& per,
+                    const std::vector<std::filesystem::path>& csv, ExperimentPage* page) {
+  page->Section("Errors");
+  page->Figure(box_pngs.at(0).filename().string(), "Translation error per " + per);
+  page->Figure(box_pngs.at(1).filename().string(), "Rotation error per " + per);
+  page->Section("Summary");
+  page->Paragraph(fmt::format("Success: within {} m and {} deg of the reference.",
+                              success.translation_m, success.rotation_rad * kRadToDeg));
+  page->Table(SummaryHeader(), SummaryRows(groups, success));
+  page->DataFiles(csv);
 }
 
 }  // namespace roadcalib::experiments

@@ -33,4 +33,18 @@ std::vector<std::filesystem::path> WriteErrorBoxPlots(const std::vector<RunGroup
                                                       const std::filesystem::path& folder,
                                                       const std::string& prefix);
 
+// Writes PREFIX_runs.csv and PREFIX_summary.csv into `folder` (created if missing); returns them
+// in that order.
+std::vector<std::filesystem::path> WriteRunCsvs(const std::vector<RunGroup>& groups,
+                                                const SuccessCriterion& success,
+                                                const std::filesystem::path& folder,
+                                                const std::string& prefix);
+
+// The page of grouped runs: "Errors" with the two box plots (box_pngs from WriteErrorBoxPlots,
+// captioned "... error per PER"), then "Summary" with the success criterion, the per-group
+// table and links to the CSV files.
+void AddRunSections(const std::vector<RunGroup>& groups, const SuccessCriterion& success,
+                    const std::vector<std::filesystem::path>& box_pngs, const std::string& per,
+                    const std::vector<std::filesystem::path>& csv, ExperimentPage* page);
+
 }  // namespace roadcalib::experiments

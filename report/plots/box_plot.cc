@@ -2,24 +2,17 @@
 
 #include <vtkAxis.h>
 #include <vtkChartXY.h>
-#include <vtkContextScene.h>
-#include <vtkContextView.h>
 #include <vtkDoubleArray.h>
-#include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkImageData.h>
-#include <vtkPen.h>
 #include <vtkPlot.h>
 #include <vtkPlotPoints.h>
-#include <vtkRenderer.h>
 #include <vtkStringArray.h>
 #include <vtkTable.h>
-#include <vtkTextProperty.h>
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "report/plots/context_binding.h"
 #include "report/plots/offscreen_context.h"
 #include "report/plots/palette.h"
 #include "report/plots/vtk_support.h"
@@ -40,59 +33,23 @@ double Quantile(const std::vector<double>& sorted, double p) {
   return sorted[below] + f * (sorted[above] - sorted[below]);
 }
 
-vtkSmartPointer<vtkTable> MakeTable(const std::vector<double>& x, const std::vector<double>& y) {
-  auto table = vtkSmartPointer<vtkTable>::New();
-  auto x_column = vtkSmartPointer<vtkDoubleArray>::New();
-  x_column->SetName("x");
-  auto y_column = vtkSmartPointer<vtkDoubleArray>::New();
-  y_column->SetName("y");
-  table->AddColumn(x_column);
-  table->AddColumn(y_column);
-  table->SetNumberOfRows(static_cast<vtkIdType>(x.size()));
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    table->SetValue(static_cast<vtkIdType>(i), 0, x[i]);
-    table->SetValue(static_cast<vtkIdType>(i), 1, y[i]);
-  }
-  return table;
-}
-
 // A polyline through the points in their order (a box outline runs back on itself in x).
 void AddLine(vtkChartXY* chart, const std::vector<double>& x, const std::vector<double>& y,
              const Eigen::Vector3d& color, float width) {
   vtkPlot* line = chart->AddPlot(vtkChart::LINE);
-  line->SetInputData(MakeTable(x, y), 0, 1);
+  line->SetInputData(internal::XYTable(x, y), 0, 1);
   line->SetColor(color.x(), color.y(), color.z());
   line->SetWidth(width);
   line->SetLegendVisibility(false);
   if (auto* points = vtkPlotPoints::SafeDownCast(line)) points->SetMarkerStyle(vtkPlotPoints::NONE);
 }
 
-void StyleAxis(vtkAxis* axis, const std::string& title, double scale) {
-  axis->SetTitle(title);
-  axis->GetTitleProperties()->SetFontSize(static_cast<int>(std::lround(15 * scale)));
-  axis->GetTitleProperties()->BoldOff();
-  axis->GetLabelProperties()->SetFontSize(static_cast<int>(std::lround(13 * scale)));
-  axis->GetGridPen()->SetColor(225, 225, 225);
-}
-
 vtkSmartPointer<vtkImageData> RenderChart(const BoxPlot& plot) {
-  const double scale =
-      std::clamp(std::min(plot.width_px / 640.0, plot.height_px / 420.0), 0.8, 2.0);
-  auto window = internal::NewRenderWindow(plot.width_px, plot.height_px);
-  auto view = vtkSmartPointer<vtkContextView>::New();
-  view->SetRenderWindow(window);
-  view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
-  auto chart = vtkSmartPointer<vtkChartXY>::New();
-  view->GetScene()->AddItem(chart);
-  chart->SetTitle(plot.title);
-  chart->GetTitleProperties()->SetFontSize(static_cast<int>(std::lround(17 * scale)));
-  chart->GetTitleProperties()->BoldOn();
+  internal::ChartCanvas canvas = internal::NewChartCanvas(
+      plot.width_px, plot.height_px, plot.title, plot.x_label, plot.y_label, plot.log_y);
+  vtkChartXY* chart = canvas.chart;
   chart->SetShowLegend(false);
   vtkAxis* bottom = chart->GetAxis(vtkAxis::BOTTOM);
-  vtkAxis* left = chart->GetAxis(vtkAxis::LEFT);
-  StyleAxis(bottom, plot.x_label, scale);
-  StyleAxis(left, plot.y_label, scale);
-  left->SetLogScale(plot.log_y);
 
   const Eigen::Vector3d median_color(0.85, 0.1, 0.1);  // the paper's red median line
   auto positions = vtkSmartPointer<vtkDoubleArray>::New();
@@ -114,7 +71,7 @@ vtkSmartPointer<vtkImageData> RenderChart(const BoxPlot& plot) {
     AddLine(chart, {x - cap, x + cap}, {s.whisker_low, s.whisker_low}, color, 1.5f);
     if (!s.outliers.empty()) {
       vtkPlot* dots = chart->AddPlot(vtkChart::POINTS);
-      dots->SetInputData(MakeTable(std::vector<double>(s.outliers.size(), x), s.outliers), 0, 1);
+      dots->SetInputData(internal::XYTable(std::vector<double>(s.outliers.size(), x), s.outliers), 0, 1);
       dots->SetColor(0.3, 0.3, 0.3);
       dots->SetLegendVisibility(false);
       if (auto* points = vtkPlotPoints::SafeDownCast(dots)) {
@@ -128,10 +85,7 @@ vtkSmartPointer<vtkImageData> RenderChart(const BoxPlot& plot) {
   bottom->SetRange(0.5, static_cast<double>(plot.groups.size()) + 0.5);
   bottom->SetGridVisible(false);
 
-  window->Render();
-  // As in line_plot.cc: VTK 9.1 applies a log axis only from the second render.
-  if (plot.log_y) window->Render();
-  return internal::ReadBack(window);
+  return internal::RenderChartCanvas(canvas, plot.log_y);
 }
 
 }  // namespace
@@ -184,13 +138,8 @@ void WriteBoxPlot(const BoxPlot& plot, const std::filesystem::path& png,
   const std::string what = "WriteBoxPlot(" + png.string() + ")";
   const std::string problem = plot.Problem();
   if (!problem.empty()) throw std::invalid_argument(what + ": " + problem);
-  internal::ContextBinding binding(context, plot.width_px, plot.height_px);
-  internal::VtkMessageCapture messages;
-  {
-    auto image = RenderChart(plot);
-    internal::WritePng(image, png);
-  }
-  messages.ThrowIfErrors(what);
+  internal::RenderToPng(context, plot.width_px, plot.height_px, what,
+                        [&plot]() { return RenderChart(plot); }, png);
 }
 
 }  // namespace roadcalib::plots

@@ -4,16 +4,11 @@
 #include <vtkBrush.h>
 #include <vtkChartLegend.h>
 #include <vtkChartXY.h>
-#include <vtkContextScene.h>
-#include <vtkContextView.h>
-#include <vtkDoubleArray.h>
-#include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkImageData.h>
 #include <vtkPen.h>
 #include <vtkPlot.h>
 #include <vtkPlotLine.h>
 #include <vtkPlotPoints.h>
-#include <vtkRenderer.h>
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
 
@@ -38,49 +33,16 @@ bool AllFinite(const std::vector<double>& values) {
   return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
 }
 
-vtkSmartPointer<vtkTable> MakeTable(const std::vector<double>& x, const std::vector<double>& y) {
-  auto table = vtkSmartPointer<vtkTable>::New();
-  auto x_column = vtkSmartPointer<vtkDoubleArray>::New();
-  x_column->SetName("x");
-  auto y_column = vtkSmartPointer<vtkDoubleArray>::New();
-  y_column->SetName("y");
-  table->AddColumn(x_column);
-  table->AddColumn(y_column);
-  table->SetNumberOfRows(static_cast<vtkIdType>(x.size()));
-  for (size_t i = 0; i < x.size(); ++i) {
-    table->SetValue(static_cast<vtkIdType>(i), 0, x[i]);
-    table->SetValue(static_cast<vtkIdType>(i), 1, y[i]);
-  }
-  return table;
-}
-
-void StyleAxis(vtkAxis* axis, const std::string& title, double scale) {
-  axis->SetTitle(title);
-  axis->GetTitleProperties()->SetFontSize(static_cast<int>(std::lround(15 * scale)));
-  axis->GetTitleProperties()->BoldOff();
-  axis->GetLabelProperties()->SetFontSize(static_cast<int>(std::lround(13 * scale)));
-  axis->GetGridPen()->SetColor(225, 225, 225);
-}
-
 // Renders one chart into the current context and reads it back.
 vtkSmartPointer<vtkImageData> RenderChart(const LinePlot& plot) {
-  const double scale =
-      std::clamp(std::min(plot.width_px / 640.0, plot.height_px / 420.0), 0.8, 2.0);
-  auto window = internal::NewRenderWindow(plot.width_px, plot.height_px);
-  auto view = vtkSmartPointer<vtkContextView>::New();
-  view->SetRenderWindow(window);
-  view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
-  auto chart = vtkSmartPointer<vtkChartXY>::New();
-  view->GetScene()->AddItem(chart);
-
   // A second, small line under the title keeps a legend at the top of the plot area off it.
-  chart->SetTitle(plot.title.empty() ? plot.title : plot.title + "\n ");
+  internal::ChartCanvas canvas =
+      internal::NewChartCanvas(plot.width_px, plot.height_px,
+                               plot.title.empty() ? plot.title : plot.title + "\n ", plot.x_label,
+                               plot.y_label, plot.log_y);
+  vtkChartXY* chart = canvas.chart;
+  const double scale = canvas.font_scale;
   chart->GetTitleProperties()->SetLineSpacing(0.6);
-  chart->GetTitleProperties()->SetFontSize(static_cast<int>(std::lround(17 * scale)));
-  chart->GetTitleProperties()->BoldOn();
-  StyleAxis(chart->GetAxis(vtkAxis::BOTTOM), plot.x_label, scale);
-  StyleAxis(chart->GetAxis(vtkAxis::LEFT), plot.y_label, scale);
-  chart->GetAxis(vtkAxis::LEFT)->SetLogScale(plot.log_y);
 
   double y_min = std::numeric_limits<double>::infinity();
   double y_max = -y_min;
@@ -89,7 +51,7 @@ vtkSmartPointer<vtkImageData> RenderChart(const LinePlot& plot) {
     const Series& series = plot.series[i];
     const Eigen::Vector3d color = series.color_rgb.value_or(internal::PaletteColor(i));
     vtkPlot* line = chart->AddPlot(vtkChart::LINE);
-    line->SetInputData(MakeTable(series.x, series.y), 0, 1);
+    line->SetInputData(internal::XYTable(series.x, series.y), 0, 1);
     line->SetColor(color.x(), color.y(), color.z());
     line->SetWidth(static_cast<float>(series.line_width_px));
     line->SetLabel(series.name);
@@ -110,7 +72,7 @@ vtkSmartPointer<vtkImageData> RenderChart(const LinePlot& plot) {
       y_max += 1.0;
     }
     vtkPlot* marker = chart->AddPlot(vtkChart::LINE);
-    marker->SetInputData(MakeTable({*plot.marker_x, *plot.marker_x}, {y_min, y_max}), 0, 1);
+    marker->SetInputData(internal::XYTable({*plot.marker_x, *plot.marker_x}, {y_min, y_max}), 0, 1);
     marker->SetColor(0.35, 0.35, 0.35);
     marker->SetWidth(1.5f);
     marker->GetPen()->SetLineType(vtkPen::DASH_LINE);
@@ -142,11 +104,7 @@ vtkSmartPointer<vtkImageData> RenderChart(const LinePlot& plot) {
   legend->SetVerticalAlignment(bottom ? vtkChartLegend::BOTTOM : vtkChartLegend::TOP);
   legend->GetBrush()->SetColor(255, 255, 255, 220);
 
-  window->Render();
-  // VTK 9.1 transforms the data for a log axis only once the axis has found the log scale active,
-  // which happens during the first render: a log chart needs a second one (about 10 ms).
-  if (plot.log_y) window->Render();
-  return internal::ReadBack(window);
+  return internal::RenderChartCanvas(canvas, plot.log_y);
 }
 
 void CheckPlots(const std::vector<LinePlot>& plots, const std::string& what) {
@@ -194,14 +152,10 @@ void WriteLinePlot(const LinePlot& plot, const std::filesystem::path& png) {
 
 void WriteLinePlot(const LinePlot& plot, const std::filesystem::path& png,
                    OffscreenContext& context) {
-  CheckPlots({plot}, "WriteLinePlot(" + png.string() + ")");
-  internal::ContextBinding binding(context, plot.width_px, plot.height_px);
-  internal::VtkMessageCapture messages;
-  {
-    auto image = RenderChart(plot);
-    internal::WritePng(image, png);
-  }
-  messages.ThrowIfErrors("WriteLinePlot(" + png.string() + ")");
+  const std::string what = "WriteLinePlot(" + png.string() + ")";
+  CheckPlots({plot}, what);
+  internal::RenderToPng(context, plot.width_px, plot.height_px, what,
+                        [&plot]() { return RenderChart(plot); }, png);
 }
 
 void WritePlotGrid(const std::vector<LinePlot>& plots, int columns,

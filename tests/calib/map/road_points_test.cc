@@ -33,13 +33,25 @@ TEST(RoadPoints, SimulatedRoadIsTheAsphaltNotTheSidewalks) {
   for (const Eigen::Vector3f& p : map.points.points_world) {
     if (std::abs(p.z()) < 0.05F) ++map_on_road;
   }
-  // Region growing crosses the 15 cm curb in places (measured: 4 % of the road points lie on a
-  // sidewalk); the camera's road mask keeps them out of the edge and NID costs and the plane
-  // cost is robust to them.
-  EXPECT_GT(on_road, 0.94 * road.map_indices.size());
-  EXPECT_LT(on_sidewalk, 0.06 * road.map_indices.size());
+  // Region growing crosses the 15 cm curb in places. Measured: 4 % of the road points lay on a
+  // sidewalk before the map snapped flat neighbourhoods onto their planes, 23 % since (a smoother
+  // curb for the normals). The camera's road mask keeps them out of the edge and NID costs; the
+  // plane cost's voxels leave them out.
+  EXPECT_GT(on_road, 0.7 * road.map_indices.size());
+  EXPECT_LT(on_sidewalk, 0.3 * road.map_indices.size());
   EXPECT_GT(on_road, 0.6 * map_on_road);               // most of the asphalt
-  EXPECT_FALSE(road.voxels_world.empty());
+  // The plane cost's voxels are the driven surface only: no sidewalk, and a good part of the
+  // road (measured: 44 % of the road voxels; the rest is sidewalk and road the path is far from).
+  ASSERT_FALSE(road.voxels_world.empty());
+  EXPECT_GT(road.off_surface_voxels, 0);
+  int voxels_on_road = 0;
+  for (const Eigen::Vector3f& p : road.voxels_world) {
+    EXPECT_LT(p.z(), 0.08F);
+    voxels_on_road += std::abs(p.z()) < 0.03F ? 1 : 0;
+  }
+  EXPECT_GT(voxels_on_road, 0.98 * road.voxels_world.size());
+  EXPECT_GT(road.voxels_world.size(),
+            0.3 * (road.voxels_world.size() + static_cast<std::size_t>(road.off_surface_voxels)));
 }
 
 TEST(RoadPoints, KittiRoadLiesUnderTheImu) {
@@ -52,6 +64,13 @@ TEST(RoadPoints, KittiRoadLiesUnderTheImu) {
   std::nth_element(z.begin(), z.begin() + z.size() / 2, z.end());
   EXPECT_NEAR(z[z.size() / 2], -0.93F, 0.1F);  // the OXTS unit is about 0.93 m above the road
   EXPECT_GT(road.map_indices.size(), map.points.size() / 5);
+  // The driven-surface voxels lie on the road under the IMU too (measured: 41 % of the road
+  // voxels; region growing also takes the sidewalks and the flat ground beside them).
+  std::vector<float> surface_z;
+  for (const Eigen::Vector3f& p : road.voxels_world) surface_z.push_back(p.z());
+  ASSERT_GT(surface_z.size(), 0.3 * (surface_z.size() + road.off_surface_voxels));
+  std::nth_element(surface_z.begin(), surface_z.begin() + surface_z.size() / 2, surface_z.end());
+  EXPECT_NEAR(surface_z[surface_z.size() / 2], -0.93F, 0.1F);
 }
 
 TEST(RoadPoints, SubsetKeepsTheChosenDiscs) {

@@ -24,8 +24,9 @@ TEST(SurfaceDiscs, PlaneGetsItsNormalAndARadiusFromItsSpacing) {
   }
   std::vector<Eigen::Vector3f> normals;
   std::vector<float> radii;
-  const SurfaceDiscOptions options;
-  EstimateSurfaceDiscs(points, options, &normals, &radii);
+  SurfaceDiscOptions options;
+  options.snap_to_plane = false;
+  EstimateSurfaceDiscs(options, &points, &normals, &radii);
   ASSERT_EQ(normals.size(), points.size());
   int aligned = 0;
   double radius_sum = 0.0;
@@ -44,9 +45,67 @@ TEST(SurfaceDiscs, IsolatedPointsGetTheFallback) {
   std::vector<Eigen::Vector3f> normals;
   std::vector<float> radii;
   SurfaceDiscOptions options;
-  EstimateSurfaceDiscs(points, options, &normals, &radii);
+  EstimateSurfaceDiscs(options, &points, &normals, &radii);
   EXPECT_EQ(normals[0], Eigen::Vector3f::UnitZ());
   EXPECT_FLOAT_EQ(radii[1], static_cast<float>(options.max_radius_m));
+}
+
+// A road patch with a 15 cm curb along y = 2: points scattered 1 cm about their surface.
+struct NoisyCurbedRoad {
+  NoisyCurbedRoad() {
+    std::normal_distribution<float> noise(0.0F, 0.01F);
+    for (int i = 0; i < 160; ++i) {
+      for (int j = 0; j < 120; ++j) {
+        const float x = 0.025F * i;
+        const float y = 0.025F * j;
+        const float z = y >= 2.0F ? 0.15F : 0.0F;
+        true_z.push_back(z);
+        noisy.emplace_back(x, y, z + noise(test::Random()));
+      }
+    }
+  }
+  // The points after EstimateSurfaceDiscs with `options`.
+  std::vector<Eigen::Vector3f> Estimated(const SurfaceDiscOptions& options) const {
+    std::vector<Eigen::Vector3f> points = noisy;
+    std::vector<Eigen::Vector3f> normals;
+    std::vector<float> radii;
+    EstimateSurfaceDiscs(options, &points, &normals, &radii);
+    return points;
+  }
+  std::vector<float> true_z;
+  std::vector<Eigen::Vector3f> noisy;
+};
+
+TEST(SurfaceDiscs, SnappingRemovesNoiseOnFlatRoadAndKeepsTheCurb) {
+  const NoisyCurbedRoad road;
+  const SurfaceDiscOptions options;
+  ASSERT_TRUE(options.snap_to_plane);
+  const std::vector<Eigen::Vector3f> points = road.Estimated(options);
+  double flat_before = 0.0, flat_after = 0.0;
+  int flat = 0, curb_kept = 0, curb = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    // Horizontal positions never move on a horizontal plane's normal.
+    EXPECT_NEAR(points[i].x(), road.noisy[i].x(), 2e-3F);
+    const float y = road.noisy[i].y();
+    const float z = road.true_z[i];
+    if (y < 1.2F || y > 2.8F) {  // neighbourhoods away from the curb
+      flat_before += std::pow(road.noisy[i].z() - z, 2.0);
+      flat_after += std::pow(points[i].z() - z, 2.0);
+      ++flat;
+    } else if (std::abs(y - 2.0F) < 0.05F) {  // the curb's edge: nothing flattened across it
+      ++curb;
+      if (std::abs(points[i].z() - z) < 0.04F) ++curb_kept;
+    }
+  }
+  EXPECT_LT(std::sqrt(flat_after / flat), 0.25 * std::sqrt(flat_before / flat));
+  EXPECT_EQ(curb_kept, curb);
+}
+
+TEST(SurfaceDiscs, SnappingOffLeavesPointsWhereTheyWere) {
+  const NoisyCurbedRoad road;
+  SurfaceDiscOptions options;
+  options.snap_to_plane = false;
+  EXPECT_EQ(road.Estimated(options), road.noisy);
 }
 
 }  // namespace
