@@ -57,18 +57,16 @@ TEST(CalibrateCommand, BadArgumentsExitWithStatusTwo) {
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_NE(result.output.find("--init-perturb '0.3' is not T_M,R_DEG"), std::string::npos)
       << result.output;
-  std::ofstream(out / "config.yaml") << "costs: {preset: mine}\n";
-  result = RunRoadcalib("calibrate " + test::KittiRawDrive("0002").string() + " --out " +
-                        out.string() + " --config " + (out / "config.yaml").string());
-  EXPECT_EQ(result.exit_code, 2);
-  EXPECT_NE(result.output.find("field 'costs.preset': expected default or paper"), std::string::npos)
-      << result.output;
-  std::ofstream(out / "config.yaml") << "costs: {edges: sobel}\n";
-  result = RunRoadcalib("calibrate " + test::KittiRawDrive("0002").string() + " --out " +
-                        out.string() + " --config " + (out / "config.yaml").string());
-  EXPECT_EQ(result.exit_code, 2);
-  EXPECT_NE(result.output.find("field 'costs.edges': expected gradient or canny"), std::string::npos)
-      << result.output;
+  // A configuration with a bad value: exit status 2 and a message naming the field.
+  const auto expect_config_error = [&out](const std::string& yaml, const std::string& message) {
+    std::ofstream(out / "config.yaml") << yaml;
+    const auto bad = RunRoadcalib("calibrate " + test::KittiRawDrive("0002").string() + " --out " +
+                                  out.string() + " --config " + (out / "config.yaml").string());
+    EXPECT_EQ(bad.exit_code, 2) << yaml;
+    EXPECT_NE(bad.output.find(message), std::string::npos) << bad.output;
+  };
+  expect_config_error("costs: {preset: mine}\n", "field 'costs.preset': expected default or paper");
+  expect_config_error("costs: {edges: sobel}\n", "field 'costs.edges': expected gradient or canny");
 }
 
 }  // namespace
