@@ -11,13 +11,14 @@
 #include <limits>
 #include <memory>
 #include <stdexcept>
+#include <vector>
 
 namespace roadcalib {
 namespace {
 
 constexpr std::uint64_t kEmpty = std::numeric_limits<std::uint64_t>::max();
 
-// Depth and point index in one word whose order is (depth, index): positive floats order like
+// Depth and disc number in one word whose order is (depth, number): positive floats order like
 // their bit patterns.
 std::uint64_t PackDepthIndex(float depth, std::uint32_t index) {
   std::uint32_t bits = 0;
@@ -105,6 +106,10 @@ RenderedView SplatRenderer::Render(const PinholeCamera& camera, const Eigen::Iso
   const float blur2 = static_cast<float>(blur * blur);
   const PointMap& map = *map_;
   const std::size_t count = drawn_.size();
+  // Each drawn disc's centre and normal in the camera frame, kept for the resolve pass; the
+  // z-buffer keys carry the disc's position k in drawn_ (ascending map indices, so ties still go
+  // to the lower map index).
+  std::vector<Eigen::Vector3f> centres_cam(count), normals_cam(count);
 
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 4096),
                     [&](const tbb::blocked_range<std::size_t>& range) {
@@ -113,6 +118,7 @@ RenderedView SplatRenderer::Render(const PinholeCamera& camera, const Eigen::Iso
       const Eigen::Vector3f p = R * map.points_world[index] + t;
       const float z = p.z();
       if (!(z >= min_depth && z <= max_depth)) continue;
+      centres_cam[k] = p;
       const float inv_z = 1.0F / z;
       const float u0 = fx * p.x() * inv_z + cx;
       const float v0 = fy * p.y() * inv_z + cy;
@@ -121,6 +127,7 @@ RenderedView SplatRenderer::Render(const PinholeCamera& camera, const Eigen::Iso
       const Eigen::Vector3f Ju(fx * inv_z, 0.0F, -fx * p.x() * inv_z * inv_z);
       const Eigen::Vector3f Jv(0.0F, fy * inv_z, -fy * p.y() * inv_z * inv_z);
       const Eigen::Vector3f n_cam = R * map.normals_world[index];
+      normals_cam[k] = n_cam;
       const Eigen::Vector3f a = R * axis_a_[k];  // disc axes scaled by the radius
       const Eigen::Vector3f b = R * axis_b_[k];
       const float r = map.radius_m[index];
@@ -156,7 +163,7 @@ RenderedView SplatRenderer::Render(const PinholeCamera& camera, const Eigen::Iso
                                             depth - p.z());
           const float key_depth = depth + centre_preference * from_centre.squaredNorm();
           AtomicMin(zbuffer[static_cast<std::size_t>(v) * width + u],
-                    PackDepthIndex(key_depth, index));
+                    PackDepthIndex(key_depth, static_cast<std::uint32_t>(k)));
         }
       }
     }
@@ -173,11 +180,12 @@ RenderedView SplatRenderer::Render(const PinholeCamera& camera, const Eigen::Iso
         const std::uint64_t key =
             zbuffer[static_cast<std::size_t>(v) * width + u].load(std::memory_order_relaxed);
         if (key == kEmpty) continue;
-        const auto point = static_cast<std::uint32_t>(key & 0xffffffffU);
+        const std::size_t k = key & 0xffffffffU;
+        const std::uint32_t point = drawn_[k];
         intensity[u] = map.intensity[point];
         // The key's depth carries the centre preference: the winner's own depth at this pixel.
-        const Eigen::Vector3f p = R * map.points_world[point] + t;
-        const Eigen::Vector3f n_cam = R * map.normals_world[point];
+        const Eigen::Vector3f& p = centres_cam[k];
+        const Eigen::Vector3f& n_cam = normals_cam[k];
         depth[u] = DiscDepth(n_cam, n_cam.dot(p), (static_cast<float>(u) - cx) / fx,
                              (static_cast<float>(v) - cy) / fy, p.z(), map.radius_m[point]);
         valid[u] = 255;
