@@ -20,10 +20,10 @@ constexpr std::uint64_t kEmpty = std::numeric_limits<std::uint64_t>::max();
 
 // Depth and disc number in one word whose order is (depth, number): positive floats order like
 // their bit patterns.
-std::uint64_t PackDepthIndex(float depth, std::uint32_t index) {
+std::uint64_t PackDepthIndex(float depth, std::uint32_t number) {
   std::uint32_t bits = 0;
   std::memcpy(&bits, &depth, sizeof(bits));
-  return (static_cast<std::uint64_t>(bits) << 32) | index;
+  return (static_cast<std::uint64_t>(bits) << 32) | number;
 }
 
 void AtomicMin(std::atomic<std::uint64_t>& cell, std::uint64_t key) {
