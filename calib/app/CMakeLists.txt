@@ -6,6 +6,7 @@ add_executable(roadcalib
   drive_options.cc
   experiment_command.cc
   info_command.cc
+  options_file.cc
   qa_command.cc
   report_command.cc
   select_command.cc

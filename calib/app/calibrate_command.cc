@@ -8,11 +8,11 @@
 #include <sstream>
 
 #include "calib/app/drive_options.h"
+#include "calib/app/options_file.h"
 #include "calib/app/terminal_progress.h"
 #include "calib/calibration_json.h"
 #include "calib/io/extrinsic_file.h"
 #include "calib/io/input_error.h"
-#include "calib/io/yaml_field.h"
 #include "calib/optim/extrinsic_perturbation.h"
 #include "report/calibration_report.h"
 #include "roadcalib_version.h"
@@ -35,49 +35,6 @@ struct CalibrateArguments {
   bool no_report = false;
 };
 
-// --config FILE: the options a user tunes, every field optional.
-void ApplyConfig(const std::string& file, CalibrationOptions* options) {
-  const YamlField config = YamlField::Load(file);
-  if (config.Has("costs")) {
-    const YamlField costs = config["costs"];
-    if (costs.Has("preset")) {
-      const std::string preset = costs["preset"].Text();
-      if (preset == "paper") {
-        options->costs = CostOptions::Paper();
-      } else if (preset != "default") {
-        costs["preset"].Fail("expected default or paper");
-      }
-    }
-    if (costs.Has("k_edge")) options->costs.k_edge = costs["k_edge"].Number();
-    if (costs.Has("k_nid")) options->costs.k_nid = costs["k_nid"].Number();
-    if (costs.Has("k_plane")) options->costs.k_plane = costs["k_plane"].Number();
-    if (costs.Has("use_edge")) options->costs.use_edge = costs["use_edge"].Flag();
-    if (costs.Has("use_nid")) options->costs.use_nid = costs["use_nid"].Flag();
-    if (costs.Has("use_plane")) options->costs.use_plane = costs["use_plane"].Flag();
-    if (costs.Has("edges")) {
-      const std::string edges = costs["edges"].Text();
-      if (edges == "gradient") {
-        options->costs.edge.edges = EdgeAlignmentOptions::Edges::kGradientRamp;
-      } else if (edges == "canny") {
-        options->costs.edge.edges = EdgeAlignmentOptions::Edges::kCanny;
-      } else {
-        costs["edges"].Fail("expected gradient or canny");
-      }
-    }
-  }
-  if (config.Has("optimizer")) {
-    const YamlField optimizer = config["optimizer"];
-    if (optimizer.Has("algorithm")) options->minimizer.algorithm = optimizer["algorithm"].Text();
-    if (optimizer.Has("max_evaluations_per_level")) {
-      const int n = static_cast<int>(optimizer["max_evaluations_per_level"].Number());
-      for (PyramidLevel& level : options->schedule) level.max_evaluations = n;
-    }
-  }
-  if (config.Has("images")) options->selection.choice.count = static_cast<int>(config["images"].Number());
-  if (config.Has("random_selection")) options->selection.choice.random = config["random_selection"].Flag();
-  if (!options->Check()) throw InputError(file, "the options it sets are not valid together");
-}
-
 std::string AxesText(const Vector6d& v) {
   return fmt::format("x {:+.4f} y {:+.4f} z {:+.4f} m, roll {:+.3f} pitch {:+.3f} yaw {:+.3f} deg",
                      v[0], v[1], v[2], v[3] * kRadToDeg, v[4] * kRadToDeg, v[5] * kRadToDeg);
@@ -91,7 +48,7 @@ int RunCalibrate(const CalibrateArguments& arguments) {
   }
   const Drive drive = LoadDriveFromArguments(arguments.drive);
   CalibrationOptions options;
-  if (!arguments.config.empty()) ApplyConfig(arguments.config, &options);
+  if (!arguments.config.empty()) ApplyOptionsFile(arguments.config, &options);
   if (arguments.images > 0) options.selection.choice.count = arguments.images;
   options.sweep.enabled = !arguments.no_sweep;
 

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "calib/app/drive_options.h"
+#include "calib/app/options_file.h"
 #include "calib/app/terminal_progress.h"
 #include "experiments/workbench/experiment.h"
 #include "experiments/workbench/workbench.h"
@@ -20,6 +21,7 @@ struct ExperimentArguments {
   std::string out;
   std::string size = "quick";
   DriveArguments drive;  // folder empty: a simulated drive
+  std::string config;    // YAML options on top of the size's (empty: none)
   int threads = 0;       // 0: all cores
   bool list = false;
 };
@@ -51,6 +53,11 @@ int RunExperiment(const ExperimentArguments& arguments) {
   }
   if (arguments.out.empty()) throw std::invalid_argument("--out DIR is required");
   const experiments::ExperimentSize size = experiments::ParseExperimentSize(arguments.size);
+  if (!arguments.config.empty()) {
+    // Read once before any work, so that a malformed file stops the command at once.
+    CalibrationOptions checked;
+    ApplyOptionsFile(arguments.config, &checked);
+  }
   std::optional<tbb::global_control> threads;
   if (arguments.threads > 0) {
     threads.emplace(tbb::global_control::max_allowed_parallelism,
@@ -84,10 +91,16 @@ int RunExperiment(const ExperimentArguments& arguments) {
   input.size = size;
   input.out = arguments.out;
   input.progress = progress.Callback();
+  if (!arguments.config.empty()) {
+    input.tune_options = [file = arguments.config](CalibrationOptions* options) {
+      ApplyOptionsFile(file, options);
+    };
+  }
   const experiments::ExperimentOutput output = info->run(input);
   progress.Finish();
 
   fmt::print("experiment     {} ({}) on {}\n", info->name, ToString(size), drive.name);
+  if (!arguments.config.empty()) fmt::print("options        {}\n", arguments.config);
   for (const std::string& line : output.summary) fmt::print("  {}\n", line);
   fmt::print("took           {:.1f} s\n", output.seconds);
   fmt::print("page           {}\n", output.html.string());
@@ -120,6 +133,8 @@ void AddExperimentCommand(CLI::App* app) {
   command->add_option("--lidar-azimuth", arguments->drive.lidar_azimuth,
                       "keep LiDAR points with azimuth MIN:MAX degrees");
   command->add_option("--poses", arguments->drive.poses, "KITTI odometry: the poses file");
+  command->add_option("--config", arguments->config,
+                      "YAML options on top of the size's, as for calibrate (costs, optimizer, images)");
   command->add_option("--threads", arguments->threads, "worker threads (default: all cores)")
       ->check(CLI::PositiveNumber);
   command->callback([arguments]() {

@@ -107,7 +107,7 @@ Variant WithWeight(const std::string& name, const CalibrationOptions& base, doub
 }  // namespace
 
 ExperimentOutput RunCostAblation(const ExperimentInput& input) {
-  const CalibrationOptions base = BaseOptions(input.size);
+  const CalibrationOptions base = BaseOptions(input);
   Study study{"ablation_costs", "Ablation: costs, their forms and weights",
               "Each cost of f_sum (eq. 11) alone and in pairs, the paper's raw edge sum and "
               "signed plane sum with its weights k = (2, 500, 0.1) (CostOptions::Paper), and "
@@ -135,7 +135,7 @@ ExperimentOutput RunCostAblation(const ExperimentInput& input) {
 }
 
 ExperimentOutput RunOptimiserAblation(const ExperimentInput& input) {
-  const CalibrationOptions base = BaseOptions(input.size);
+  const CalibrationOptions base = BaseOptions(input);
   Study study{"ablation_optimiser", "Ablation: the optimiser",
               "The paper's downhill simplex (Nelder-Mead, eq. 12) against NLopt's Sbplx and "
               "BOBYQA in every stage of the calibrator, and a global first stage (DIRECT-L over "
@@ -155,7 +155,7 @@ ExperimentOutput RunOptimiserAblation(const ExperimentInput& input) {
 }
 
 ExperimentOutput RunRendererAblation(const ExperimentInput& input) {
-  const CalibrationOptions base = BaseOptions(input.size);
+  const CalibrationOptions base = BaseOptions(input);
   Study study{"ablation_renderer", "Ablation: the renderer",
               "The road map rendered for every evaluation by the z-buffered splat (the default) "
               "or by Embree ray casting of its surface discs (the reference, slower).",
@@ -168,7 +168,7 @@ ExperimentOutput RunRendererAblation(const ExperimentInput& input) {
 }
 
 ExperimentOutput RunImagesAblation(const ExperimentInput& input) {
-  CalibrationOptions base = BaseOptions(input.size);
+  CalibrationOptions base = BaseOptions(input);
   const int most = input.size == ExperimentSize::kQuick ? 2 : 5;
   base.selection.choice.count = most;
   Study study{"ablation_images", "Ablation: number, spacing and choice of images",

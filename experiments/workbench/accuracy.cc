@@ -32,7 +32,7 @@ double Median(std::vector<double> values) {
 ExperimentOutput RunAccuracy(const ExperimentInput& input) {
   const auto start = std::chrono::steady_clock::now();
   const int runs = input.size == ExperimentSize::kQuick ? 2 : 20;
-  const CalibrationOptions options = BaseOptions(input.size);
+  const CalibrationOptions options = BaseOptions(input);
   const CalibrationProblem problem(*input.drive, options, input.progress);
   RequireUsable(problem, *input.drive, "accuracy");
   const Reference reference = FindReference(*input.drive, problem, options, input.progress);

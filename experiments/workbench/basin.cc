@@ -34,7 +34,7 @@ BasinConfig ConfigFor(ExperimentSize size) {
 ExperimentOutput RunBasin(const ExperimentInput& input) {
   const auto start = std::chrono::steady_clock::now();
   const BasinConfig config = ConfigFor(input.size);
-  const CalibrationOptions base = BaseOptions(input.size);
+  const CalibrationOptions base = BaseOptions(input);
   const CalibrationProblem problem(*input.drive, base, input.progress);
   RequireUsable(problem, *input.drive, "basin");
   const Reference reference = FindReference(*input.drive, problem, base, input.progress);

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "calib/calibration_options.h"
 #include "calib/io/drive.h"
 #include "render/common/progress.h"
 
@@ -29,6 +30,9 @@ struct ExperimentInput {
   ExperimentSize size = ExperimentSize::kQuick;
   std::filesystem::path out;  // created when missing; files in it are overwritten
   ProgressCallback progress;
+  // Applied to every calibration's options after the size's (the command's --config): empty
+  // keeps the defaults. Variants of an ablation change their own field on top of it.
+  std::function<void(CalibrationOptions*)> tune_options;
 };
 
 struct ExperimentOutput {

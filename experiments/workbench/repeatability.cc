@@ -33,7 +33,7 @@ RepeatabilityConfig ConfigFor(ExperimentSize size) {
 ExperimentOutput RunRepeatability(const ExperimentInput& input) {
   const auto start = std::chrono::steady_clock::now();
   const RepeatabilityConfig config = ConfigFor(input.size);
-  CalibrationOptions options = BaseOptions(input.size);
+  CalibrationOptions options = BaseOptions(input);
   options.selection.choice.count = config.max_images;
   const CalibrationProblem all(*input.drive, options, input.progress);
   RequireUsable(all, *input.drive, "repeatability");

@@ -97,7 +97,7 @@ std::vector<Curve> Sweep(const CalibrationProblem& problem, const std::string& s
 ExperimentOutput RunSensitivity(const ExperimentInput& input) {
   const auto start = std::chrono::steady_clock::now();
   const SensitivityConfig config = ConfigFor(input.size);
-  CalibrationOptions options = BaseOptions(input.size);
+  CalibrationOptions options = BaseOptions(input);
   options.selection.choice.count = config.max_images;
   const CalibrationProblem informative(*input.drive, options, input.progress);
   RequireUsable(informative, *input.drive, "sensitivity");

@@ -46,7 +46,7 @@ ExperimentOutput RunStereoConsistency(const ExperimentInput& input) {
   }
   const Drive& left = *input.drive;
   const Drive& right = *input.partner_drive;
-  const CalibrationOptions options = BaseOptions(input.size);
+  const CalibrationOptions options = BaseOptions(input);
   ReportProgress(input.progress, "stereo: calibrating " + left.camera_name, 0, 2);
   const CalibrationResult a = Calibrate(left, left.initial_T_cam_vehicle, options,
                                         CalibrationCallbacks{input.progress, {}});

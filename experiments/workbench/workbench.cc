@@ -12,10 +12,10 @@
 
 namespace roadcalib::experiments {
 
-CalibrationOptions BaseOptions(ExperimentSize size) {
+CalibrationOptions BaseOptions(const ExperimentInput& input) {
   CalibrationOptions options;
   options.sweep.enabled = false;  // the sensitivity experiment sweeps on its own
-  if (size == ExperimentSize::kQuick) {
+  if (input.size == ExperimentSize::kQuick) {
     options.selection.choice.count = 2;
     options.selection.frame_step = 2;
     options.plane_first_evaluations = 30;
@@ -23,6 +23,7 @@ CalibrationOptions BaseOptions(ExperimentSize size) {
     options.schedule = {{0.25, 1.0, 40}};
     options.max_restarts = 0;
   }
+  if (input.tune_options) input.tune_options(&options);
   return options;
 }
 

@@ -17,10 +17,11 @@
 
 namespace roadcalib::experiments {
 
-// The calibrator's options for an experiment of this size. full: the defaults (the tool as
-// users run it) without the cost sweep; quick: 2 images, one coarse level with few evaluations,
-// no restarts and every second frame analysed, so that a smoke test runs in seconds.
-CalibrationOptions BaseOptions(ExperimentSize size);
+// The calibrator's options for an experiment of the input's size, then its tune_options. full:
+// the defaults (the tool as users run it) without the cost sweep; quick: 2 images, one coarse
+// level with few evaluations, no restarts and every second frame analysed, so that a smoke test
+// runs in seconds.
+CalibrationOptions BaseOptions(const ExperimentInput& input);
 
 // The simulated drive an experiment runs on when the user gives none: the straight road through
 // the crosswalk (assets/scenes/straight_crosswalk.yaml), with ground truth. quick: 6 s at half

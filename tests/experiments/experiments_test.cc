@@ -3,6 +3,9 @@
 // say is the full size's business (docs/experiments.md), not a test's.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <functional>
+
 #include "calib/io/native_drive.h"
 #include "experiments/workbench/experiment.h"
 #include "experiments/workbench/workbench.h"
@@ -27,7 +30,8 @@ const std::vector<std::string> kSummaryNumbers = {
     "rotation_error_median_deg", "rotation_error_max_deg", "mean_seconds"};
 
 ExperimentOutput RunQuick(const std::string& name, const std::string& folder,
-                          const Drive* partner = nullptr) {
+                          const Drive* partner = nullptr,
+                          std::function<void(CalibrationOptions*)> tune_options = {}) {
   const ExperimentInfo* info = FindExperiment(name);
   EXPECT_NE(info, nullptr) << name;
   ExperimentInput input;
@@ -35,6 +39,7 @@ ExperimentOutput RunQuick(const std::string& name, const std::string& folder,
   input.partner_drive = partner;
   input.size = ExperimentSize::kQuick;
   input.out = roadcalib::test::ScratchDir(folder);
+  input.tune_options = std::move(tune_options);
   return info->run(input);
 }
 
@@ -100,6 +105,17 @@ TEST(Experiments, SensitivityQuick) {
   EXPECT_TRUE(NumbersAreFinite(csv, {"images", "offset", "edge", "nid", "plane", "f_sum"}));
   EXPECT_EQ(output.png.size(), 4u);
   EXPECT_TRUE(PageShowsOutputs(output));
+}
+
+TEST(Experiments, TunedOptionsReachEveryCalibration) {
+  // The command's --config: with the edge term off, the sweeps show NID and plane only.
+  const ExperimentOutput output =
+      RunQuick("sensitivity", "experiment_sensitivity_tuned", nullptr,
+               [](CalibrationOptions* options) { options->costs.use_edge = false; });
+  ASSERT_EQ(output.csv.size(), 1u);
+  const Csv csv = ReadCsv(output.csv[0]);
+  EXPECT_EQ(std::count(csv.header.begin(), csv.header.end(), "edge"), 0);
+  EXPECT_TRUE(NumbersAreFinite(csv, {"nid", "plane", "f_sum"}));
 }
 
 TEST(Experiments, StereoQuick) {
