@@ -77,7 +77,6 @@ roadcalib_add_test_program(calib_optim_tests
 
 roadcalib_add_test_program(app_tests
   SOURCES app/info_command_test.cc app/qa_command_test.cc app/calibrate_command_test.cc
-    app/experiment_command_test.cc
     app/run_roadcalib.cc
   LIBRARIES roadcalib_calib roadcalib_sim_test_drives)
 target_compile_definitions(app_tests PRIVATE ROADCALIB_EXECUTABLE="$<TARGET_FILE:roadcalib>")

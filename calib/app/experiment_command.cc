@@ -95,6 +95,7 @@ int RunExperiment(const ExperimentArguments& arguments) {
     input.tune_options = [file = arguments.config](CalibrationOptions* options) {
       ApplyOptionsFile(file, options);
     };
+    input.tune_options_source = arguments.config;
   }
   const experiments::ExperimentOutput output = info->run(input);
   progress.Finish();

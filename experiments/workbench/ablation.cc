@@ -76,6 +76,7 @@ ExperimentOutput RunStudy(const ExperimentInput& input, const Study& study,
                                       "against {}. Size: {}.",
                                       input.drive->name, runs, reference.source,
                                       ToString(input.size)));
+  NoteTunedOptions(input, &page);
   AddRunSections(groups, success, output.png, "variant", output.csv, &page);
   output.html = input.out / (study.name + ".html");
   page.Write(output.html);

@@ -75,6 +75,7 @@ ExperimentOutput RunAccuracy(const ExperimentInput& input) {
       fmt::format("Drive {}: {} calibrations with the default options from seeded initial "
                   "offsets within 0.3 m and 3 deg per axis; errors against {}. Size: {}.",
                   input.drive->name, runs, reference.source, ToString(input.size)));
+  NoteTunedOptions(input, &page);
   page.Section("Verdict");
   page.Paragraph(fmt::format(
       "Target: every run within {} m and {} deg, the median within {} m and {} deg. Measured: "

@@ -103,6 +103,7 @@ ExperimentOutput RunBasin(const ExperimentInput& input) {
                   "smaller. Errors against {}. Size: {}.",
                   input.drive->name, config.runs, config.deg_per_m, reference.source,
                   ToString(input.size)));
+  NoteTunedOptions(input, &page);
   page.Section("Success rate");
   page.Paragraph(fmt::format("Success: within {} m and {} deg of the reference.",
                              success.translation_m, success.rotation_rad * kRadToDeg));

@@ -33,6 +33,7 @@ struct ExperimentInput {
   // Applied to every calibration's options after the size's (the command's --config): empty
   // keeps the defaults. Variants of an ablation change their own field on top of it.
   std::function<void(CalibrationOptions*)> tune_options;
+  std::string tune_options_source;  // what tune_options applies (the --config file), for the page
 };
 
 struct ExperimentOutput {

@@ -72,6 +72,7 @@ ExperimentOutput RunRepeatability(const ExperimentInput& input) {
                   "the 25th to 75th percentile, the red line is the median. Size: {}.",
                   input.drive->name, config.runs, config.offset_m, config.offset_rad * kRadToDeg,
                   images, reference.source, ToString(input.size)));
+  NoteTunedOptions(input, &page);
   AddRunSections(groups, success, output.png, "number of images", output.csv, &page);
   output.html = input.out / "repeatability.html";
   page.Write(output.html);

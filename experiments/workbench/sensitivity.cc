@@ -141,6 +141,7 @@ ExperimentOutput RunSensitivity(const ExperimentInput& input) {
                   input.drive->name, config.range_m, config.range_rad * kRadToDeg,
                   reference.source, config.steps_per_side, options.schedule.back().scale,
                   ToString(input.size)));
+  NoteTunedOptions(input, &page);
   // One grid (the six parameters) per selection and number of images: the rows of Fig. 8.
   for (const std::string selection : {"informative", "random"}) {
     page.Section(selection == "informative" ? "Informative selection (utility order)"

@@ -122,6 +122,7 @@ ExperimentOutput RunStereoConsistency(const ExperimentInput& input) {
                   "({:.4f} m along the camera's x axis) and no rotation. Size: {}.",
                   left.name, left.camera_name, right.camera_name, left.stereo.BaselineM(),
                   ToString(input.size)));
+  NoteTunedOptions(input, &page);
   page.Section("T_vehicle_cam of both cameras");
   page.Table({"", "X [m]", "Y [m]", "Z [m]", "roll [deg]", "pitch [deg]", "yaw [deg]"},
              {TableRow(left.camera_name, first), TableRow(right.camera_name, second),

@@ -9,6 +9,7 @@
 #include "calib/io/input_error.h"
 #include "calib/optim/extrinsic_perturbation.h"
 #include "calib/optim/minimizer.h"
+#include "experiments/workbench/output.h"
 
 namespace roadcalib::experiments {
 
@@ -25,6 +26,12 @@ CalibrationOptions BaseOptions(const ExperimentInput& input) {
   }
   if (input.tune_options) input.tune_options(&options);
   return options;
+}
+
+void NoteTunedOptions(const ExperimentInput& input, ExperimentPage* page) {
+  if (input.tune_options_source.empty()) return;
+  page->Paragraph("Every calibration's options were tuned by " + input.tune_options_source +
+                  ", on top of the options of this size.");
 }
 
 sim::SimulationOptions SimulatedDriveOptions(ExperimentSize size,

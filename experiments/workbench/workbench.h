@@ -23,6 +23,10 @@ namespace roadcalib::experiments {
 // runs in seconds.
 CalibrationOptions BaseOptions(const ExperimentInput& input);
 
+class ExperimentPage;
+// Says on the page which options tuned the calibrations (input.tune_options_source), if any.
+void NoteTunedOptions(const ExperimentInput& input, ExperimentPage* page);
+
 // The simulated drive an experiment runs on when the user gives none: the straight road through
 // the crosswalk (assets/scenes/straight_crosswalk.yaml), with ground truth. quick: 6 s at half
 // resolution (the smallest drive that calibrates); full: 8 s at full resolution.

@@ -1,5 +1,5 @@
-// `roadcalib experiment` as a user runs it: the list, bad input, and one quick experiment on a
-// drive given on the command line.
+// `roadcalib experiment` as a user runs it: the list, bad input (a malformed --config among it),
+// and one quick experiment on a drive given on the command line.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -29,6 +29,20 @@ TEST(ExperimentCommand, AnUnknownExperimentNamesTheKnownOnesAndExitsTwo) {
   EXPECT_NE(result.output.find("unknown experiment 'fig10'; expected one of: accuracy, sensitivity"),
             std::string::npos)
       << result.output;
+}
+
+TEST(ExperimentCommand, AMalformedConfigStopsItAtOnceNamingTheFileAndField) {
+  const auto out = test::ScratchDir("experiment_command_config");
+  const auto config = out / "config.yaml";
+  std::ofstream(config) << "costs: {edges: sobel}\n";
+  const auto result =
+      RunRoadcalib("experiment accuracy --out " + (out / "run").string() + " --config " + config.string());
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find(config.string()), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("field 'costs.edges': expected gradient or canny"), std::string::npos)
+      << result.output;
+  // Nothing was simulated or written for the run.
+  EXPECT_FALSE(std::filesystem::exists(out / "run"));
 }
 
 TEST(ExperimentCommand, AMissingDriveOrSizeExitsTwo) {

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
 #include <functional>
+#include <iterator>
 
 #include "calib/io/native_drive.h"
 #include "experiments/workbench/experiment.h"
@@ -31,7 +33,8 @@ const std::vector<std::string> kSummaryNumbers = {
 
 ExperimentOutput RunQuick(const std::string& name, const std::string& folder,
                           const Drive* partner = nullptr,
-                          std::function<void(CalibrationOptions*)> tune_options = {}) {
+                          std::function<void(CalibrationOptions*)> tune_options = {},
+                          const std::string& tune_options_source = "") {
   const ExperimentInfo* info = FindExperiment(name);
   EXPECT_NE(info, nullptr) << name;
   ExperimentInput input;
@@ -40,6 +43,7 @@ ExperimentOutput RunQuick(const std::string& name, const std::string& folder,
   input.size = ExperimentSize::kQuick;
   input.out = roadcalib::test::ScratchDir(folder);
   input.tune_options = std::move(tune_options);
+  input.tune_options_source = tune_options_source;
   return info->run(input);
 }
 
@@ -111,11 +115,15 @@ TEST(Experiments, TunedOptionsReachEveryCalibration) {
   // The command's --config: with the edge term off, the sweeps show NID and plane only.
   const ExperimentOutput output =
       RunQuick("sensitivity", "experiment_sensitivity_tuned", nullptr,
-               [](CalibrationOptions* options) { options->costs.use_edge = false; });
+               [](CalibrationOptions* options) { options->costs.use_edge = false; }, "edge_off.yaml");
   ASSERT_EQ(output.csv.size(), 1u);
   const Csv csv = ReadCsv(output.csv[0]);
   EXPECT_EQ(std::count(csv.header.begin(), csv.header.end(), "edge"), 0);
   EXPECT_TRUE(NumbersAreFinite(csv, {"nid", "plane", "f_sum"}));
+  // The page says which options were used.
+  std::ifstream page(output.html);
+  const std::string html((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
+  EXPECT_NE(html.find("tuned by edge_off.yaml"), std::string::npos);
 }
 
 TEST(Experiments, StereoQuick) {
