@@ -16,14 +16,14 @@ std::vector<std::string> Split(const std::string& line) {
   return cells;
 }
 
+}  // namespace
+
 std::string ReadText(const std::filesystem::path& file) {
   std::ifstream in(file);
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
 }
-
-}  // namespace
 
 std::size_t Csv::Column(const std::string& name) const {
   for (std::size_t i = 0; i < header.size(); ++i) {

@@ -12,6 +12,9 @@
 
 namespace roadcalib::experiments::test {
 
+// The whole file as text (empty when it cannot be read).
+std::string ReadText(const std::filesystem::path& file);
+
 struct Csv {
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> rows;

@@ -4,9 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <fstream>
 #include <functional>
-#include <iterator>
 
 #include "calib/io/native_drive.h"
 #include "experiments/workbench/experiment.h"
@@ -22,6 +20,7 @@ using test::Csv;
 using test::NumbersAreFinite;
 using test::PageShowsOutputs;
 using test::ReadCsv;
+using test::ReadText;
 
 const std::vector<std::string> kRunNumbers = {
     "offset_x_m", "offset_yaw_deg", "initial_translation_error_m", "initial_rotation_error_deg",
@@ -121,9 +120,7 @@ TEST(Experiments, TunedOptionsReachEveryCalibration) {
   EXPECT_EQ(std::count(csv.header.begin(), csv.header.end(), "edge"), 0);
   EXPECT_TRUE(NumbersAreFinite(csv, {"nid", "plane", "f_sum"}));
   // The page says which options were used.
-  std::ifstream page(output.html);
-  const std::string html((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
-  EXPECT_NE(html.find("tuned by edge_off.yaml"), std::string::npos);
+  EXPECT_NE(ReadText(output.html).find("tuned by edge_off.yaml"), std::string::npos);
 }
 
 TEST(Experiments, StereoQuick) {

@@ -4,20 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
+#include "tests/experiments/experiment_outputs.h"
 #include "tests/test_support.h"
 
 namespace roadcalib::experiments {
 namespace {
 
-std::string ReadText(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using test::ReadText;
 
 TEST(CsvTable, WritesTheHeaderAndQuotesOnlyWhatNeedsIt) {
   CsvTable table({"name", "value"});
