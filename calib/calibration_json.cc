@@ -121,7 +121,8 @@ nlohmann::json OptionsJson(const CalibrationOptions& o, const std::string& confi
                    {"voxel_m", o.map.voxel_m}}},
           {"sweep", {{"enabled", o.sweep.enabled}, {"range_m", o.sweep.range_m},
                      {"range_rad", o.sweep.range_rad}, {"steps_per_side", o.sweep.steps_per_side},
-                     {"rise", o.sweep.rise}}}};
+                     {"rise", o.sweep.rise},
+                     {"max_reoptimisations", o.sweep.max_reoptimisations}}}};
 }
 
 // Reading back: every access names the field in the InputError.
@@ -246,6 +247,8 @@ CalibrationOptions ReadOptions(const nlohmann::json& c, const Reader& r) {
     o.sweep.range_rad = r.GetOr<double>(k, "range_rad", o.sweep.range_rad);
     o.sweep.steps_per_side = r.GetOr<int>(k, "steps_per_side", o.sweep.steps_per_side);
     o.sweep.rise = r.GetOr<double>(k, "rise", o.sweep.rise);
+    o.sweep.max_reoptimisations =
+        r.GetOr<int>(k, "max_reoptimisations", o.sweep.max_reoptimisations);
   }
   return o;
 }

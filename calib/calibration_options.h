@@ -30,7 +30,12 @@ struct SweepOptions {
   // default weights make a typical misalignment (1 px of edge distance, 0.01 of NID) worth
   // about 1; half of that. (A fraction of f_sum would depend on NID's large constant part.)
   double rise = 0.5;
-  bool Check() const { return range_m > 0 && range_rad > 0 && steps_per_side > 0 && rise > 0; }
+  // How often a sweep sample lower than the optimum restarts the final level from it.
+  int max_reoptimisations = 1;
+  bool Check() const {
+    return range_m > 0 && range_rad > 0 && steps_per_side > 0 && rise > 0 &&
+           max_reoptimisations >= 0;
+  }
 };
 
 struct CalibrationOptions {

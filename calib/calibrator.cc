@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -22,6 +23,101 @@ CalibrationResult Failed(CalibrationResult result, const std::string& message) {
   result.status = CalibrationResult::Status::kFailed;
   result.message = message;
   return result;
+}
+
+// Nelder-Mead (or the configured algorithm) from start, then fresh simplices at its optimum until
+// one no longer lowers f_sum by options.restart_improvement (at most options.max_restarts).
+MinimizerResult MinimizeWithRestarts(const std::function<double(const Vector6d&)>& f,
+                                     const Vector6d& start, MinimizerOptions minimizer,
+                                     int max_evaluations, const CalibrationOptions& options) {
+  minimizer.max_evaluations = max_evaluations;
+  MinimizerResult last = Minimize(f, start, minimizer);
+  for (int restart = 0; restart < options.max_restarts; ++restart) {
+    const double before = last.value;
+    const int used = last.evaluations;
+    minimizer.max_evaluations = std::max(20, max_evaluations / 2);
+    MinimizerResult again = Minimize(f, last.x, minimizer);
+    again.evaluations += used;
+    const bool improved = again.value < before - options.restart_improvement * std::abs(before);
+    if (again.value < last.value) last = std::move(again);
+    if (!improved) {
+      // A fresh simplex at the best point finds nothing better: a minimum, whether or not the
+      // last run ended on NLopt's own tolerances or on its budget.
+      if (!last.converged) {
+        last.converged = true;
+        last.termination = "converged: a restart from the optimum no longer lowers f_sum";
+      }
+      break;
+    }
+  }
+  return last;
+}
+
+// f_sum at the final level at delta, by an objective whose visible set is found there.
+double CostAt(const CalibrationProblem& problem, const CalibrationOptions& options,
+              const Eigen::Isometry3d& initial_T_cam_vehicle, const Vector6d& delta) {
+  CalibrationObjective objective(problem, options.costs, options.schedule.back(), options);
+  return objective.Evaluate(PerturbExtrinsic(initial_T_cam_vehicle, delta)).total;
+}
+
+// The paper's Fig. 8 around delta: each parameter alone over +-range at the final level, into
+// result->sweeps (replaced) and result->uncertainty: per axis, the mean half-width at which f_sum
+// has risen by options.sweep.rise above the optimum. Returns f_sum at delta and sets *lowest to
+// the lowest sample (delta itself when none is lower).
+double SweepCosts(const CalibrationProblem& problem, const Eigen::Isometry3d& initial_T_cam_vehicle,
+                  const Vector6d& delta, const CalibrationOptions& options,
+                  const CalibrationCallbacks& callbacks, CalibrationResult* result,
+                  Vector6d* lowest) {
+  CalibrationObjective objective(problem, options.costs, options.schedule.back(), options);
+  const int n = options.sweep.steps_per_side;
+  const double f_best = objective.Evaluate(PerturbExtrinsic(initial_T_cam_vehicle, delta)).total;
+  double lowest_total = f_best;
+  *lowest = delta;
+  result->sweeps.clear();
+  for (int axis = 0; axis < 6; ++axis) {
+    CostSweep sweep;
+    sweep.axis = axis;
+    const double range = axis < 3 ? options.sweep.range_m : options.sweep.range_rad;
+    for (int k = -n; k <= n; ++k) {
+      Vector6d x = delta;
+      x[axis] += range * k / n;
+      const CostBreakdown costs = objective.Evaluate(PerturbExtrinsic(initial_T_cam_vehicle, x));
+      sweep.offsets.push_back(range * k / n);
+      sweep.total.push_back(costs.total);
+      if (k != 0 && costs.total < lowest_total) {
+        lowest_total = costs.total;
+        *lowest = x;
+      }
+      if (sweep.names.empty()) {
+        for (const TermValue& term : costs.terms) sweep.names.push_back(term.name);
+        sweep.terms.resize(costs.terms.size());
+      }
+      for (std::size_t t = 0; t < costs.terms.size(); ++t) sweep.terms[t].push_back(costs.terms[t].value);
+    }
+    // Each side: the first sample above f_best + rise, the crossing interpolated linearly from
+    // the sample before it; the whole range when the curve never gets there.
+    double width_sum = 0.0;
+    for (int side : {-1, 1}) {
+      double width = range;
+      double below = 0.0;  // offset and rise of the last sample under the threshold
+      double below_rise = 0.0;
+      for (int k = 1; k <= n; ++k) {
+        const double rise = sweep.total[static_cast<std::size_t>(n + side * k)] - f_best;
+        const double offset = range * k / n;
+        if (rise > options.sweep.rise) {
+          width = below + (offset - below) * (options.sweep.rise - below_rise) / (rise - below_rise);
+          break;
+        }
+        below = offset;
+        below_rise = std::max(0.0, rise);
+      }
+      width_sum += width;
+    }
+    result->uncertainty[axis] = width_sum / 2.0;
+    result->sweeps.push_back(std::move(sweep));
+    ReportProgress(callbacks.progress, "sweeping the cost", static_cast<std::size_t>(axis + 1), 6);
+  }
+  return f_best;
 }
 
 }  // namespace
@@ -114,7 +210,6 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
     const PyramidLevel& level = options.schedule[level_index];
     CalibrationObjective objective(problem, options.costs, level, options);
     MinimizerOptions minimizer = options.minimizer;
-    minimizer.max_evaluations = level.max_evaluations;
     // Finer levels start near the coarser optimum: a first simplex half as large per level.
     minimizer.initial_step *= std::pow(0.5, static_cast<double>(level_index));
     const auto f = [&](const Vector6d& x) {
@@ -124,25 +219,7 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
       if (callbacks.evaluation) callbacks.evaluation(entry, costs);
       return costs.total;
     };
-    last = Minimize(f, delta, minimizer);
-    for (int restart = 0; restart < options.max_restarts; ++restart) {
-      const double before = last.value;
-      const int used = last.evaluations;
-      minimizer.max_evaluations = std::max(20, level.max_evaluations / 2);
-      MinimizerResult again = Minimize(f, last.x, minimizer);
-      again.evaluations += used;
-      const bool improved = again.value < before - options.restart_improvement * std::abs(before);
-      if (again.value < last.value) last = std::move(again);
-      if (!improved) {
-        // A fresh simplex at the best point finds nothing better: a minimum, whether or not the
-        // last run ended on NLopt's own tolerances or on its budget.
-        if (!last.converged) {
-          last.converged = true;
-          last.termination = "converged: a restart from the optimum no longer lowers f_sum";
-        }
-        break;
-      }
-    }
+    last = MinimizeWithRestarts(f, delta, minimizer, level.max_evaluations, options);
     delta = last.x;
     if (level_index + 1 == options.schedule.size()) {
       result.initial_costs = objective.Evaluate(initial_T_cam_vehicle);
@@ -155,51 +232,53 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
   result.delta = delta;
   result.T_cam_vehicle = PerturbExtrinsic(initial_T_cam_vehicle, delta);
 
-  // 4. Cost curves around the optimum and the width of the basin per axis.
+  // 4. Cost curves around the optimum and the width of the basin per axis. A sample lower than
+  // the optimum means Nelder-Mead stopped in a side basin (a weak axis, such as x on a road with
+  // few transverse markings); the final level then starts again from the lowest sample, and the
+  // lower of the two optima, each costed by an objective whose visible set was found at it, is
+  // kept and swept again.
   if (options.sweep.enabled) {
     start = Clock::now();
-    CalibrationObjective objective(problem, options.costs, options.schedule.back(), options);
-    const int n = options.sweep.steps_per_side;
-    const double f_best = result.final_costs.total;
-    for (int axis = 0; axis < 6; ++axis) {
-      CostSweep sweep;
-      sweep.axis = axis;
-      const double range = axis < 3 ? options.sweep.range_m : options.sweep.range_rad;
-      for (int k = -n; k <= n; ++k) {
-        Vector6d x = delta;
-        x[axis] += range * k / n;
+    const PyramidLevel& final_level = options.schedule.back();
+    const int final_index = static_cast<int>(options.schedule.size()) - 1;
+    for (int round = 0;; ++round) {
+      Vector6d lowest;
+      const double centre = SweepCosts(problem, initial_T_cam_vehicle, delta, options, callbacks,
+                                       &result, &lowest);
+      if (round == options.sweep.max_reoptimisations ||
+          !(lowest != delta &&
+            CostAt(problem, options, initial_T_cam_vehicle, lowest) <
+                centre - options.restart_improvement * std::abs(centre))) {
+        break;
+      }
+      CalibrationObjective objective(problem, options.costs, final_level, options);
+      const auto f = [&](const Vector6d& x) {
         const CostBreakdown costs = objective.Evaluate(PerturbExtrinsic(initial_T_cam_vehicle, x));
-        sweep.offsets.push_back(range * k / n);
-        sweep.total.push_back(costs.total);
-        if (sweep.names.empty()) {
-          for (const TermValue& term : costs.terms) sweep.names.push_back(term.name);
-          sweep.terms.resize(costs.terms.size());
-        }
-        for (std::size_t t = 0; t < costs.terms.size(); ++t) sweep.terms[t].push_back(costs.terms[t].value);
-      }
-      // Each side: the first sample above f_best + rise, the crossing interpolated linearly from
-      // the sample before it; the whole range when the curve never gets there.
-      double width_sum = 0.0;
-      for (int side : {-1, 1}) {
-        double width = range;
-        double below = 0.0;  // offset and rise of the last sample under the threshold
-        double below_rise = 0.0;
-        for (int k = 1; k <= n; ++k) {
-          const double rise = sweep.total[static_cast<std::size_t>(n + side * k)] - f_best;
-          const double offset = range * k / n;
-          if (rise > options.sweep.rise) {
-            width = below + (offset - below) * (options.sweep.rise - below_rise) / (rise - below_rise);
-            break;
-          }
-          below = offset;
-          below_rise = std::max(0.0, rise);
-        }
-        width_sum += width;
-      }
-      result.uncertainty[axis] = width_sum / 2.0;
-      result.sweeps.push_back(std::move(sweep));
-      ReportProgress(callbacks.progress, "sweeping the cost", static_cast<std::size_t>(axis + 1), 6);
+        const TraceEntry entry{final_index, ++evaluations, x, costs.total};
+        result.trace.push_back(entry);
+        if (callbacks.evaluation) callbacks.evaluation(entry, costs);
+        return costs.total;
+      };
+      MinimizerOptions minimizer = options.minimizer;
+      minimizer.initial_step *= std::pow(0.5, static_cast<double>(final_index));
+      ReportProgress(callbacks.progress, "optimising again from a lower cost-curve sample", 0, 1);
+      MinimizerResult again =
+          MinimizeWithRestarts(f, lowest, minimizer, final_level.max_evaluations, options);
+      ReportProgress(callbacks.progress, "optimising again from a lower cost-curve sample", 1, 1);
+      const double before = CostAt(problem, options, initial_T_cam_vehicle, delta);
+      const double after = CostAt(problem, options, initial_T_cam_vehicle, again.x);
+      if (!(after < before)) break;
+      last = std::move(again);
+      delta = last.x;
+      last.termination += "; restarted from a cost-curve sample lower than the first optimum";
+      result.termination = last.termination;
+      result.delta = delta;
+      result.T_cam_vehicle = PerturbExtrinsic(initial_T_cam_vehicle, delta);
+      CalibrationObjective final_objective(problem, options.costs, final_level, options);
+      result.initial_costs = final_objective.Evaluate(initial_T_cam_vehicle);
+      result.final_costs = final_objective.Evaluate(result.T_cam_vehicle);
     }
+    result.evaluations = evaluations;  // with those of a restart, which the trace holds too
     result.timings.push_back({"cost curves", Seconds(start)});
   }
 

@@ -41,6 +41,10 @@ void ApplyOptionsFile(const std::string& file, CalibrationOptions* options) {
       const int n = static_cast<int>(optimizer["max_evaluations_per_level"].Number());
       for (PyramidLevel& level : options->schedule) level.max_evaluations = n;
     }
+    if (optimizer.Has("restarts_from_cost_curves")) {
+      options->sweep.max_reoptimisations =
+          static_cast<int>(optimizer["restarts_from_cost_curves"].Number());
+    }
   }
   if (config.Has("images")) options->selection.choice.count = static_cast<int>(config["images"].Number());
   if (config.Has("random_selection")) options->selection.choice.random = config["random_selection"].Flag();

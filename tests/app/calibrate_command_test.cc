@@ -67,6 +67,8 @@ TEST(CalibrateCommand, BadArgumentsExitWithStatusTwo) {
   };
   expect_config_error("costs: {preset: mine}\n", "field 'costs.preset': expected default or paper");
   expect_config_error("costs: {edges: sobel}\n", "field 'costs.edges': expected gradient or canny");
+  expect_config_error("optimizer: {restarts_from_cost_curves: -1}\n",
+                      "the options it sets are not valid together");
 }
 
 }  // namespace

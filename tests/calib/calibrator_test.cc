@@ -73,6 +73,39 @@ TEST(Calibrator, FromASeededOffsetItLowersTheCostAndTheRotationError) {
   EXPECT_EQ(result.trace.back().level, static_cast<int>(options.schedule.size()) - 1);
 }
 
+TEST(Calibrator, ACostCurveSampleBelowTheOptimumRestartsTheSearchFromIt) {
+  // Nelder-Mead given one evaluation per level stays at a start 2 degrees off in yaw. The cost
+  // curve of yaw then has its lowest sample at the truth, 2 degrees back: the final level starts
+  // again from there and the result keeps it. Without the restart, the result stays off.
+  const Drive& drive = sim::test::CalibrationTestDrive().drive;
+  CalibrationOptions options = FastOptions();
+  options.sweep.range_rad = 3.0 / kRadToDeg;  // samples every degree
+  options.plane_first = false;
+  options.lateral_grid = false;
+  options.max_restarts = 0;
+  for (PyramidLevel& level : options.schedule) level.max_evaluations = 1;
+  const CalibrationProblem problem(drive, options);
+  const Eigen::Isometry3d start = PerturbExtrinsic(
+      *drive.ground_truth_T_cam_vehicle, (Vector6d() << 0, 0, 0, 0, 0, 2.0 / kRadToDeg).finished());
+
+  const CalibrationResult restarted = Calibrate(problem, start, options);
+  ASSERT_NE(restarted.status, CalibrationResult::Status::kFailed) << restarted.message;
+  const ExtrinsicError error = ErrorAgainst(*drive.ground_truth_T_cam_vehicle, restarted.T_cam_vehicle);
+  EXPECT_LT(error.rotation_rad * kRadToDeg, 0.2);
+  EXPECT_NE(restarted.termination.find("restarted from a cost-curve sample"), std::string::npos)
+      << restarted.termination;
+  EXPECT_LT(restarted.final_costs.total, restarted.initial_costs.total);
+  ASSERT_EQ(restarted.sweeps.size(), 6u);  // swept again around the new optimum
+  const CostSweep& yaw = restarted.sweeps[5];
+  const auto lowest = std::min_element(yaw.total.begin(), yaw.total.end());
+  EXPECT_EQ(yaw.offsets[static_cast<std::size_t>(lowest - yaw.total.begin())], 0.0);
+
+  options.sweep.max_reoptimisations = 0;
+  const CalibrationResult kept = Calibrate(problem, start, options);
+  EXPECT_GT(ErrorAgainst(*drive.ground_truth_T_cam_vehicle, kept.T_cam_vehicle).rotation_rad * kRadToDeg,
+            1.5);
+}
+
 TEST(Calibrator, ADriveTooShortToMapTheRoadAheadFailsWithAReason) {
   const Drive& drive = sim::test::StraightTestDrive().drive;  // 2.5 s, 25 m
   const CalibrationResult result = Calibrate(drive, drive.initial_T_cam_vehicle, FastOptions());
