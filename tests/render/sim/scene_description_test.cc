@@ -48,6 +48,15 @@ TEST(SceneDescription, ShippedScenesLoad) {
     has_arc = has_arc || segment.curvature_per_m != 0.0;
   }
   EXPECT_TRUE(has_arc);
+
+  // The straight road with nothing across it but the dash ends and arrows.
+  const SceneDescription dashes = LoadSceneDescription(test::SceneFile("straight_dashes"));
+  EXPECT_EQ(dashes.name, "straight_dashes");
+  EXPECT_NEAR(dashes.LengthM(), straight.LengthM(), 1e-9);
+  EXPECT_TRUE(dashes.crosswalks.empty());
+  EXPECT_TRUE(dashes.stop_lines.empty());
+  EXPECT_EQ(dashes.lines.size(), straight.lines.size());
+  EXPECT_EQ(dashes.arrows.size(), straight.arrows.size());
 }
 
 TEST(SceneDescription, DefaultsFillWhatIsLeftOut) {
