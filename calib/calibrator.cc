@@ -53,11 +53,11 @@ MinimizerResult MinimizeWithRestarts(const std::function<double(const Vector6d&)
   return last;
 }
 
-// f_sum at the final level at delta, by an objective whose visible set is found there.
-double CostAt(const CalibrationProblem& problem, const CalibrationOptions& options,
-              const Eigen::Isometry3d& initial_T_cam_vehicle, const Vector6d& delta) {
+// The costs at the final level at delta, by an objective whose visible set is found there.
+CostBreakdown CostsAt(const CalibrationProblem& problem, const CalibrationOptions& options,
+                      const Eigen::Isometry3d& initial_T_cam_vehicle, const Vector6d& delta) {
   CalibrationObjective objective(problem, options.costs, options.schedule.back(), options);
-  return objective.Evaluate(PerturbExtrinsic(initial_T_cam_vehicle, delta)).total;
+  return objective.Evaluate(PerturbExtrinsic(initial_T_cam_vehicle, delta));
 }
 
 // The paper's Fig. 8 around delta: each parameter alone over +-range at the final level, into
@@ -162,6 +162,21 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
   Vector6d delta = Vector6d::Zero();
   int evaluations = 0;
   MinimizerResult last;
+  // Every evaluation goes into the trace and through the callback, tagged with its level (-1: the
+  // stages before the pyramid).
+  const auto record = [&](int level, const Vector6d& x, const CostBreakdown& costs) {
+    const TraceEntry entry{level, ++evaluations, x, costs.total};
+    result.trace.push_back(entry);
+    if (callbacks.evaluation) callbacks.evaluation(entry, costs);
+  };
+  // f_sum of an objective as the minimiser sees it, each evaluation recorded.
+  const auto recorded = [&](CalibrationObjective& objective, int level) {
+    return [&, level](const Vector6d& x) {
+      const CostBreakdown costs = objective.Evaluate(PerturbExtrinsic(initial_T_cam_vehicle, x));
+      record(level, x, costs);
+      return costs.total;
+    };
+  };
   if (options.plane_first && options.costs.use_plane) {
     // Height, roll and pitch against the stereo road plane (eq. 10) alone; x, y, yaw stay fixed.
     CostOptions plane_only = options.costs;
@@ -170,16 +185,7 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
     MinimizerOptions minimizer = options.minimizer;
     minimizer.max_evaluations = options.plane_first_evaluations;
     for (int axis : {0, 1, 5}) minimizer.lower[axis] = minimizer.upper[axis] = 0.0;
-    const MinimizerResult plane = Minimize(
-        [&](const Vector6d& x) {
-          const CostBreakdown costs =
-              plane_objective.Evaluate(PerturbExtrinsic(initial_T_cam_vehicle, x));
-          const TraceEntry entry{-1, ++evaluations, x, costs.total};
-          result.trace.push_back(entry);
-          if (callbacks.evaluation) callbacks.evaluation(entry, costs);
-          return costs.total;
-        },
-        delta, minimizer);
+    const MinimizerResult plane = Minimize(recorded(plane_objective, -1), delta, minimizer);
     delta = plane.x;
   }
   if (options.lateral_grid) {
@@ -195,9 +201,7 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
         x[1] += y_range * i / n;
         x[5] += yaw_range * j / n;
         const CostBreakdown costs = objective.Evaluate(PerturbExtrinsic(initial_T_cam_vehicle, x));
-        const TraceEntry entry{-1, ++evaluations, x, costs.total};
-        result.trace.push_back(entry);
-        if (callbacks.evaluation) callbacks.evaluation(entry, costs);
+        record(-1, x, costs);
         if (costs.total < best_total) {
           best_total = costs.total;
           best = x;
@@ -212,14 +216,8 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
     MinimizerOptions minimizer = options.minimizer;
     // Finer levels start near the coarser optimum: a first simplex half as large per level.
     minimizer.initial_step *= std::pow(0.5, static_cast<double>(level_index));
-    const auto f = [&](const Vector6d& x) {
-      const CostBreakdown costs = objective.Evaluate(PerturbExtrinsic(initial_T_cam_vehicle, x));
-      const TraceEntry entry{static_cast<int>(level_index), ++evaluations, x, costs.total};
-      result.trace.push_back(entry);
-      if (callbacks.evaluation) callbacks.evaluation(entry, costs);
-      return costs.total;
-    };
-    last = MinimizeWithRestarts(f, delta, minimizer, level.max_evaluations, options);
+    last = MinimizeWithRestarts(recorded(objective, static_cast<int>(level_index)), delta,
+                                minimizer, level.max_evaluations, options);
     delta = last.x;
     if (level_index + 1 == options.schedule.size()) {
       result.initial_costs = objective.Evaluate(initial_T_cam_vehicle);
@@ -245,38 +243,29 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
       Vector6d lowest;
       const double centre = SweepCosts(problem, initial_T_cam_vehicle, delta, options, callbacks,
                                        &result, &lowest);
-      if (round == options.sweep.max_reoptimisations ||
-          !(lowest != delta &&
-            CostAt(problem, options, initial_T_cam_vehicle, lowest) <
-                centre - options.restart_improvement * std::abs(centre))) {
+      // centre: f_sum at delta by the sweep's objective, whose visible set was found at delta.
+      if (round == options.sweep.max_reoptimisations || lowest == delta ||
+          !(CostsAt(problem, options, initial_T_cam_vehicle, lowest).total <
+            centre - options.restart_improvement * std::abs(centre))) {
         break;
       }
       CalibrationObjective objective(problem, options.costs, final_level, options);
-      const auto f = [&](const Vector6d& x) {
-        const CostBreakdown costs = objective.Evaluate(PerturbExtrinsic(initial_T_cam_vehicle, x));
-        const TraceEntry entry{final_index, ++evaluations, x, costs.total};
-        result.trace.push_back(entry);
-        if (callbacks.evaluation) callbacks.evaluation(entry, costs);
-        return costs.total;
-      };
       MinimizerOptions minimizer = options.minimizer;
       minimizer.initial_step *= std::pow(0.5, static_cast<double>(final_index));
       ReportProgress(callbacks.progress, "optimising again from a lower cost-curve sample", 0, 1);
-      MinimizerResult again =
-          MinimizeWithRestarts(f, lowest, minimizer, final_level.max_evaluations, options);
+      MinimizerResult again = MinimizeWithRestarts(recorded(objective, final_index), lowest,
+                                                   minimizer, final_level.max_evaluations, options);
       ReportProgress(callbacks.progress, "optimising again from a lower cost-curve sample", 1, 1);
-      const double before = CostAt(problem, options, initial_T_cam_vehicle, delta);
-      const double after = CostAt(problem, options, initial_T_cam_vehicle, again.x);
-      if (!(after < before)) break;
+      const CostBreakdown after = CostsAt(problem, options, initial_T_cam_vehicle, again.x);
+      if (!(after.total < centre)) break;
       last = std::move(again);
       delta = last.x;
       last.termination += "; restarted from a cost-curve sample lower than the first optimum";
       result.termination = last.termination;
       result.delta = delta;
       result.T_cam_vehicle = PerturbExtrinsic(initial_T_cam_vehicle, delta);
-      CalibrationObjective final_objective(problem, options.costs, final_level, options);
-      result.initial_costs = final_objective.Evaluate(initial_T_cam_vehicle);
-      result.final_costs = final_objective.Evaluate(result.T_cam_vehicle);
+      result.initial_costs = CostsAt(problem, options, initial_T_cam_vehicle, Vector6d::Zero());
+      result.final_costs = after;
     }
     result.evaluations = evaluations;  // with those of a restart, which the trace holds too
     result.timings.push_back({"cost curves", Seconds(start)});
