@@ -93,6 +93,7 @@ roadcalib_add_test_program(sim_tests
   SOURCES
     render/sim/scene_description_test.cc
     render/sim/materials_test.cc
+    render/sim/road_markings_test.cc
     render/sim/lidar_model_test.cc
     render/sim/vehicle_path_test.cc
     render/sim/simulate_test.cc

@@ -11,6 +11,7 @@ road:
   width_right_m: 5.5
   curb_height_m: 0.15
   sidewalk_width_m: 3.0
+  paint_thickness_m: 0.002   # markings are solid slabs (thermoplastic: 1.5-3 mm)
 drive_offset_m: -1.75
 lines:
   - {offset_m: 0.0, width_m: 0.15, dashed: true, dash_m: 3.0, gap_m: 5.0, to_m: 30}

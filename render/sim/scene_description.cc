@@ -140,7 +140,8 @@ constexpr double kBig = 1e4;
 
 void ParseRoad(const Field& road, SceneDescription* scene) {
   road.ExpectMap(
-      {"centerline", "width_left_m", "width_right_m", "curb_height_m", "sidewalk_width_m"});
+      {"centerline", "width_left_m", "width_right_m", "curb_height_m", "sidewalk_width_m",
+                  "paint_thickness_m"});
   for (const Field& piece : road.Required("centerline").Elements()) {
     piece.ExpectMap({"straight_m", "arc"});
     CenterlineSegment segment;
@@ -166,6 +167,7 @@ void ParseRoad(const Field& road, SceneDescription* scene) {
   road.Read("width_right_m", &scene->road.width_right_m, 1.0, 30.0);
   road.Read("curb_height_m", &scene->road.curb_height_m, 0.0, 0.5);
   road.Read("sidewalk_width_m", &scene->road.sidewalk_width_m, 0.5, 20.0);
+  road.Read("paint_thickness_m", &scene->road.paint_thickness_m, 0.0005, 0.01);
 }
 
 void ParseMarkings(const Field& root, SceneDescription* scene) {

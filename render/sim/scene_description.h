@@ -25,6 +25,10 @@ struct RoadLayout {
   double width_right_m = 5.5;  // centreline to the right curb
   double curb_height_m = 0.15;
   double sidewalk_width_m = 3.0;
+  // Markings are solid slabs this thick (thermoplastic: 1.5-3 mm, paint: under 1 mm). The camera
+  // sees a marking's top, which a map flattened onto the road plane does not have: a thickness t
+  // moves its far edges by about D t / h along the road (D the distance, h the camera height).
+  double paint_thickness_m = 0.002;
 };
 
 // A painted line along the road at offset d, solid or dashed, over s in [from_m, to_m].

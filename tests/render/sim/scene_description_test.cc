@@ -75,6 +75,9 @@ TEST(SceneDescription, ErrorsNameTheFileAndField) {
   message = ErrorOf(base + "  width_left_m: -3\n");
   EXPECT_NE(message.find("road.width_left_m"), std::string::npos) << message;
 
+  message = ErrorOf(base + "  paint_thickness_m: 0\n");  // a slab needs a thickness
+  EXPECT_NE(message.find("road.paint_thickness_m"), std::string::npos) << message;
+
   message = ErrorOf(base + "lines:\n  - {offset_m: 0}\n  - {width_m: 0.2}\n");
   EXPECT_NE(message.find("missing field 'lines[1].offset_m'"), std::string::npos) << message;
 

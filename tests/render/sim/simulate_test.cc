@@ -16,7 +16,6 @@
 
 #include "calib/io/native_drive.h"
 #include "render/geometry/rigid_transform.h"
-#include "render/sim/road_markings.h"
 #include "render/sim/sim_scene.h"
 #include "tests/render/sim/sim_test_drive.h"
 #include "tests/test_support.h"
@@ -246,7 +245,9 @@ TEST(Simulate, AccumulatedMapPaintLandsOnImagePaint) {
     cv::Mat overlay;
     cv::cvtColor(drive.LoadImage(frame), overlay, cv::COLOR_GRAY2BGR);
     for (const WorldPoint& point : map) {
-      if (std::abs(point.p_world.z() - kPaintHeightM) > 0.08) continue;  // road surface only
+      if (std::abs(point.p_world.z() - scene.description().road.paint_thickness_m) > 0.08) {
+        continue;  // road surface only
+      }
       if (!IsPaint(scene.MaterialBelow(point.p_world))) continue;
       const Eigen::Vector3d p_cam = T_cam_world * point.p_world;
       if (p_cam.z() < 4.0 || p_cam.z() > 40.0) continue;
