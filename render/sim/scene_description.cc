@@ -139,9 +139,8 @@ class Field {
 constexpr double kBig = 1e4;
 
 void ParseRoad(const Field& road, SceneDescription* scene) {
-  road.ExpectMap(
-      {"centerline", "width_left_m", "width_right_m", "curb_height_m", "sidewalk_width_m",
-                  "paint_thickness_m"});
+  road.ExpectMap({"centerline", "width_left_m", "width_right_m", "curb_height_m",
+                  "sidewalk_width_m", "paint_thickness_m"});
   for (const Field& piece : road.Required("centerline").Elements()) {
     piece.ExpectMap({"straight_m", "arc"});
     CenterlineSegment segment;
