@@ -35,7 +35,8 @@ TEST(Calibrator, StartedAtTheTruthItStaysNearIt) {
   EXPECT_LE(result.final_costs.total, result.initial_costs.total);
   // The cost curves: one per axis, lowest near the optimum, except along the road (x), which
   // only dash ends, stop lines and the crosswalk's edges constrain: on this short drive its
-  // curve still falls 0.3 m ahead, the weakest axis (see the README's limitations).
+  // curve can fall far from the optimum (0.3 m ahead with the simulator's earlier floating
+  // markings; not measured since), the weakest axis (see the README's limitations).
   ASSERT_EQ(result.sweeps.size(), 6u);
   for (const CostSweep& sweep : result.sweeps) {
     ASSERT_EQ(sweep.offsets.size(), 7u);
