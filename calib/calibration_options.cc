@@ -20,7 +20,8 @@ bool CalibrationOptions::Check() const {
          lateral_grid_steps > 0 && plane_first_evaluations > 0 &&
          selection.Check() && map.Check() && road.Check() && costs.Check() &&
          minimizer.Check() && visibility_margin_px >= 0 && visibility_refresh_m > 0 &&
-         visibility_refresh_rad > 0 && splat.Check() && sweep.Check();
+         visibility_refresh_rad > 0 &&
+         visibility_hold_m >= 0 && visibility_hold_rad >= 0 && splat.Check() && sweep.Check();
 }
 
 }  // namespace roadcalib

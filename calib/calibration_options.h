@@ -65,10 +65,16 @@ struct CalibrationOptions {
   // Only images with at least this much road mapped ahead of them can be chosen: the road an
   // image sees is mapped by the scans taken after it (min of this and the map window ahead).
   double min_path_ahead_m = 30.0;
+  // The visible road points are found again when the estimate has moved this far since (the
+  // margin covers about 4 degrees, or 0.4 m at the nearest road in view, and the road map hides
+  // little of itself; the thresholds allow for all six parameters moving at once).
   int visibility_margin_px = 60;
-  double visibility_refresh_m = 0.25;  // the visible road points are found again when the
-  double visibility_refresh_rad = 0.035;  // estimate has moved this far since (the margin
-  // covers 4 degrees; the road map hides little of itself)
+  double visibility_refresh_m = 0.25;
+  double visibility_refresh_rad = 0.035;
+  // One parameter moving alone may go this far from where the visible set was found (the cost
+  // curves, a row of the lateral grid); further, the set is found again as above.
+  double visibility_hold_m = 0.3;
+  double visibility_hold_rad = 3.0 * M_PI / 180.0;
   SplatOptions splat;
   // Ablation: render every evaluation by Embree ray casting (the reference, about 8x slower)
   // instead of the splat.

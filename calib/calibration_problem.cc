@@ -140,14 +140,25 @@ CostBreakdown CalibrationObjective::Evaluate(const Eigen::Isometry3d& T_cam_vehi
   return cost_.Evaluate(levels_, views_, T_cam_vehicle);
 }
 
+void CalibrationObjective::HoldVisibilityAt(const Eigen::Isometry3d& anchor_T_cam_vehicle) {
+  if (!renders_ || options_->ray_cast) return;
+  FindVisibility(anchor_T_cam_vehicle);
+  visibility_held_ = true;
+}
+
 void CalibrationObjective::RefreshVisibilityIfFar(const Eigen::Isometry3d& T_cam_vehicle) {
   if (visibility_pose_) {
+    if (visibility_held_) return;
     const Eigen::Isometry3d moved = visibility_pose_->inverse() * T_cam_vehicle;
     if (moved.translation().norm() < options_->visibility_refresh_m &&
         RotationAngle(moved) < options_->visibility_refresh_rad) {
       return;
     }
   }
+  FindVisibility(T_cam_vehicle);
+}
+
+void CalibrationObjective::FindVisibility(const Eigen::Isometry3d& T_cam_vehicle) {
   VisibilityOptions visibility;
   visibility.scale = levels_.front().options.scale;
   visibility.margin_px = options_->visibility_margin_px;

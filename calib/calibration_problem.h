@@ -69,12 +69,20 @@ class CalibrationObjective {
                        const PyramidLevel& level, const CalibrationOptions& options,
                        std::vector<std::size_t> image_indices = {});
   CostBreakdown Evaluate(const Eigen::Isometry3d& T_cam_vehicle);
+  // Finds the visible road points at anchor and keeps them for every later evaluation, instead
+  // of finding them again whenever the pose has moved visibility_refresh_m or _rad since. For
+  // evaluations that each move one parameter from anchor by at most visibility_hold_m or _rad
+  // (a cost curve; a row of the lateral grid): the refresh thresholds allow for all six moving
+  // at once, and a sweep along one axis would find the set again every few steps (0.6 s each
+  // at full scale on the default drive, against 0.07 s for an evaluation).
+  void HoldVisibilityAt(const Eigen::Isometry3d& anchor_T_cam_vehicle);
   // The renders of the last evaluation (empty when the costs need none).
   const std::vector<RenderedView>& views() const { return views_; }
   const std::vector<CostLevelImage>& levels() const { return levels_; }
 
  private:
   void RefreshVisibilityIfFar(const Eigen::Isometry3d& T_cam_vehicle);
+  void FindVisibility(const Eigen::Isometry3d& T_cam_vehicle);
 
   const CalibrationProblem* problem_;
   const CalibrationOptions* options_;
@@ -84,6 +92,7 @@ class CalibrationObjective {
   std::vector<std::unique_ptr<SplatRenderer>> splats_;
   std::vector<RenderedView> views_;
   std::optional<Eigen::Isometry3d> visibility_pose_;
+  bool visibility_held_ = false;
 };
 
 }  // namespace roadcalib

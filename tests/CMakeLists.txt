@@ -68,7 +68,7 @@ roadcalib_add_test_program(calib_cost_tests
   LIBRARIES roadcalib_sim_cost_fixture roadcalib_synthetic_map)
 
 roadcalib_add_test_program(calibrator_tests
-  SOURCES calib/calibrator_test.cc
+  SOURCES calib/calibrator_test.cc calib/calibration_objective_test.cc
   LIBRARIES roadcalib_sim_test_drives)
 
 roadcalib_add_test_program(calib_optim_tests
