@@ -298,7 +298,9 @@ nlohmann::json CalibrationToJson(const CalibrationResult& result, const Calibrat
                       {"plane_found", image.plane.found}});
   }
   json["selected_images"] = images;
-  json["map"] = {{"points", result.map_points}, {"road_points", result.road_points}};
+  json["map"] = {{"points", result.map_points},
+                 {"road_points", result.road_points},
+                 {"marking_relief_m_per_intensity", result.marking_relief_m_per_intensity}};
   nlohmann::json timings = nlohmann::json::object();
   double total = 0.0;
   for (const StageTiming& timing : result.timings) {
@@ -397,6 +399,8 @@ CalibrationFile ReadCalibrationJson(const std::filesystem::path& file) {
   if (json.contains("map")) {
     result.map_points = r.GetOr<std::size_t>(json["map"], "points", 0);
     result.road_points = r.GetOr<std::size_t>(json["map"], "road_points", 0);
+    result.marking_relief_m_per_intensity =
+        r.GetOr<double>(json["map"], "marking_relief_m_per_intensity", 0.0);
   }
   result.frames = r.GetOr<std::vector<int>>(json, "frames", {});
   if (json.contains("image_selection")) {

@@ -82,6 +82,7 @@ CalibrationProblem::CalibrationProblem(const Drive& drive, const CalibrationOpti
   start = Clock::now();
   const LocalMap map = BuildLocalMap(drive, times, options.map, progress);
   map_points_ = map.points.size();
+  marking_relief_m_per_intensity_ = map.surface.relief_m_per_intensity;
   timings_.push_back({"local map", Seconds(start)});
   start = Clock::now();
   ReportProgress(progress, "finding road points", 0, 1);

@@ -39,6 +39,7 @@ class CalibrationProblem {
   const std::vector<CostImage>& images() const { return images_; }  // selection order
   const std::vector<int>& frames() const { return frames_; }
   std::size_t map_points() const { return map_points_; }
+  double marking_relief_m_per_intensity() const { return marking_relief_m_per_intensity_; }
   const PointMap& road_map() const { return road_map_; }
   const std::vector<Eigen::Vector3f>& road_voxels_world() const { return road_voxels_world_; }
   const DiscRaycaster& raycaster() const { return *raycaster_; }
@@ -51,6 +52,7 @@ class CalibrationProblem {
   std::vector<CostImage> images_;
   std::vector<int> frames_;
   std::size_t map_points_ = 0;
+  double marking_relief_m_per_intensity_ = 0.0;
   PointMap road_map_;
   std::vector<Eigen::Vector3f> road_voxels_world_;
   std::unique_ptr<EmbreeDevice> device_;

@@ -166,6 +166,7 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
   result.selection = problem.selection();
   result.frames = problem.frames();
   result.map_points = problem.map_points();
+  result.marking_relief_m_per_intensity = problem.marking_relief_m_per_intensity();
   result.road_points = problem.road_map().size();
   result.timings = problem.timings();
   if (!problem.usable()) return Failed(result, problem.failure());

@@ -52,6 +52,7 @@ struct CalibrationResult {
   std::vector<int> frames;  // the calibration's images (frame numbers)
   std::size_t map_points = 0;
   std::size_t road_points = 0;
+  double marking_relief_m_per_intensity = 0.0;  // the map's snapping kept (SurfaceDiscStats)
 
   CostBreakdown initial_costs;  // at the finest level
   CostBreakdown final_costs;

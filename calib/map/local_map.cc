@@ -197,7 +197,7 @@ LocalMap BuildLocalMap(const Drive& drive, const std::vector<double>& image_time
   ReportProgress(progress, "estimating normals", 0, 1);
   std::vector<Eigen::Vector3f> normals;
   std::vector<float> radii;
-  EstimateSurfaceDiscs(options.discs, &points, &normals, &radii);
+  result.surface = EstimateSurfaceDiscs(options.discs, &points, &normals, &radii, &intensity);
   ReportProgress(progress, "estimating normals", 1, 1);
   result.points.points_world = std::move(points);
   result.points.normals_world = std::move(normals);

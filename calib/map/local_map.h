@@ -40,6 +40,7 @@ struct LocalMap {
   std::vector<LidarIntensityScale> intensity_scales;  // one per LiDAR
   double window_start_m = 0.0;   // the path-distance window(s) covered, from the trajectory start
   double window_end_m = 0.0;
+  SurfaceDiscStats surface;      // the snapping, and the markings' relief it kept
 };
 
 // Builds the map around the images taken at `image_times_s` (the union of their windows). Scans

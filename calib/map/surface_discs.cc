@@ -2,6 +2,8 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -17,15 +19,23 @@ struct Moments {
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // the cell's centre
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   Eigen::Matrix3d sum_outer = Eigen::Matrix3d::Zero();
+  double sum_intensity = 0.0;
   int count = 0;
 };
 
 }  // namespace
 
-void EstimateSurfaceDiscs(const SurfaceDiscOptions& options, std::vector<Eigen::Vector3f>* points_io,
-                          std::vector<Eigen::Vector3f>* normals, std::vector<float>* radii) {
+SurfaceDiscStats EstimateSurfaceDiscs(const SurfaceDiscOptions& options,
+                                      std::vector<Eigen::Vector3f>* points_io,
+                                      std::vector<Eigen::Vector3f>* normals,
+                                      std::vector<float>* radii,
+                                      const std::vector<float>* intensities) {
   std::vector<Eigen::Vector3f>& points = *points_io;
   if (!options.Check()) throw std::invalid_argument("EstimateSurfaceDiscs: invalid options");
+  if (intensities && intensities->size() != points.size()) {
+    throw std::invalid_argument("EstimateSurfaceDiscs: one intensity per point needed");
+  }
+  const auto intensity = [&](std::size_t i) { return intensities ? (*intensities)[i] : 0.0; };
   const float inverse_cell = static_cast<float>(1.0 / options.cell_m);
   std::unordered_map<std::uint64_t, Moments> cells;
   cells.reserve(points.size() / 8 + 1);
@@ -41,6 +51,7 @@ void EstimateSurfaceDiscs(const SurfaceDiscOptions& options, std::vector<Eigen::
     const Eigen::Vector3d d = points[i].cast<double>() - m.origin;
     m.sum += d;
     m.sum_outer += d * d.transpose();
+    m.sum_intensity += intensity(i);
     ++m.count;
   }
 
@@ -50,6 +61,7 @@ void EstimateSurfaceDiscs(const SurfaceDiscOptions& options, std::vector<Eigen::
     float radius;
     bool flat;                    // the neighbourhood passes the snapping test
     Eigen::Vector3d plane_point;  // its mean, relative to the cell's centre
+    double mean_intensity;        // of the neighbourhood
   };
   std::unordered_map<std::uint64_t, Disc> discs;
   discs.reserve(cells.size());
@@ -57,6 +69,7 @@ void EstimateSurfaceDiscs(const SurfaceDiscOptions& options, std::vector<Eigen::
     const Eigen::Vector3i& cell = centre.cell;
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     Eigen::Matrix3d sum_outer = Eigen::Matrix3d::Zero();
+    double sum_intensity = 0.0;
     int count = 0;
     for (int dx = -1; dx <= 1; ++dx) {
       for (int dy = -1; dy <= 1; ++dy) {
@@ -69,12 +82,13 @@ void EstimateSurfaceDiscs(const SurfaceDiscOptions& options, std::vector<Eigen::
           sum += m.sum + m.count * shift;
           sum_outer += m.sum_outer + m.sum * shift.transpose() + shift * m.sum.transpose() +
                        m.count * shift * shift.transpose();
+          sum_intensity += m.sum_intensity;
           count += m.count;
         }
       }
     }
     Disc disc{Eigen::Vector3f::UnitZ(), static_cast<float>(options.max_radius_m), false,
-              Eigen::Vector3d::Zero()};
+              Eigen::Vector3d::Zero(), 0.0};
     if (count >= options.min_points) {
       const Eigen::Vector3d mean = sum / count;
       const Eigen::Matrix3d covariance = sum_outer / count - mean * mean.transpose();
@@ -87,25 +101,73 @@ void EstimateSurfaceDiscs(const SurfaceDiscOptions& options, std::vector<Eigen::
           std::clamp(options.radius_factor * spacing, options.min_radius_m, options.max_radius_m));
       disc.flat = std::sqrt(eigenvalues[0]) <= options.snap_max_rms_m;
       disc.plane_point = mean;
+      disc.mean_intensity = sum_intensity / count;
     }
     discs.emplace(key, disc);
   }
 
+
+  SurfaceDiscStats stats;
+  // Relief needs one side of the road to be up: the dominant direction of the flat
+  // neighbourhoods' normals (whatever the world frame's axes), each normal turned towards it.
+  // Neighbourhoods more than 30 deg off it (walls, slopes of parked cars) keep no relief.
+  Eigen::Matrix3d normal_scatter = Eigen::Matrix3d::Zero();
+  for (const auto& [key, disc] : discs) {
+    if (disc.flat) normal_scatter += disc.normal.cast<double>() * disc.normal.cast<double>().transpose();
+  }
+  Eigen::Vector3d up =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(normal_scatter).eigenvectors().col(2);
+  if (up.z() < 0.0) up = -up;  // the world's z up where it can be: the sign of the reported
+                               // slope (the relief kept does not depend on it)
+  const double min_up = std::cos(30.0 * M_PI / 180.0);
+  const bool relief = intensities && options.keep_marking_relief;
+  for (auto& [key, disc] : discs) {
+    if (disc.normal.cast<double>().dot(up) < 0.0) disc.normal = -disc.normal;
+  }
   normals->resize(points.size());
   radii->resize(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Disc& disc = discs.at(point_cell[i]);
     (*normals)[i] = disc.normal;
     (*radii)[i] = disc.radius;
-    if (!options.snap_to_plane || !disc.flat) continue;
-    const Moments& cell = cells.at(point_cell[i]);
-    const Eigen::Vector3d normal = disc.normal.cast<double>();
-    const double offset =
-        normal.dot(points[i].cast<double>() - cell.origin - disc.plane_point);
-    if (std::abs(offset) <= options.snap_max_offset_m) {
-      points[i] = (points[i].cast<double>() - offset * normal).cast<float>();
-    }
   }
+  if (!options.snap_to_plane) return stats;
+
+  // A point's offset from its neighbourhood's plane, NaN where it is not snapped.
+  const auto plane_offset = [&](std::size_t i) {
+    const Disc& disc = discs.at(point_cell[i]);
+    if (!disc.flat) return std::numeric_limits<double>::quiet_NaN();
+    const double offset = disc.normal.cast<double>().dot(
+        points[i].cast<double>() - cells.at(point_cell[i]).origin - disc.plane_point);
+    return std::abs(offset) <= options.snap_max_offset_m ? offset
+                                                         : std::numeric_limits<double>::quiet_NaN();
+  };
+  // A point's intensity against its neighbourhood's mean, 0 where no relief is kept.
+  const auto contrast = [&](std::size_t i) {
+    const Disc& disc = discs.at(point_cell[i]);
+    if (!relief || disc.normal.cast<double>().dot(up) < min_up) return 0.0;
+    return intensity(i) - disc.mean_intensity;
+  };
+  // The relief slope b: least squares of offset = b (I - mean I) over the snapped points.
+  if (relief) {
+    double sum_oc = 0.0, sum_cc = 0.0;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const double offset = plane_offset(i);
+      if (std::isnan(offset)) continue;
+      sum_oc += offset * contrast(i);
+      sum_cc += contrast(i) * contrast(i);
+    }
+    if (sum_cc > 0.0) stats.relief_m_per_intensity = sum_oc / sum_cc;
+  }
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const double offset = plane_offset(i);
+    if (std::isnan(offset)) continue;
+    const double kept = stats.relief_m_per_intensity * contrast(i);
+    points[i] = (points[i].cast<double>() - (offset - kept) * discs.at(point_cell[i]).normal.cast<double>())
+                    .cast<float>();
+    ++stats.snapped;
+  }
+  return stats;
 }
 
 }  // namespace roadcalib

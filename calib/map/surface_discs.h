@@ -13,6 +13,17 @@
 // little nearer than the pixel's own ground point. On the simulated drive (2 cm range noise) that
 // selection biased the minimum of both image costs by 1-2 cm in x and 0.02-0.03 deg in pitch and
 // yaw; with noise-free scans the bias is gone, and with snapping it is too (README, accuracy).
+//
+// Snapping must not flatten the road markings, though: paint stands a few millimetres proud of
+// the asphalt, and the camera sees its top. Flattened, a marking at distance D renders D t / h
+// nearer than the camera sees it (t its thickness, h the camera's height), which pulls the image
+// costs towards a lower camera. Within a neighbourhood a point's offset from the plane is its
+// relief plus noise, and the relief is what its reflectivity says: offset = b (I - mean I) with
+// one slope b for the drive, fitted by least squares over the flat neighbourhoods that face up.
+// A snapped point keeps b (I - mean I) of its offset. On the simulator's 2 mm markings the
+// relief kept is about 1 mm (intensity also varies with range and incidence, which flattens the
+// fitted slope); it took the accuracy experiment's mean height error on one drive from -1.8 to
+// -0.4 mm and its median rotation error from 0.054 to 0.042 deg (README, accuracy).
 #pragma once
 
 #include <Eigen/Core>
@@ -30,6 +41,7 @@ struct SurfaceDiscOptions {
   // the plane at most snap_max_rms_m, so curbs, poles and edges keep their shape) and only points
   // within snap_max_offset_m of it (a sidewalk point above a mostly-road neighbourhood stays).
   bool snap_to_plane = true;
+  bool keep_marking_relief = true;  // with intensities (see above)
   double snap_max_rms_m = 0.03;
   double snap_max_offset_m = 0.06;
   bool Check() const {
@@ -38,9 +50,19 @@ struct SurfaceDiscOptions {
   }
 };
 
+struct SurfaceDiscStats {
+  std::size_t snapped = 0;  // points moved onto their plane
+  // The fitted slope b: metres of relief per unit of intensity (0 when no relief was kept).
+  double relief_m_per_intensity = 0.0;
+};
+
 // Fills normals (unit) and radii (metres), one per point, and with snap_to_plane moves the
-// points of flat neighbourhoods onto their plane (in place).
-void EstimateSurfaceDiscs(const SurfaceDiscOptions& options, std::vector<Eigen::Vector3f>* points,
-                          std::vector<Eigen::Vector3f>* normals, std::vector<float>* radii);
+// points of flat neighbourhoods onto their plane (in place), keeping the relief that their
+// intensities (one per point, or null) explain.
+SurfaceDiscStats EstimateSurfaceDiscs(const SurfaceDiscOptions& options,
+                                      std::vector<Eigen::Vector3f>* points,
+                                      std::vector<Eigen::Vector3f>* normals,
+                                      std::vector<float>* radii,
+                                      const std::vector<float>* intensities = nullptr);
 
 }  // namespace roadcalib

@@ -1,7 +1,9 @@
 // The local map of a simulated drive against the simulator's truth: rendered with the true
 // extrinsic, the map's bright (painted) discs land on the image's painted pixels, and clearly
-// less so 0.2 m or 2 degrees off.
+// less so 0.2 m or 2 degrees off; and its markings stand as proud of the asphalt as the scene's.
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -73,6 +75,29 @@ TEST(SimulatedMap, PaintedDiscsLandOnPaintedPixelsOnlyAtTheTruth) {
       }
     }
   }
+}
+
+TEST(SimulatedMap, KeepsTheMarkingsAsProudOfTheAsphaltAsTheSimulatorMadeThem) {
+  // The scene's markings are 2 mm slabs, under the LiDAR's 2 cm range noise. The relief the
+  // snapping keeps, the fitted slope times the mean intensity of paint less that of asphalt, is
+  // measured at 1.05 mm, half of that: intensity also varies with range and incidence, which
+  // flattens a slope fitted against it. Flattened (the map before this), it would be 0.
+  const Drive& drive = sim::test::StraightTestDrive().drive;
+  const std::vector<double> times = {drive.frames.at(4).timestamp_s, drive.frames.at(9).timestamp_s};
+  LocalMapOptions options;
+  const LocalMap map = BuildLocalMap(drive, times, options);
+  double paint = 0.0, asphalt = 0.0;
+  int paint_count = 0;
+  for (float intensity : map.points.intensity) {
+    (intensity > 0.6F ? paint : asphalt) += intensity;
+    paint_count += intensity > 0.6F ? 1 : 0;
+  }
+  const double contrast = paint / paint_count - asphalt / (map.points.size() - paint_count);
+  const double relief_m = map.surface.relief_m_per_intensity * contrast;
+  EXPECT_GT(relief_m, 0.0005);
+  EXPECT_LT(relief_m, 0.0025);
+  options.discs.keep_marking_relief = false;
+  EXPECT_EQ(BuildLocalMap(drive, times, options).surface.relief_m_per_intensity, 0.0);
 }
 
 }  // namespace

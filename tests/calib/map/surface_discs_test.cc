@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
+#include <stdexcept>
 
 #include "tests/test_support.h"
 
@@ -106,6 +108,67 @@ TEST(SurfaceDiscs, SnappingOffLeavesPointsWhereTheyWere) {
   SurfaceDiscOptions options;
   options.snap_to_plane = false;
   EXPECT_EQ(road.Estimated(options), road.noisy);
+}
+
+// Flat road scattered 1 cm about its surface, with 3 mm slabs of paint (intensity 0.9, asphalt
+// 0.1): 20 cm stripes every 60 cm across x.
+struct PaintedRoad {
+  static constexpr float kPaintM = 0.003F;
+  PaintedRoad() {
+    std::normal_distribution<float> noise(0.0F, 0.01F);
+    for (int i = 0; i < 240; ++i) {
+      for (int j = 0; j < 120; ++j) {
+        const float x = 0.025F * i;
+        const bool paint = std::fmod(x, 0.6F) < 0.2F;
+        points.emplace_back(x, 0.025F * j, (paint ? kPaintM : 0.0F) + noise(test::Random()));
+        intensities.push_back(paint ? 0.9F : 0.1F);
+      }
+    }
+  }
+  // Mean height of the paint less that of the asphalt after EstimateSurfaceDiscs.
+  double Relief(const SurfaceDiscOptions& options, bool with_intensities,
+                SurfaceDiscStats* stats) const {
+    std::vector<Eigen::Vector3f> snapped = points;
+    std::vector<Eigen::Vector3f> normals;
+    std::vector<float> radii;
+    *stats = EstimateSurfaceDiscs(options, &snapped, &normals, &radii,
+                                  with_intensities ? &intensities : nullptr);
+    double paint = 0.0, asphalt = 0.0;
+    int paint_count = 0;
+    for (std::size_t i = 0; i < snapped.size(); ++i) {
+      const bool is_paint = intensities[i] > 0.5F;
+      (is_paint ? paint : asphalt) += snapped[i].z();
+      paint_count += is_paint ? 1 : 0;
+    }
+    return paint / paint_count - asphalt / static_cast<double>(snapped.size() - paint_count);
+  }
+  std::vector<Eigen::Vector3f> points;
+  std::vector<float> intensities;
+};
+
+TEST(SurfaceDiscs, SnappingKeepsTheMarkingsReliefThatTheirIntensityExplains) {
+  // Snapped without intensities, the 3 mm slabs flatten into the asphalt; with them, the fitted
+  // slope (metres per unit of intensity) keeps them 3 mm proud while the noise goes.
+  const PaintedRoad road;
+  const SurfaceDiscOptions options;
+  SurfaceDiscStats stats;
+  EXPECT_LT(std::abs(road.Relief(options, false, &stats)), 0.001);
+  EXPECT_EQ(stats.relief_m_per_intensity, 0.0);
+  EXPECT_GT(stats.snapped, road.points.size() * 9 / 10);
+  EXPECT_NEAR(road.Relief(options, true, &stats), PaintedRoad::kPaintM, 0.0005);
+  EXPECT_NEAR(stats.relief_m_per_intensity, PaintedRoad::kPaintM / 0.8, 0.0006);
+  SurfaceDiscOptions flatten = options;
+  flatten.keep_marking_relief = false;
+  EXPECT_LT(std::abs(road.Relief(flatten, true, &stats)), 0.001);
+}
+
+TEST(SurfaceDiscs, IntensitiesMustMatchThePoints) {
+  std::vector<Eigen::Vector3f> points = {{0, 0, 0}, {1, 0, 0}};
+  std::vector<Eigen::Vector3f> normals;
+  std::vector<float> radii;
+  const std::vector<float> one = {0.5F};
+  EXPECT_THROW(EstimateSurfaceDiscs(SurfaceDiscOptions{}, &points, &normals, &radii, &one),
+               std::invalid_argument);
 }
 
 }  // namespace
