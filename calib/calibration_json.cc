@@ -118,7 +118,8 @@ nlohmann::json OptionsJson(const CalibrationOptions& o, const std::string& confi
                    {"window_ahead_m", o.map.window_ahead_m},
                    {"min_range_m", o.map.min_range_m},
                    {"max_range_m", o.map.max_range_m},
-                   {"voxel_m", o.map.voxel_m}}},
+                   {"voxel_m", o.map.voxel_m},
+                   {"keep_marking_relief", o.map.discs.keep_marking_relief}}},
           {"sweep", {{"enabled", o.sweep.enabled}, {"range_m", o.sweep.range_m},
                      {"range_rad", o.sweep.range_rad}, {"steps_per_side", o.sweep.steps_per_side},
                      {"rise", o.sweep.rise},
@@ -239,6 +240,8 @@ CalibrationOptions ReadOptions(const nlohmann::json& c, const Reader& r) {
     o.map.min_range_m = r.GetOr<double>(k, "min_range_m", o.map.min_range_m);
     o.map.max_range_m = r.GetOr<double>(k, "max_range_m", o.map.max_range_m);
     o.map.voxel_m = r.GetOr<double>(k, "voxel_m", o.map.voxel_m);
+    o.map.discs.keep_marking_relief =
+        r.GetOr<bool>(k, "keep_marking_relief", o.map.discs.keep_marking_relief);
   }
   if (c.contains("sweep")) {
     const nlohmann::json& k = c["sweep"];

@@ -46,6 +46,12 @@ void ApplyOptionsFile(const std::string& file, CalibrationOptions* options) {
           static_cast<int>(optimizer["restarts_from_cost_curves"].Number());
     }
   }
+  if (config.Has("map")) {
+    const YamlField map = config["map"];
+    if (map.Has("keep_marking_relief")) {
+      options->map.discs.keep_marking_relief = map["keep_marking_relief"].Flag();
+    }
+  }
   if (config.Has("images")) options->selection.choice.count = static_cast<int>(config["images"].Number());
   if (config.Has("random_selection")) options->selection.choice.random = config["random_selection"].Flag();
   if (!options->Check()) throw InputError(file, "the options it sets are not valid together");

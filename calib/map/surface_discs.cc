@@ -106,7 +106,6 @@ SurfaceDiscStats EstimateSurfaceDiscs(const SurfaceDiscOptions& options,
     discs.emplace(key, disc);
   }
 
-
   SurfaceDiscStats stats;
   // Relief needs one side of the road to be up: the dominant direction of the flat
   // neighbourhoods' normals (whatever the world frame's axes), each normal turned towards it.
@@ -157,7 +156,9 @@ SurfaceDiscStats EstimateSurfaceDiscs(const SurfaceDiscOptions& options,
       sum_oc += offset * contrast(i);
       sum_cc += contrast(i) * contrast(i);
     }
-    if (sum_cc > 0.0) stats.relief_m_per_intensity = sum_oc / sum_cc;
+    // Paint stands on the asphalt: a negative slope is the LiDAR's, not the road's (KITTI's
+    // HDL-64E reads bright surfaces 2-6 mm low), and keeps nothing.
+    if (sum_cc > 0.0) stats.relief_m_per_intensity = std::max(0.0, sum_oc / sum_cc);
   }
   for (std::size_t i = 0; i < points.size(); ++i) {
     const double offset = plane_offset(i);

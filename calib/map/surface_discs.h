@@ -20,7 +20,8 @@
 // costs towards a lower camera. Within a neighbourhood a point's offset from the plane is its
 // relief plus noise, and the relief is what its reflectivity says: offset = b (I - mean I) with
 // one slope b for the drive, fitted by least squares over the flat neighbourhoods that face up.
-// A snapped point keeps b (I - mean I) of its offset. On the simulator's 2 mm markings the
+// A snapped point keeps b (I - mean I) of its offset; a negative b (bright points lower, a range
+// error of the LiDAR rather than paint) keeps none. On the simulator's 2 mm markings the
 // relief kept is about 1 mm (intensity also varies with range and incidence, which flattens the
 // fitted slope); it took the accuracy experiment's mean height error on one drive from -1.8 to
 // -0.4 mm and its median rotation error from 0.054 to 0.042 deg (README, accuracy).
@@ -41,7 +42,9 @@ struct SurfaceDiscOptions {
   // the plane at most snap_max_rms_m, so curbs, poles and edges keep their shape) and only points
   // within snap_max_offset_m of it (a sidewalk point above a mostly-road neighbourhood stays).
   bool snap_to_plane = true;
-  bool keep_marking_relief = true;  // with intensities (see above)
+  // With intensities (see above). Off by default: on the simulator it helps one drive and
+  // hurts another (README, accuracy).
+  bool keep_marking_relief = false;
   double snap_max_rms_m = 0.03;
   double snap_max_offset_m = 0.06;
   bool Check() const {
@@ -52,7 +55,8 @@ struct SurfaceDiscOptions {
 
 struct SurfaceDiscStats {
   std::size_t snapped = 0;  // points moved onto their plane
-  // The fitted slope b: metres of relief per unit of intensity (0 when no relief was kept).
+  // The slope b kept: metres of relief per unit of intensity (0 when no relief was kept, or
+  // when the fit came out negative, bright surfaces lower than dark ones).
   double relief_m_per_intensity = 0.0;
 };
 

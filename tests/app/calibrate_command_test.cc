@@ -69,6 +69,8 @@ TEST(CalibrateCommand, BadArgumentsExitWithStatusTwo) {
   expect_config_error("costs: {edges: sobel}\n", "field 'costs.edges': expected gradient or canny");
   expect_config_error("optimizer: {restarts_from_cost_curves: -1}\n",
                       "the options it sets are not valid together");
+  expect_config_error("map: {keep_marking_relief: maybe}\n",
+                      "field 'map.keep_marking_relief': expected true or false");
 }
 
 }  // namespace

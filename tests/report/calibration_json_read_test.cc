@@ -34,6 +34,7 @@ CalibrationResult SampleResult() {
   result.initial_costs = {3.0, {{"edge", 2.0, 1.0, 0}, {"nid", 0.9, 1.0, 1}}};
   result.final_costs = {2.0, {{"edge", 1.2, 1.0, 0}, {"nid", 0.8, 1.0, 0}}};
   result.evaluations = 3;
+  result.marking_relief_m_per_intensity = 0.0021;
   result.termination = "converged";
   result.trace = {{0, 1, Vector6d::Zero(), 3.0}, {0, 2, Vector6d::Constant(0.01), 2.5},
                   {1, 3, result.delta, 2.0}};
@@ -62,6 +63,7 @@ TEST(CalibrationJsonRead, TheReportsInputsSurviveTheRoundTrip) {
   options.sweep.steps_per_side = 3;
   options.costs.k_nid = 42.0;
   options.schedule = {{0.5, 0.0, 77}};
+  options.map.discs.keep_marking_relief = !options.map.discs.keep_marking_relief;
   record.options = options;
   record.config_file = "cfg.yaml";
   const std::filesystem::path file = test::ScratchDir("json_round_trip") / "calibration.json";
@@ -102,6 +104,8 @@ TEST(CalibrationJsonRead, TheReportsInputsSurviveTheRoundTrip) {
   EXPECT_DOUBLE_EQ(back.options.costs.k_nid, 42.0);
   ASSERT_EQ(back.options.schedule.size(), 1u);
   EXPECT_EQ(back.options.schedule[0].max_evaluations, 77);
+  EXPECT_EQ(back.options.map.discs.keep_marking_relief, options.map.discs.keep_marking_relief);
+  EXPECT_DOUBLE_EQ(back.result.marking_relief_m_per_intensity, result.marking_relief_m_per_intensity);
   EXPECT_EQ(back.record.config_file, "cfg.yaml");
 }
 

@@ -150,7 +150,8 @@ TEST(SurfaceDiscs, SnappingKeepsTheMarkingsReliefThatTheirIntensityExplains) {
   // Snapped without intensities, the 3 mm slabs flatten into the asphalt; with them, the fitted
   // slope (metres per unit of intensity) keeps them 3 mm proud while the noise goes.
   const PaintedRoad road;
-  const SurfaceDiscOptions options;
+  SurfaceDiscOptions options;
+  options.keep_marking_relief = true;
   SurfaceDiscStats stats;
   EXPECT_LT(std::abs(road.Relief(options, false, &stats)), 0.001);
   EXPECT_EQ(stats.relief_m_per_intensity, 0.0);
