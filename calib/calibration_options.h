@@ -72,7 +72,7 @@ struct CalibrationOptions {
   double visibility_refresh_m = 0.25;
   double visibility_refresh_rad = 0.035;
   // One parameter moving alone may go this far from where the visible set was found (the cost
-  // curves, a row of the lateral grid); further, the set is found again as above.
+  // curves); further, the set is found again as above.
   double visibility_hold_m = 0.3;
   double visibility_hold_rad = 3.0 * M_PI / 180.0;
   SplatOptions splat;

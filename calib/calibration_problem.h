@@ -74,7 +74,7 @@ class CalibrationObjective {
   // Finds the visible road points at anchor and keeps them for every later evaluation, instead
   // of finding them again whenever the pose has moved visibility_refresh_m or _rad since. For
   // evaluations that each move one parameter from anchor by at most visibility_hold_m or _rad
-  // (a cost curve; a row of the lateral grid): the refresh thresholds allow for all six moving
+  // (the cost curves): the refresh thresholds allow for all six moving
   // at once, and a sweep along one axis would find the set again every few steps (0.6 s each
   // at full scale on the default drive, against 0.07 s for an evaluation).
   void HoldVisibilityAt(const Eigen::Isometry3d& anchor_T_cam_vehicle);

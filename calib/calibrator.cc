@@ -19,12 +19,6 @@ double Seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
 }
 
-// Whether the visible set found at a pose serves moves of one parameter alone by up to these
-// ranges (CalibrationOptions::visibility_hold_m and _rad).
-bool OneVisibleSetCovers(const CalibrationOptions& options, double range_m, double range_rad) {
-  return range_m <= options.visibility_hold_m && range_rad <= options.visibility_hold_rad;
-}
-
 CalibrationResult Failed(CalibrationResult result, const std::string& message) {
   result.status = CalibrationResult::Status::kFailed;
   result.message = message;
@@ -76,10 +70,11 @@ double SweepCosts(const CalibrationProblem& problem, const Eigen::Isometry3d& in
                   Vector6d* lowest) {
   CalibrationObjective objective(problem, options.costs, options.schedule.back(), options);
   // Every sample moves one parameter from delta: one visible set, found at delta, serves the
-  // whole sweep when the margin covers its range (and the curves have no steps where it would
-  // be found again).
+  // whole sweep when its ranges are within visibility_hold_m and _rad (and the curves have no
+  // steps where it would be found again).
   const Eigen::Isometry3d centre = PerturbExtrinsic(initial_T_cam_vehicle, delta);
-  if (OneVisibleSetCovers(options, options.sweep.range_m, options.sweep.range_rad)) {
+  if (options.sweep.range_m <= options.visibility_hold_m &&
+      options.sweep.range_rad <= options.visibility_hold_rad) {
     objective.HoldVisibilityAt(centre);
   }
   const int n = options.sweep.steps_per_side;
@@ -210,14 +205,9 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
     Vector6d best = delta;
     double best_total = std::numeric_limits<double>::infinity();
     for (int i = -n; i <= n; ++i) {
-      // A row moves yaw alone: one visible set per row when the margin covers its range.
-      Vector6d row = delta;
-      row[1] += y_range * i / n;
-      if (OneVisibleSetCovers(options, 0.0, yaw_range)) {
-        objective.HoldVisibilityAt(PerturbExtrinsic(initial_T_cam_vehicle, row));
-      }
       for (int j = -n; j <= n; ++j) {
-        Vector6d x = row;
+        Vector6d x = delta;
+        x[1] += y_range * i / n;
         x[5] += yaw_range * j / n;
         const CostBreakdown costs = objective.Evaluate(PerturbExtrinsic(initial_T_cam_vehicle, x));
         record(-1, x, costs);

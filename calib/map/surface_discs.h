@@ -23,8 +23,12 @@
 // A snapped point keeps b (I - mean I) of its offset; a negative b (bright points lower, a range
 // error of the LiDAR rather than paint) keeps none. On the simulator's 2 mm markings the
 // relief kept is about 1 mm (intensity also varies with range and incidence, which flattens the
-// fitted slope); it took the accuracy experiment's mean height error on one drive from -1.8 to
-// -0.4 mm and its median rotation error from 0.054 to 0.042 deg (README, accuracy).
+// fitted slope). In the accuracy experiment it took the second straight drive's mean height
+// error from -1.8 to -0.4 mm and its median rotation error from 0.054 to 0.042 deg, but the
+// curve's medians from 0.81 cm and 0.045 deg to 1.19 cm and 0.057 deg, and it doubled the
+// spread along the road on the default drive (README, accuracy). A likely reason: a disc
+// raised by a millimetre is nearer the camera than the asphalt discs it overlaps by more than
+// the splat's centre preference, so the depth test gives it their pixels and paint widens.
 #pragma once
 
 #include <Eigen/Core>

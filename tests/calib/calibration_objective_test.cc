@@ -1,5 +1,5 @@
 // The objective's visible set: found at one pose, it serves moves of one parameter alone up to
-// CalibrationOptions::visibility_hold_m and _rad (the cost curves and the lateral grid hold it).
+// CalibrationOptions::visibility_hold_m and _rad (the cost curves hold it).
 #include <gtest/gtest.h>
 
 #include <opencv2/core.hpp>
