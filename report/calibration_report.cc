@@ -107,9 +107,12 @@ void WriteResultSection(const CalibrationResult& result, const CalibrationRecord
        << HtmlEscape(result.termination.empty() ? "no optimisation" : result.termination) << ")</td></tr>\n"
        << "<tr><th>time</th><td>" << Fixed(total_s, 1) << " s</td></tr>\n"
        << "<tr><th>map</th><td>" << result.map_points << " points, " << result.road_points
-       << " on the road; markings' relief kept: "
-       << Fixed(1000.0 * result.marking_relief_m_per_intensity, 1)
-       << " mm per unit of intensity</td></tr>\n</table>\n";
+       << " on the road; "
+       << (options.map.discs.keep_marking_relief
+               ? "markings' relief kept: " + Fixed(1000.0 * result.marking_relief_m_per_intensity, 1) +
+                     " mm per unit of intensity"
+               : std::string("markings flattened onto the road (keep_marking_relief off)"))
+       << "</td></tr>\n</table>\n";
   if (failed) {
     html << "<p class=\"note\">The calibration failed, so the transforms below are the initial guess.</p>\n";
   }

@@ -40,7 +40,8 @@ TEST(CalibrationReport, ShowsEverySectionAndFigureOfACalibration) {
   EXPECT_LT(html.find("id=\"verdict\""), html.find("id=\"result\""));
   EXPECT_NE(html.find("<b>Error against the ground truth</b>: 0."), std::string::npos);
   for (const char* part : {"T_vehicle_cam", "T_cam_vehicle", "quaternion xyzw", "Uncertainty",
-                           "evaluations", "writing this report"}) {
+                           "evaluations", "writing this report",
+                           "markings flattened onto the road"}) {
     EXPECT_NE(html.find(part), std::string::npos) << part;
   }
   // The overlays differ between the initial and the final extrinsic where the estimate moved.
