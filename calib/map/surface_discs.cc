@@ -107,43 +107,46 @@ SurfaceDiscStats EstimateSurfaceDiscs(const SurfaceDiscOptions& options,
   }
 
   SurfaceDiscStats stats;
+  const bool relief = intensities && options.keep_marking_relief;
   // Relief needs one side of the road to be up: the dominant direction of the flat
   // neighbourhoods' normals (whatever the world frame's axes), each normal turned towards it.
   // Neighbourhoods more than 30 deg off it (walls, slopes of parked cars) keep no relief.
-  Eigen::Matrix3d normal_scatter = Eigen::Matrix3d::Zero();
-  for (const auto& [key, disc] : discs) {
-    if (disc.flat) normal_scatter += disc.normal.cast<double>() * disc.normal.cast<double>().transpose();
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  if (relief) {
+    Eigen::Matrix3d normal_scatter = Eigen::Matrix3d::Zero();
+    for (const auto& [key, disc] : discs) {
+      if (disc.flat) normal_scatter += disc.normal.cast<double>() * disc.normal.cast<double>().transpose();
+    }
+    up = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(normal_scatter).eigenvectors().col(2);
+    if (up.z() < 0.0) up = -up;  // the world's z up where it can be: the sign of the reported
+                                 // slope (the relief kept does not depend on it)
+    for (auto& [key, disc] : discs) {
+      if (disc.normal.cast<double>().dot(up) < 0.0) disc.normal = -disc.normal;
+    }
   }
-  Eigen::Vector3d up =
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(normal_scatter).eigenvectors().col(2);
-  if (up.z() < 0.0) up = -up;  // the world's z up where it can be: the sign of the reported
-                               // slope (the relief kept does not depend on it)
   const double min_up = std::cos(30.0 * M_PI / 180.0);
-  const bool relief = intensities && options.keep_marking_relief;
-  for (auto& [key, disc] : discs) {
-    if (disc.normal.cast<double>().dot(up) < 0.0) disc.normal = -disc.normal;
-  }
   normals->resize(points.size());
   radii->resize(points.size());
+  std::vector<const Disc*> point_disc(points.size());  // stable: discs no longer changes
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const Disc& disc = discs.at(point_cell[i]);
-    (*normals)[i] = disc.normal;
-    (*radii)[i] = disc.radius;
+    point_disc[i] = &discs.at(point_cell[i]);
+    (*normals)[i] = point_disc[i]->normal;
+    (*radii)[i] = point_disc[i]->radius;
   }
   if (!options.snap_to_plane) return stats;
 
-  // A point's offset from its neighbourhood's plane, NaN where it is not snapped.
-  const auto plane_offset = [&](std::size_t i) {
-    const Disc& disc = discs.at(point_cell[i]);
-    if (!disc.flat) return std::numeric_limits<double>::quiet_NaN();
+  // Each point's offset from its neighbourhood's plane, NaN where it is not snapped.
+  std::vector<double> offsets(points.size(), std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Disc& disc = *point_disc[i];
+    if (!disc.flat) continue;
     const double offset = disc.normal.cast<double>().dot(
         points[i].cast<double>() - cells.at(point_cell[i]).origin - disc.plane_point);
-    return std::abs(offset) <= options.snap_max_offset_m ? offset
-                                                         : std::numeric_limits<double>::quiet_NaN();
-  };
+    if (std::abs(offset) <= options.snap_max_offset_m) offsets[i] = offset;
+  }
   // A point's intensity against its neighbourhood's mean, 0 where no relief is kept.
   const auto contrast = [&](std::size_t i) {
-    const Disc& disc = discs.at(point_cell[i]);
+    const Disc& disc = *point_disc[i];
     if (!relief || disc.normal.cast<double>().dot(up) < min_up) return 0.0;
     return intensity(i) - disc.mean_intensity;
   };
@@ -151,9 +154,8 @@ SurfaceDiscStats EstimateSurfaceDiscs(const SurfaceDiscOptions& options,
   if (relief) {
     double sum_oc = 0.0, sum_cc = 0.0;
     for (std::size_t i = 0; i < points.size(); ++i) {
-      const double offset = plane_offset(i);
-      if (std::isnan(offset)) continue;
-      sum_oc += offset * contrast(i);
+      if (std::isnan(offsets[i])) continue;
+      sum_oc += offsets[i] * contrast(i);
       sum_cc += contrast(i) * contrast(i);
     }
     // Paint stands on the asphalt: a negative slope is the LiDAR's, not the road's (KITTI's
@@ -161,10 +163,9 @@ SurfaceDiscStats EstimateSurfaceDiscs(const SurfaceDiscOptions& options,
     if (sum_cc > 0.0) stats.relief_m_per_intensity = std::max(0.0, sum_oc / sum_cc);
   }
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const double offset = plane_offset(i);
-    if (std::isnan(offset)) continue;
+    if (std::isnan(offsets[i])) continue;
     const double kept = stats.relief_m_per_intensity * contrast(i);
-    points[i] = (points[i].cast<double>() - (offset - kept) * discs.at(point_cell[i]).normal.cast<double>())
+    points[i] = (points[i].cast<double>() - (offsets[i] - kept) * point_disc[i]->normal.cast<double>())
                     .cast<float>();
     ++stats.snapped;
   }
