@@ -147,8 +147,12 @@ RenderedView SplatRenderer::Render(const PinholeCamera& camera, const Eigen::Iso
       if (u_begin > u_end || v_begin > v_end) continue;
       // Each pixel's depth test uses the depth where its ray meets the disc's plane, as the ray
       // caster does (d = ((u - cx) / fx, (v - cy) / fy, 1), depth = (n . p) / (n . d)), plus the
-      // centre preference.
+      // centre preference. A disc with relief is tested on the surface beneath it
+      // (n . x = n . p - relief): a marking a millimetre proud is 5-10 mm nearer along a
+      // grazing ray, ten times the centre preference across a disc, and would otherwise take
+      // the pixels of every asphalt disc it overlaps, widening the paint by a disc radius.
       const float n_dot_p = n_cam.dot(p);
+      const float n_dot_base = map.relief_m.empty() ? n_dot_p : n_dot_p - map.relief_m[index];
       for (int v = v_begin; v <= v_end; ++v) {
         const std::uint8_t* mask_row = region.empty() ? nullptr : region.ptr<std::uint8_t>(v);
         const float dv = static_cast<float>(v) - v0;
@@ -158,7 +162,7 @@ RenderedView SplatRenderer::Render(const PinholeCamera& camera, const Eigen::Iso
           const float du = static_cast<float>(u) - u0;
           if (Q(0, 0) * du * du + 2.0F * Q(0, 1) * du * dv + Q(1, 1) * dv * dv > 1.0F) continue;
           const float ray_x = (static_cast<float>(u) - cx) / fx;
-          const float depth = DiscDepth(n_cam, n_dot_p, ray_x, ray_y, z, r);
+          const float depth = DiscDepth(n_cam, n_dot_base, ray_x, ray_y, z, r);
           const Eigen::Vector3f from_centre(depth * ray_x - p.x(), depth * ray_y - p.y(),
                                             depth - p.z());
           const float key_depth = depth + centre_preference * from_centre.squaredNorm();

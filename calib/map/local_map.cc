@@ -197,13 +197,16 @@ LocalMap BuildLocalMap(const Drive& drive, const std::vector<double>& image_time
   ReportProgress(progress, "estimating normals", 0, 1);
   std::vector<Eigen::Vector3f> normals;
   std::vector<float> radii;
-  result.surface = EstimateSurfaceDiscs(options.discs, &points, &normals, &radii, &intensity);
+  std::vector<float> relief;
+  result.surface =
+      EstimateSurfaceDiscs(options.discs, &points, &normals, &radii, &intensity, &relief);
   ReportProgress(progress, "estimating normals", 1, 1);
   result.points.points_world = std::move(points);
   result.points.normals_world = std::move(normals);
   result.points.radius_m = std::move(radii);
   result.points.intensity = std::move(intensity);
   result.points.lidar_index = std::move(lidar);
+  result.points.relief_m = std::move(relief);
   return result;
 }
 

@@ -102,6 +102,7 @@ PointMap SubsetOf(const PointMap& map, const std::vector<std::uint32_t>& indices
   for (const std::uint32_t i : indices) {
     subset.Add(map.points_world[i], map.normals_world[i], map.radius_m[i], map.intensity[i],
                map.lidar_index[i]);
+    if (!map.relief_m.empty()) subset.relief_m.push_back(map.relief_m[i]);
   }
   return subset;
 }

@@ -66,11 +66,13 @@ struct SurfaceDiscStats {
 
 // Fills normals (unit) and radii (metres), one per point, and with snap_to_plane moves the
 // points of flat neighbourhoods onto their plane (in place), keeping the relief that their
-// intensities (one per point, or null) explain.
+// intensities (one per point, or null) explain. relief_m (or null) gets each point's kept
+// relief along its normal, one per point, or is emptied when none was kept.
 SurfaceDiscStats EstimateSurfaceDiscs(const SurfaceDiscOptions& options,
                                       std::vector<Eigen::Vector3f>* points,
                                       std::vector<Eigen::Vector3f>* normals,
                                       std::vector<float>* radii,
-                                      const std::vector<float>* intensities = nullptr);
+                                      const std::vector<float>* intensities = nullptr,
+                                      std::vector<float>* relief_m = nullptr);
 
 }  // namespace roadcalib

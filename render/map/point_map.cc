@@ -24,7 +24,7 @@ void PointMap::Add(const Eigen::Vector3f& point_world, const Eigen::Vector3f& no
 std::string PointMap::Problem() const {
   const std::size_t n = size();
   if (normals_world.size() != n || radius_m.size() != n || intensity.size() != n ||
-      lidar_index.size() != n) {
+      lidar_index.size() != n || (!relief_m.empty() && relief_m.size() != n)) {
     return "point map arrays differ in length";
   }
   for (std::size_t i = 0; i < n; ++i) {

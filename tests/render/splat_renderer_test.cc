@@ -134,5 +134,58 @@ TEST_F(SplatAgainstRaycast, ResultDoesNotDependOnTheThreadSchedule) {
   }
 }
 
+// The bright stripes' share of the road pixels, in a render and in the analytic image.
+double BrightShare(const RenderedView& view, const test::StripedRoad& scene,
+                   const PinholeCamera& camera, const Eigen::Isometry3d& T_cam_world,
+                   double* analytic_share) {
+  int road = 0, bright = 0, analytic_bright = 0;
+  for (int v = 0; v < camera.height; ++v) {
+    for (int u = 0; u < camera.width; ++u) {
+      const auto hit = test::TraceAnalytic(scene, camera, T_cam_world, u, v);
+      if (!hit || hit->on_wall || !view.valid.at<uchar>(v, u)) continue;
+      ++road;
+      bright += view.intensity.at<float>(v, u) > 0.5F;
+      analytic_bright += hit->intensity > 0.5F;
+    }
+  }
+  *analytic_share = static_cast<double>(analytic_bright) / road;
+  return static_cast<double>(bright) / road;
+}
+
+TEST(SplatRelief, ARaisedMarkingKeepsItsWidthWhenTheMapSaysHowFarItStandsProud) {
+  // Markings 2 mm proud of the asphalt, as the map keeps them with keep_marking_relief: along a
+  // grazing ray they are nearer than the asphalt discs they overlap by far more than the centre
+  // preference, so without relief_m the depth test hands them those discs' pixels.
+  const test::StripedRoad scene;
+  PointMap map = scene.Build();
+  map.relief_m.assign(map.size(), 0.0F);
+  for (std::size_t i = 0; i < map.size(); ++i) {
+    if (map.intensity[i] > 0.5F) {
+      map.points_world[i].z() += 0.002F;
+      map.relief_m[i] = 0.002F;
+    }
+  }
+  ASSERT_EQ(map.Problem(), "");
+  const PinholeCamera camera = test::SmallCamera();
+  const Eigen::Isometry3d T_cam_world = test::RoadCameraPose_T_cam_world(8.0);
+  double analytic = 0.0;
+  const double with_relief =
+      BrightShare(SplatRenderer(map).Render(camera, T_cam_world, RenderOptions{}), scene, camera,
+                  T_cam_world, &analytic);
+  map.relief_m.clear();
+  const double without_relief =
+      BrightShare(SplatRenderer(map).Render(camera, T_cam_world, RenderOptions{}), scene, camera,
+                  T_cam_world, &analytic);
+  ASSERT_GT(analytic, 0.3);
+  EXPECT_NEAR(with_relief / analytic, 1.0, 0.02);
+  EXPECT_GT(without_relief, with_relief + 0.03 * analytic);  // measured 1.053 against 1.010
+}
+
+TEST(SplatRelief, AMapWithReliefForSomePointsOnlyIsAProblem) {
+  PointMap map = test::StripedRoad{}.Build();
+  map.relief_m.assign(map.size() - 1, 0.0F);
+  EXPECT_NE(map.Problem(), "");
+}
+
 }  // namespace
 }  // namespace roadcalib

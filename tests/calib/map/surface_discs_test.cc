@@ -125,22 +125,29 @@ struct PaintedRoad {
       }
     }
   }
-  // Mean height of the paint less that of the asphalt after EstimateSurfaceDiscs.
-  double Relief(const SurfaceDiscOptions& options, bool with_intensities,
-                SurfaceDiscStats* stats) const {
+  // Mean of `values` over the paint less that over the asphalt.
+  double PaintLessAsphalt(const std::vector<float>& values) const {
+    double paint = 0.0, asphalt = 0.0;
+    int paint_count = 0;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      const bool is_paint = intensities[i] > 0.5F;
+      (is_paint ? paint : asphalt) += values[i];
+      paint_count += is_paint ? 1 : 0;
+    }
+    return paint / paint_count - asphalt / static_cast<double>(values.size() - paint_count);
+  }
+  // Mean height of the paint less that of the asphalt after EstimateSurfaceDiscs, and the
+  // relief it reports per point.
+  double Relief(const SurfaceDiscOptions& options, bool with_intensities, SurfaceDiscStats* stats,
+                std::vector<float>* relief_m) const {
     std::vector<Eigen::Vector3f> snapped = points;
     std::vector<Eigen::Vector3f> normals;
     std::vector<float> radii;
     *stats = EstimateSurfaceDiscs(options, &snapped, &normals, &radii,
-                                  with_intensities ? &intensities : nullptr);
-    double paint = 0.0, asphalt = 0.0;
-    int paint_count = 0;
-    for (std::size_t i = 0; i < snapped.size(); ++i) {
-      const bool is_paint = intensities[i] > 0.5F;
-      (is_paint ? paint : asphalt) += snapped[i].z();
-      paint_count += is_paint ? 1 : 0;
-    }
-    return paint / paint_count - asphalt / static_cast<double>(snapped.size() - paint_count);
+                                  with_intensities ? &intensities : nullptr, relief_m);
+    std::vector<float> heights(snapped.size());
+    for (std::size_t i = 0; i < snapped.size(); ++i) heights[i] = snapped[i].z();
+    return PaintLessAsphalt(heights);
   }
   std::vector<Eigen::Vector3f> points;
   std::vector<float> intensities;
@@ -153,14 +160,20 @@ TEST(SurfaceDiscs, SnappingKeepsTheMarkingsReliefThatTheirIntensityExplains) {
   SurfaceDiscOptions options;
   options.keep_marking_relief = true;
   SurfaceDiscStats stats;
-  EXPECT_LT(std::abs(road.Relief(options, false, &stats)), 0.001);
+  std::vector<float> relief_m = {1.0F};
+  EXPECT_LT(std::abs(road.Relief(options, false, &stats, &relief_m)), 0.001);
   EXPECT_EQ(stats.relief_m_per_intensity, 0.0);
+  EXPECT_TRUE(relief_m.empty());  // nothing kept, nothing for the renderer to allow for
   EXPECT_GT(stats.snapped, road.points.size() * 9 / 10);
-  EXPECT_NEAR(road.Relief(options, true, &stats), PaintedRoad::kPaintM, 0.0005);
+  EXPECT_NEAR(road.Relief(options, true, &stats, &relief_m), PaintedRoad::kPaintM, 0.0005);
   EXPECT_NEAR(stats.relief_m_per_intensity, PaintedRoad::kPaintM / 0.8, 0.0006);
+  // Each point's reported relief is what it was left standing above its neighbourhood's plane.
+  ASSERT_EQ(relief_m.size(), road.points.size());
+  EXPECT_NEAR(road.PaintLessAsphalt(relief_m), PaintedRoad::kPaintM, 0.0005);
   SurfaceDiscOptions flatten = options;
   flatten.keep_marking_relief = false;
-  EXPECT_LT(std::abs(road.Relief(flatten, true, &stats)), 0.001);
+  EXPECT_LT(std::abs(road.Relief(flatten, true, &stats, &relief_m)), 0.001);
+  EXPECT_TRUE(relief_m.empty());
 }
 
 TEST(SurfaceDiscs, IntensitiesMustMatchThePoints) {
