@@ -108,10 +108,13 @@ void WriteResultSection(const CalibrationResult& result, const CalibrationRecord
        << "<tr><th>time</th><td>" << Fixed(total_s, 1) << " s</td></tr>\n"
        << "<tr><th>map</th><td>" << result.map_points << " points, " << result.road_points
        << " on the road; "
-       << (options.map.discs.keep_marking_relief
+       << (!options.map.discs.keep_marking_relief
+               ? std::string("markings flattened onto the road (keep_marking_relief off)")
+           : result.marking_relief_m_per_intensity > 0.0
                ? "markings' relief kept: " + Fixed(1000.0 * result.marking_relief_m_per_intensity, 1) +
                      " mm per unit of intensity"
-               : std::string("markings flattened onto the road (keep_marking_relief off)"))
+               : std::string("markings flattened onto the road (bright points do not stand "
+                             "higher than dark ones here, so no relief was kept)"))
        << "</td></tr>\n</table>\n";
   if (failed) {
     html << "<p class=\"note\">The calibration failed, so the transforms below are the initial guess.</p>\n";

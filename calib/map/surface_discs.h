@@ -23,12 +23,11 @@
 // A snapped point keeps b (I - mean I) of its offset; a negative b (bright points lower, a range
 // error of the LiDAR rather than paint) keeps none. On the simulator's 2 mm markings the
 // relief kept is about 1 mm (intensity also varies with range and incidence, which flattens the
-// fitted slope). In the accuracy experiment it took the second straight drive's mean height
-// error from -1.8 to -0.4 mm and its median rotation error from 0.054 to 0.042 deg, but the
-// curve's medians from 0.81 cm and 0.045 deg to 1.19 cm and 0.057 deg, and it doubled the
-// spread along the road on the default drive (README, accuracy). A likely reason: a disc
-// raised by a millimetre is nearer the camera than the asphalt discs it overlaps by more than
-// the splat's centre preference, so the depth test gives it their pixels and paint widens.
+// fitted slope). The renderer allows for the relief it keeps (PointMap::relief_m): a raised
+// disc takes part in the splat's depth test on the surface beneath it, or paint would widen.
+// On the three simulated drives of the accuracy experiment it takes the mean height error from
+// -1.3..-1.9 mm to -0.6..-1.6 mm and the median rotation errors from 0.041-0.054 deg to
+// 0.032-0.046 deg (README, accuracy). On KITTI the fitted slope is negative and nothing is kept.
 #pragma once
 
 #include <Eigen/Core>
@@ -46,9 +45,8 @@ struct SurfaceDiscOptions {
   // the plane at most snap_max_rms_m, so curbs, poles and edges keep their shape) and only points
   // within snap_max_offset_m of it (a sidewalk point above a mostly-road neighbourhood stays).
   bool snap_to_plane = true;
-  // With intensities (see above). Off by default: on the simulator it helps one drive and
-  // hurts another (README, accuracy).
-  bool keep_marking_relief = false;
+  // With intensities (see above); off flattens the markings with the rest.
+  bool keep_marking_relief = true;
   double snap_max_rms_m = 0.03;
   double snap_max_offset_m = 0.06;
   bool Check() const {

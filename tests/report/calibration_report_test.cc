@@ -41,7 +41,7 @@ TEST(CalibrationReport, ShowsEverySectionAndFigureOfACalibration) {
   EXPECT_NE(html.find("<b>Error against the ground truth</b>: 0."), std::string::npos);
   for (const char* part : {"T_vehicle_cam", "T_cam_vehicle", "quaternion xyzw", "Uncertainty",
                            "evaluations", "writing this report",
-                           "markings flattened onto the road"}) {
+                           "markings' relief kept"}) {
     EXPECT_NE(html.find(part), std::string::npos) << part;
   }
   // The overlays differ between the initial and the final extrinsic where the estimate moved.

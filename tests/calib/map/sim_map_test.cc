@@ -81,7 +81,7 @@ TEST(SimulatedMap, KeepsTheMarkingsAsProudOfTheAsphaltAsTheSimulatorMadeThem) {
   // The scene's markings are 2 mm slabs, under the LiDAR's 2 cm range noise. The relief the
   // snapping keeps, the fitted slope times the mean intensity of paint less that of asphalt, is
   // measured at 1.05 mm, half of that: intensity also varies with range and incidence, which
-  // flattens a slope fitted against it. Flattened (the default), it is 0.
+  // flattens a slope fitted against it. Flattened (keep_marking_relief off), it is 0.
   const Drive& drive = sim::test::StraightTestDrive().drive;
   const std::vector<double> times = {drive.frames.at(4).timestamp_s, drive.frames.at(9).timestamp_s};
   LocalMapOptions options;
