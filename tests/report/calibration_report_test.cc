@@ -65,16 +65,21 @@ TEST(CalibrationReport, AFailedCalibrationRendersAndSaysWhy) {
   EXPECT_NE(html.find("report_files/map_view.png"), std::string::npos);
 }
 
-TEST(CalibrationReport, ADriveWithoutGroundTruth) {
+TEST(CalibrationReport, ADriveWithoutGroundTruthOrMarkingRelief) {
+  // As on KITTI: no truth, and a relief slope that came out negative, so nothing was kept.
   const CalibratedDrive& c = CalibratedTestDrive();
   Drive drive = *c.drive;
   drive.ground_truth_T_cam_vehicle.reset();
   CalibrationRecord record = RecordFor(drive, c.options);
   ASSERT_FALSE(record.ground_truth_T_cam_vehicle);
+  CalibrationResult result = c.result;
+  result.marking_relief_m_per_intensity = 0.0;
   const fs::path dir = ScratchDir("calibration_report_no_truth");
-  const CalibrationReportSummary summary = WriteCalibrationReport(drive, c.result, record, {}, dir);
+  const CalibrationReportSummary summary = WriteCalibrationReport(drive, result, record, {}, dir);
   const std::string html = ReadText(dir / "report.html");
   EXPECT_NE(html.find("unknown, the drive has no ground truth"), std::string::npos);
+  EXPECT_NE(html.find("markings flattened onto the road (bright points do not stand higher"),
+            std::string::npos);
   EXPECT_EQ(html.find("<th>error</th>"), std::string::npos);
   for (const std::string& reason : summary.verdict.reasons) {
     EXPECT_EQ(reason.find("ground truth"), std::string::npos) << reason;
