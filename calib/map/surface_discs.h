@@ -21,10 +21,10 @@
 // relief plus noise, and the relief is what its reflectivity says: offset = b (I - mean I) with
 // one slope b for the drive, fitted by least squares over the flat neighbourhoods that face up.
 // A snapped point keeps b (I - mean I) of its offset; a negative b (bright points lower, a range
-// error of the LiDAR rather than paint) keeps none. On the simulator's 2 mm markings the
-// relief kept is about 1 mm (intensity also varies with range and incidence, which flattens the
-// fitted slope). The renderer allows for the relief it keeps (PointMap::relief_m): a raised
-// disc takes part in the splat's depth test on the surface beneath it, or paint would widen.
+// error of the LiDAR rather than paint) keeps none. On the simulator's 2 mm markings bright road
+// points end 1.85 mm above dark ones, of the 2.03 mm the unsnapped map has (README). The
+// renderer allows for the relief it keeps (PointMap::relief_m): a raised disc takes part in the
+// splat's depth test on the surface beneath it, or paint would widen.
 // On the three simulated drives of the accuracy experiment it takes the mean height error from
 // -1.3..-1.9 mm to -0.6..-1.6 mm and the median rotation errors from 0.041-0.054 deg to
 // 0.032-0.046 deg (README, accuracy). On KITTI the fitted slope is negative and nothing is kept.

@@ -79,9 +79,10 @@ TEST(SimulatedMap, PaintedDiscsLandOnPaintedPixelsOnlyAtTheTruth) {
 
 TEST(SimulatedMap, KeepsTheMarkingsAsProudOfTheAsphaltAsTheSimulatorMadeThem) {
   // The scene's markings are 2 mm slabs, under the LiDAR's 2 cm range noise. The relief the
-  // snapping keeps, the fitted slope times the mean intensity of paint less that of asphalt, is
-  // measured at 1.05 mm, half of that: intensity also varies with range and incidence, which
-  // flattens a slope fitted against it. Flattened (keep_marking_relief off), it is 0.
+  // snapping keeps, the fitted slope times the mean intensity of paint less that of asphalt over
+  // the whole map, is measured at 1.05 mm: that mean contrast also counts bright curb faces and
+  // dim far paint, so it understates the relief of the paint itself (README). Flattened
+  // (keep_marking_relief off), it is 0.
   const Drive& drive = sim::test::StraightTestDrive().drive;
   const std::vector<double> times = {drive.frames.at(4).timestamp_s, drive.frames.at(9).timestamp_s};
   LocalMapOptions options;
