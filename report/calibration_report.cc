@@ -89,6 +89,19 @@ void WriteVerdict(const Verdict& verdict, std::ostringstream& html) {
   html << "<p><a href=\"#verdict-rule\" style=\"color:#fff\">How the verdict is decided</a></p></div>\n";
 }
 
+// What the map did with the markings' relief (calib/map/surface_discs.h).
+std::string MarkingReliefText(const CalibrationResult& result, const CalibrationOptions& options) {
+  if (!options.map.discs.keep_marking_relief) {
+    return "markings flattened onto the road (keep_marking_relief off)";
+  }
+  if (result.marking_relief_m_per_intensity <= 0.0) {
+    return "markings flattened onto the road (bright points do not stand higher than dark ones "
+           "here, so no relief was kept)";
+  }
+  return "markings' relief kept: " + Fixed(1000.0 * result.marking_relief_m_per_intensity, 1) +
+         " mm per unit of intensity";
+}
+
 void WriteResultSection(const CalibrationResult& result, const CalibrationRecord& record,
                         const CalibrationOptions& options, std::ostringstream& html) {
   const bool failed = result.status == CalibrationResult::Status::kFailed;
@@ -107,15 +120,7 @@ void WriteResultSection(const CalibrationResult& result, const CalibrationRecord
        << HtmlEscape(result.termination.empty() ? "no optimisation" : result.termination) << ")</td></tr>\n"
        << "<tr><th>time</th><td>" << Fixed(total_s, 1) << " s</td></tr>\n"
        << "<tr><th>map</th><td>" << result.map_points << " points, " << result.road_points
-       << " on the road; "
-       << (!options.map.discs.keep_marking_relief
-               ? std::string("markings flattened onto the road (keep_marking_relief off)")
-           : result.marking_relief_m_per_intensity > 0.0
-               ? "markings' relief kept: " + Fixed(1000.0 * result.marking_relief_m_per_intensity, 1) +
-                     " mm per unit of intensity"
-               : std::string("markings flattened onto the road (bright points do not stand "
-                             "higher than dark ones here, so no relief was kept)"))
-       << "</td></tr>\n</table>\n";
+       << " on the road; " << MarkingReliefText(result, options) << "</td></tr>\n</table>\n";
   if (failed) {
     html << "<p class=\"note\">The calibration failed, so the transforms below are the initial guess.</p>\n";
   }

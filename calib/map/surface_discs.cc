@@ -164,13 +164,14 @@ SurfaceDiscStats EstimateSurfaceDiscs(const SurfaceDiscOptions& options,
     // HDL-64E reads bright surfaces 2-6 mm low), and keeps nothing.
     if (sum_cc > 0.0) stats.relief_m_per_intensity = std::max(0.0, sum_oc / sum_cc);
   }
-  if (relief_m && stats.relief_m_per_intensity > 0.0) relief_m->assign(points.size(), 0.0F);
+  std::vector<float>* kept_relief = stats.relief_m_per_intensity > 0.0 ? relief_m : nullptr;
+  if (kept_relief) kept_relief->assign(points.size(), 0.0F);
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (std::isnan(offsets[i])) continue;
     const double kept = stats.relief_m_per_intensity * contrast(i);
     points[i] = (points[i].cast<double>() - (offsets[i] - kept) * point_disc[i]->normal.cast<double>())
                     .cast<float>();
-    if (relief_m && !relief_m->empty()) (*relief_m)[i] = static_cast<float>(kept);
+    if (kept_relief) (*kept_relief)[i] = static_cast<float>(kept);
     ++stats.snapped;
   }
   return stats;
