@@ -68,7 +68,7 @@ ExperimentOutput RunBasin(const ExperimentInput& input) {
 
   plots::LinePlot rate;
   rate.title = "Basin of convergence";
-  rate.x_label = fmt::format("initial offset [m] (and {} deg per m)", config.deg_per_m);
+  rate.x_label = fmt::format("initial offset [m] (and {:g} deg per m)", config.deg_per_m);
   rate.y_label = "success rate";
   rate.legend_position = plots::LegendPosition::kTopRight;
   plots::Series series;
@@ -98,14 +98,14 @@ ExperimentOutput RunBasin(const ExperimentInput& input) {
   ExperimentPage page(
       "Basin of convergence",
       fmt::format("Drive {}: {} calibrations per offset size from offsets of exactly that size "
-                  "(translation norm, and rotation angle at {} deg per m) in random directions; "
+                  "(translation norm, and rotation angle at {:g} deg per m) in random directions; "
                   "the search bounds are widened to 1.5 times the offset where the defaults are "
                   "smaller. Errors against {}. Size: {}.",
                   input.drive->name, config.runs, config.deg_per_m, reference.source,
                   ToString(input.size)));
   NoteTunedOptions(input, &page);
   page.Section("Success rate");
-  page.Paragraph(fmt::format("Success: within {} m and {} deg of the reference.",
+  page.Paragraph(fmt::format("Success: within {:g} m and {:g} deg of the reference.",
                              success.translation_m, success.rotation_rad * kRadToDeg));
   page.Figure(output.png[0].filename().string(), "Success rate against the initial offset");
   page.Section("Errors");

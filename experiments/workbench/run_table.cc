@@ -151,7 +151,7 @@ void AddRunSections(const std::vector<RunGroup>& groups, const SuccessCriterion&
   page->Figure(box_pngs.at(0).filename().string(), "Translation error per " + per);
   page->Figure(box_pngs.at(1).filename().string(), "Rotation error per " + per);
   page->Section("Summary");
-  page->Paragraph(fmt::format("Success: within {} m and {} deg of the reference.",
+  page->Paragraph(fmt::format("Success: within {:g} m and {:g} deg of the reference.",
                               success.translation_m, success.rotation_rad * kRadToDeg));
   page->Table(SummaryHeader(), SummaryRows(groups, success));
   page->DataFiles(csv);

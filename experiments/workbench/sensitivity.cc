@@ -134,7 +134,7 @@ ExperimentOutput RunSensitivity(const ExperimentInput& input) {
 
   ExperimentPage page(
       "Cost sensitivity around the optimum (Fig. 8)",
-      fmt::format("Drive {}: each parameter moved alone by up to {} m or {} deg from {}, in {} "
+      fmt::format("Drive {}: each parameter moved alone by up to {:g} m or {:g} deg from {}, in {} "
                   "steps a side; every cost (unweighted) and f_sum at the finest level ({} of "
                   "the resolution). Each curve is scaled to [0, 1] over its sweep to compare "
                   "shapes; the CSV holds the raw values. Size: {}.",

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 namespace roadcalib::experiments::test {
@@ -72,6 +73,12 @@ testing::AssertionResult PageShowsOutputs(const ExperimentOutput& output) {
     return testing::AssertionFailure() << "no page " << output.html;
   }
   const std::string html = ReadText(output.html);
+  // Numbers are written for people: a binary round-off such as 3.0000000000000004 deg (a value
+  // formatted at full precision after a unit conversion) is a formatting bug.
+  std::smatch round_off;
+  if (std::regex_search(html, round_off, std::regex(R"(\d\.\d*(0{6,}|9{6,})\d)"))) {
+    return testing::AssertionFailure() << "the page writes " << round_off.str();
+  }
   if (output.png.empty()) return testing::AssertionFailure() << "no plots";
   for (const auto& png : output.png) {
     if (!std::filesystem::is_regular_file(png) || std::filesystem::file_size(png) == 0) {

@@ -30,7 +30,8 @@ testing::AssertionResult NumbersAreFinite(const Csv& csv, const std::vector<std:
                                           bool allow_empty = false);
 
 // The HTML exists, every PNG of the output exists, is not empty and is shown by the page
-// (<img src="NAME">), and every CSV exists and is linked from it.
+// (<img src="NAME">), every CSV exists and is linked from it, and no number on the page carries
+// a binary round-off tail (3.0000000000000004).
 testing::AssertionResult PageShowsOutputs(const ExperimentOutput& output);
 
 }  // namespace roadcalib::experiments::test
