@@ -51,6 +51,7 @@ void ApplyOptionsFile(const std::string& file, CalibrationOptions* options) {
     if (map.Has("keep_marking_relief")) {
       options->map.discs.keep_marking_relief = map["keep_marking_relief"].Flag();
     }
+    if (map.Has("min_path_ahead_m")) options->min_path_ahead_m = map["min_path_ahead_m"].Number();
   }
   if (config.Has("images")) options->selection.choice.count = static_cast<int>(config["images"].Number());
   if (config.Has("random_selection")) options->selection.choice.random = config["random_selection"].Flag();

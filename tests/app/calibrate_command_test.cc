@@ -31,6 +31,21 @@ TEST(CalibrateCommand, ADriveWhereCalibrationCannotWorkSaysSoAndExitsThree) {
   EXPECT_NE(json["message"].get<std::string>().find("too short"), std::string::npos);
 }
 
+TEST(CalibrateCommand, AConfigurationCanLowerThePathAheadThatTheMapNeeds) {
+  // With a LiDAR that sees ahead (KITTI's whole scan), the road an image sees is scanned at once;
+  // the 30 m of driving that a rear-looking LiDAR needs after the image do not apply.
+  const auto& drive = sim::test::StraightTestDrive();
+  const auto out = test::ScratchDir("calibrate_command_path_ahead");
+  std::ofstream(out / "config.yaml") << "map: {min_path_ahead_m: 0}\n"
+                                        "optimizer: {max_evaluations_per_level: 5}\n";
+  const auto result = RunRoadcalib("calibrate " + drive.result.folder.string() + " --out " +
+                                   out.string() + " --no-sweep --config " +
+                                   (out / "config.yaml").string());
+  EXPECT_EQ(result.output.find("too short"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("optimising, level 3 of 3"), std::string::npos) << result.output;
+  EXPECT_EQ(ReadJson(out / "calibration.json")["selected_images"].size(), 5u);
+}
+
 TEST(CalibrateCommand, CalibratesASimulatedDriveAndWritesTheResult) {
   const auto& drive = sim::test::CalibrationTestDrive();
   const auto out = test::ScratchDir("calibrate_command_sim");
@@ -71,6 +86,7 @@ TEST(CalibrateCommand, BadArgumentsExitWithStatusTwo) {
                       "the options it sets are not valid together");
   expect_config_error("map: {keep_marking_relief: maybe}\n",
                       "field 'map.keep_marking_relief': expected true or false");
+  expect_config_error("map: {min_path_ahead_m: -5}\n", "the options it sets are not valid together");
 }
 
 }  // namespace
