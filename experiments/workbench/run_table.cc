@@ -125,6 +125,8 @@ std::vector<std::filesystem::path> WriteErrorBoxPlots(const std::vector<RunGroup
   // Many groups (the ablations) need room for their labels.
   const int width = std::max(640, 110 * static_cast<int>(translation.groups.size()));
   translation.width_px = rotation.width_px = std::min(width, 2400);
+  translation.log_y = plots::OutliersDwarfTheBoxes(translation);
+  rotation.log_y = plots::OutliersDwarfTheBoxes(rotation);
   const std::filesystem::path t_png = folder / (prefix + "_translation.png");
   const std::filesystem::path r_png = folder / (prefix + "_rotation.png");
   plots::WriteBoxPlot(translation, t_png);

@@ -80,6 +80,24 @@ vtkSmartPointer<vtkImageData> RenderChart(const BoxPlot& plot) {
       }
     }
   }
+  // The y range with room above the largest value, so that an outlier's dot is not cut in half
+  // by the frame (VTK's automatic range ends at it).
+  double low = plot.groups.front().values.front();
+  double high = low;
+  for (const BoxGroup& group : plot.groups) {
+    for (double v : group.values) {
+      low = std::min(low, v);
+      high = std::max(high, v);
+    }
+  }
+  vtkAxis* left = chart->GetAxis(vtkAxis::LEFT);
+  if (plot.log_y) {
+    left->SetUnscaledRange(low / 1.5, high * 1.5);
+  } else {
+    const double pad = 0.06 * std::max(high - std::min(low, 0.0), 1e-12);
+    left->SetUnscaledRange(low >= 0.0 ? 0.0 : low - pad, high + pad);
+  }
+  left->SetBehavior(vtkAxis::FIXED);
   bottom->SetCustomTickPositions(positions, labels);
   bottom->SetBehavior(vtkAxis::FIXED);
   bottom->SetRange(0.5, static_cast<double>(plot.groups.size()) + 0.5);
@@ -109,6 +127,20 @@ BoxStatistics ComputeBoxStatistics(std::vector<double> values) {
     }
   }
   return s;
+}
+
+bool OutliersDwarfTheBoxes(const BoxPlot& plot, double factor) {
+  double largest = 0.0;
+  double highest_box = 0.0;
+  for (const BoxGroup& group : plot.groups) {
+    if (group.values.empty()) continue;
+    for (double v : group.values) {
+      if (!(v > 0.0)) return false;
+      largest = std::max(largest, v);
+    }
+    highest_box = std::max(highest_box, ComputeBoxStatistics(group.values).q3);
+  }
+  return largest > factor * highest_box;
 }
 
 std::string BoxPlot::Problem() const {

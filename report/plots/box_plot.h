@@ -43,6 +43,11 @@ struct BoxStatistics {
 // Throws std::invalid_argument for no values.
 BoxStatistics ComputeBoxStatistics(std::vector<double> values);
 
+// Whether the boxes need a logarithmic y axis to be seen: every value is positive and the
+// largest is more than `factor` times every box's top (75th percentile); one run that failed by
+// 30 cm among runs within 1 cm squashes every box into the bottom pixels of a linear axis.
+bool OutliersDwarfTheBoxes(const BoxPlot& plot, double factor = 10.0);
+
 // Writes one chart. Throws std::invalid_argument naming the field for a plot that fails Check(),
 // std::runtime_error when rendering or writing `png` fails.
 void WriteBoxPlot(const BoxPlot& plot, const std::filesystem::path& png);

@@ -27,6 +27,19 @@ TEST(BoxPlot, StatisticsOfKnownValues) {
   EXPECT_THROW(ComputeBoxStatistics({}), std::invalid_argument);
 }
 
+TEST(BoxPlot, OneFarOutlierAsksForALogarithmicAxis) {
+  BoxPlot plot;
+  plot.groups = {{"1", {0.010, 0.012, 0.014, 0.011}}, {"2", {0.004, 0.005, 0.006, 0.005}}};
+  EXPECT_FALSE(OutliersDwarfTheBoxes(plot));
+  plot.groups[1].values.push_back(0.30);  // one run 30 cm off, an outlier of group 2
+  EXPECT_TRUE(OutliersDwarfTheBoxes(plot));
+  plot.groups[1].values.back() = 0.08;  // an outlier, but less than ten times the boxes' tops
+  EXPECT_FALSE(OutliersDwarfTheBoxes(plot));
+  plot.groups[1].values.back() = 0.30;
+  plot.groups[0].values.push_back(0.0);  // an exact zero cannot go on a logarithmic axis
+  EXPECT_FALSE(OutliersDwarfTheBoxes(plot));
+}
+
 TEST(BoxPlot, ProblemsNameTheGroup) {
   BoxPlot plot;
   EXPECT_NE(plot.Problem().find("groups is empty"), std::string::npos);
