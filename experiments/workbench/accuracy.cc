@@ -78,8 +78,8 @@ ExperimentOutput RunAccuracy(const ExperimentInput& input) {
   NoteTunedOptions(input, &page);
   page.Section("Verdict");
   page.Paragraph(fmt::format(
-      "Target: every run within {:g} m and {:g} deg, the median within {:g} m and {:g} deg. Measured: "
-      "worst {:.4f} m and {:.3f} deg, median {:.4f} m and {:.3f} deg: the target is {}.",
+      "Target: every run within {:g} m and {:g} deg, the median within {:g} m and {:g} deg. "
+      "Measured: worst {:.4f} m and {:.3f} deg, median {:.4f} m and {:.3f} deg: the target is {}.",
       target.every_m, target.every_rad * kRadToDeg, target.median_m,
       target.median_rad * kRadToDeg, worst_m, worst_rad * kRadToDeg, median_m,
       median_rad * kRadToDeg, met ? "met" : "NOT met"));

@@ -66,8 +66,8 @@ ExperimentOutput RunRepeatability(const ExperimentInput& input) {
 
   ExperimentPage page(
       "Repeatability against the number of images (Fig. 9)",
-      fmt::format("Drive {}: {} calibrations from random initial offsets within {:g} m and {:g} deg "
-                  "per axis, for 1 to {} of the informative images (the first k of the "
+      fmt::format("Drive {}: {} calibrations from random initial offsets within {:g} m and "
+                  "{:g} deg per axis, for 1 to {} of the informative images (the first k of the "
                   "selection, in utility order). Errors are measured against {}. The box spans "
                   "the 25th to 75th percentile, the red line is the median. Size: {}.",
                   input.drive->name, config.runs, config.offset_m, config.offset_rad * kRadToDeg,

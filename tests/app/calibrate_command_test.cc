@@ -86,7 +86,8 @@ TEST(CalibrateCommand, BadArgumentsExitWithStatusTwo) {
                       "the options it sets are not valid together");
   expect_config_error("map: {keep_marking_relief: maybe}\n",
                       "field 'map.keep_marking_relief': expected true or false");
-  expect_config_error("map: {min_path_ahead_m: -5}\n", "the options it sets are not valid together");
+  expect_config_error("map: {min_path_ahead_m: -5}\n",
+                      "the options it sets are not valid together");
 }
 
 }  // namespace
