@@ -108,7 +108,9 @@ nlohmann::json OptionsJson(const CalibrationOptions& o, const std::string& confi
           {"min_spacing_m", o.selection.choice.min_spacing_m},
           {"costs", {{"use_edge", o.costs.use_edge}, {"use_nid", o.costs.use_nid},
                      {"use_plane", o.costs.use_plane}, {"k_edge", o.costs.k_edge},
-                     {"k_nid", o.costs.k_nid}, {"k_plane", o.costs.k_plane}}},
+                     {"k_nid", o.costs.k_nid}, {"k_plane", o.costs.k_plane},
+                     {"edge_border_px", o.costs.edge.border_px}}},
+          {"render", {{"ray_cast", o.ray_cast}, {"blend", o.splat.blend}}},
           {"optimizer", {{"algorithm", o.minimizer.algorithm},
                          {"lower", VectorJson(o.minimizer.lower)},
                          {"upper", VectorJson(o.minimizer.upper)},
@@ -217,6 +219,12 @@ CalibrationOptions ReadOptions(const nlohmann::json& c, const Reader& r) {
     o.costs.k_edge = r.GetOr<double>(k, "k_edge", o.costs.k_edge);
     o.costs.k_nid = r.GetOr<double>(k, "k_nid", o.costs.k_nid);
     o.costs.k_plane = r.GetOr<double>(k, "k_plane", o.costs.k_plane);
+    o.costs.edge.border_px = r.GetOr<int>(k, "edge_border_px", o.costs.edge.border_px);
+  }
+  if (c.contains("render")) {
+    const nlohmann::json& k = c["render"];
+    o.ray_cast = r.GetOr<bool>(k, "ray_cast", o.ray_cast);
+    o.splat.blend = r.GetOr<bool>(k, "blend", o.splat.blend);
   }
   if (c.contains("optimizer")) {
     const nlohmann::json& k = c["optimizer"];

@@ -33,13 +33,13 @@ void AtomicMin(std::atomic<std::uint64_t>& cell, std::uint64_t key) {
 }
 
 // Where the ray (ray_x, ray_y, 1) meets the plane of a disc with camera-frame normal n_cam,
-// n . p = n_dot_p, centre depth z and radius r, as the ray caster finds it; edge-on discs stay
-// on the disc (within z +- r).
+// n . p = n_dot_p and centre depth z, as the ray caster finds it, held within z +- reach so that
+// edge-on discs, whose plane runs off to infinity, stay near the disc.
 float DiscDepth(const Eigen::Vector3f& n_cam, float n_dot_p, float ray_x, float ray_y, float z,
-                float r) {
+                float reach) {
   const float n_dot_d = n_cam.x() * ray_x + n_cam.y() * ray_y + n_cam.z();
   const float depth = std::abs(n_dot_d) > 1e-6F ? n_dot_p / n_dot_d : z;
-  return std::clamp(depth, z - r, z + r);
+  return std::clamp(depth, z - reach, z + reach);
 }
 
 // Two unit vectors spanning the plane orthogonal to n.
@@ -48,6 +48,106 @@ void PlaneBasis(const Eigen::Vector3f& n, Eigen::Vector3f* a, Eigen::Vector3f* b
       std::abs(n.x()) < 0.9F ? Eigen::Vector3f::UnitX() : Eigen::Vector3f::UnitY();
   *a = n.cross(helper).normalized();
   *b = n.cross(*a);
+}
+
+// One drawn disc on the image: the pixels x with (x - c)^T Q (x - c) <= 1 inside the bounds,
+// and the disc's plane in the camera frame for the depth test.
+struct Footprint {
+  Eigen::Vector3f centre;  // camera frame
+  Eigen::Vector3f normal;  // camera frame
+  float n_dot_base = 0.0F; // n . x of the surface beneath the disc (its relief taken off)
+  // How far from the centre's depth a covered pixel's depth may lie (DiscDepth). The footprint's
+  // blur reaches pixels whose rays meet the plane off the disc, far off along a grazing ray (a
+  // pixel row is 8 cm of road at 10 m), and there the plane's depth is still the surface's. Held
+  // within the radius (nearest-centre renders, as measured in the README), a road disc's fringe
+  // is drawn at its own centre's depth, nearer than the road behind it, and wins the pixels of
+  // the farther discs it overlaps, lengthening a marking at its far end; a blended render would
+  // then take the fringe's depth for the surface's and leave out the discs that belong there, so
+  // it allows a tenth of the depth.
+  float reach = 0.0F;
+  float u0 = 0.0F, v0 = 0.0F;
+  Eigen::Matrix2f Q;
+  int u_begin = 0, u_end = -1, v_begin = 0, v_end = -1;  // empty unless in view
+};
+
+struct ImageFrame {
+  float fx, fy, cx, cy;
+  const cv::Mat* region;
+};
+
+// Calls visit(u, v, q, depth, ray_x, ray_y) for each pixel of the footprint inside the region,
+// q its place in the ellipse (0 centre, 1 rim) and depth where its ray meets the surface
+// beneath the disc.
+template <typename Visit>
+void ForEachCoveredPixel(const Footprint& f, const ImageFrame& frame, Visit&& visit) {
+  for (int v = f.v_begin; v <= f.v_end; ++v) {
+    const std::uint8_t* mask_row =
+        frame.region->empty() ? nullptr : frame.region->ptr<std::uint8_t>(v);
+    const float dv = static_cast<float>(v) - f.v0;
+    const float ray_y = (static_cast<float>(v) - frame.cy) / frame.fy;
+    for (int u = f.u_begin; u <= f.u_end; ++u) {
+      if (mask_row && mask_row[u] == 0) continue;
+      const float du = static_cast<float>(u) - f.u0;
+      const float q = f.Q(0, 0) * du * du + 2.0F * f.Q(0, 1) * du * dv + f.Q(1, 1) * dv * dv;
+      if (q > 1.0F) continue;
+      const float ray_x = (static_cast<float>(u) - frame.cx) / frame.fx;
+      visit(u, v, q, DiscDepth(f.normal, f.n_dot_base, ray_x, ray_y, f.centre.z(), f.reach),
+            ray_x, ray_y);
+    }
+  }
+}
+
+// The blend pass (SplatOptions::blend): each pixel's intensity becomes the mean of the discs of
+// the winner's surface over it, weighted (1 - q)^2 so that a disc's share fades to nothing at
+// its rim and the image changes continuously with the pose. The sums are kept in fixed point so
+// that they, like the z-buffer, do not depend on the thread schedule.
+void BlendIntensities(const std::vector<Footprint>& footprints,
+                      const std::vector<std::uint32_t>& drawn, const PointMap& map,
+                      const ImageFrame& frame, float tolerance,
+                      const std::vector<float>& surface_depth, RenderedView* view) {
+  constexpr double kOne = 4294967296.0;  // fixed-point unit of a weight: 2^32
+  // The winner's own share: where every covering disc has the pixel at its rim, the sums are
+  // nearly 0 and their quotient would be rounding; this keeps the winner's intensity there and
+  // changes nothing measurable elsewhere.
+  constexpr double kWinnerWeight = 1e-3;
+  const int width = view->valid.cols;
+  const std::size_t pixels = surface_depth.size();
+  std::unique_ptr<std::atomic<std::uint64_t>[]> weight(new std::atomic<std::uint64_t>[pixels]);
+  std::unique_ptr<std::atomic<std::uint64_t>[]> weighted(new std::atomic<std::uint64_t>[pixels]);
+  for (std::size_t i = 0; i < pixels; ++i) {
+    weight[i].store(0, std::memory_order_relaxed);
+    weighted[i].store(0, std::memory_order_relaxed);
+  }
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, footprints.size(), 4096),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t k = range.begin(); k < range.end(); ++k) {
+      const double intensity = std::max(0.0F, map.intensity[drawn[k]]);
+      ForEachCoveredPixel(footprints[k], frame, [&](int u, int v, float q, float depth, float,
+                                                   float) {
+        const std::size_t pixel = static_cast<std::size_t>(v) * width + u;
+        if (view->valid.at<std::uint8_t>(v, u) == 0) return;
+        if (std::abs(depth - surface_depth[pixel]) > tolerance) return;
+        const double w = (1.0 - q) * (1.0 - q);
+        weight[pixel].fetch_add(static_cast<std::uint64_t>(std::llround(w * kOne)),
+                                std::memory_order_relaxed);
+        weighted[pixel].fetch_add(static_cast<std::uint64_t>(std::llround(w * intensity * kOne)),
+                                  std::memory_order_relaxed);
+      });
+    }
+  });
+  tbb::parallel_for(tbb::blocked_range<int>(0, view->valid.rows),
+                    [&](const tbb::blocked_range<int>& rows) {
+    for (int v = rows.begin(); v < rows.end(); ++v) {
+      float* intensity = view->intensity.ptr<float>(v);
+      for (int u = 0; u < width; ++u) {
+        const std::size_t pixel = static_cast<std::size_t>(v) * width + u;
+        const double w = static_cast<double>(weight[pixel].load(std::memory_order_relaxed));
+        const double wi = static_cast<double>(weighted[pixel].load(std::memory_order_relaxed));
+        intensity[u] = static_cast<float>((wi / kOne + kWinnerWeight * intensity[u]) /
+                                          (w / kOne + kWinnerWeight));
+      }
+    }
+  });
 }
 
 }  // namespace
@@ -93,8 +193,8 @@ RenderedView SplatRenderer::Render(const PinholeCamera& camera, const Eigen::Iso
 
   const Eigen::Matrix3f R = T_cam_world.rotation().cast<float>();
   const Eigen::Vector3f t = T_cam_world.translation().cast<float>();
-  const float fx = static_cast<float>(scaled.fx), fy = static_cast<float>(scaled.fy);
-  const float cx = static_cast<float>(scaled.cx), cy = static_cast<float>(scaled.cy);
+  const ImageFrame frame{static_cast<float>(scaled.fx), static_cast<float>(scaled.fy),
+                         static_cast<float>(scaled.cx), static_cast<float>(scaled.cy), &region};
   const float min_depth = static_cast<float>(options.min_depth_m);
   const float max_depth = static_cast<float>(options.max_depth_m);
   const float max_half = static_cast<float>(options_.max_half_extent_px * options.scale);
@@ -106,10 +206,10 @@ RenderedView SplatRenderer::Render(const PinholeCamera& camera, const Eigen::Iso
   const float blur2 = static_cast<float>(blur * blur);
   const PointMap& map = *map_;
   const std::size_t count = drawn_.size();
-  // Each drawn disc's centre and normal in the camera frame, kept for the resolve pass; the
-  // z-buffer keys carry the disc's position k in drawn_ (ascending map indices, so ties still go
-  // to the lower map index).
-  std::vector<Eigen::Vector3f> centres_cam(count), normals_cam(count);
+  // Each drawn disc's footprint, kept for the resolve and blend passes; the z-buffer keys carry
+  // the disc's position k in drawn_ (ascending map indices, so ties still go to the lower map
+  // index).
+  std::vector<Footprint> footprints(count);
 
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 4096),
                     [&](const tbb::blocked_range<std::size_t>& range) {
@@ -118,19 +218,20 @@ RenderedView SplatRenderer::Render(const PinholeCamera& camera, const Eigen::Iso
       const Eigen::Vector3f p = R * map.points_world[index] + t;
       const float z = p.z();
       if (!(z >= min_depth && z <= max_depth)) continue;
-      centres_cam[k] = p;
+      Footprint& f = footprints[k];
+      f.centre = p;
       const float inv_z = 1.0F / z;
-      const float u0 = fx * p.x() * inv_z + cx;
-      const float v0 = fy * p.y() * inv_z + cy;
+      f.u0 = frame.fx * p.x() * inv_z + frame.cx;
+      f.v0 = frame.fy * p.y() * inv_z + frame.cy;
       // Rows of the projection's Jacobian at p, and the disc's axes in the camera frame:
       // the disc {p + r (cos t a + sin t b)} projects to the ellipse M [cos t, sin t]^T.
-      const Eigen::Vector3f Ju(fx * inv_z, 0.0F, -fx * p.x() * inv_z * inv_z);
-      const Eigen::Vector3f Jv(0.0F, fy * inv_z, -fy * p.y() * inv_z * inv_z);
-      const Eigen::Vector3f n_cam = R * map.normals_world[index];
-      normals_cam[k] = n_cam;
+      const Eigen::Vector3f Ju(frame.fx * inv_z, 0.0F, -frame.fx * p.x() * inv_z * inv_z);
+      const Eigen::Vector3f Jv(0.0F, frame.fy * inv_z, -frame.fy * p.y() * inv_z * inv_z);
+      f.normal = R * map.normals_world[index];
       const Eigen::Vector3f a = R * axis_a_[k];  // disc axes scaled by the radius
       const Eigen::Vector3f b = R * axis_b_[k];
-      const float r = map.radius_m[index];
+      const float radius = map.radius_m[index];
+      f.reach = options_.blend ? std::max(radius, 0.1F * z) : radius;
       Eigen::Matrix2f M;
       M << Ju.dot(a), Ju.dot(b), Jv.dot(a), Jv.dot(b);
       // Pixels x with (x - c)^T S^-1 (x - c) <= 1, S = M M^T + blur^2 I.
@@ -139,41 +240,33 @@ RenderedView SplatRenderer::Render(const PinholeCamera& camera, const Eigen::Iso
       S(1, 1) += blur2;
       const float half_u = std::min(std::sqrt(S(0, 0)), max_half);
       const float half_v = std::min(std::sqrt(S(1, 1)), max_half);
-      const Eigen::Matrix2f Q = S.inverse();
-      const int u_begin = std::max(0, static_cast<int>(std::ceil(u0 - half_u)));
-      const int u_end = std::min(width - 1, static_cast<int>(std::floor(u0 + half_u)));
-      const int v_begin = std::max(0, static_cast<int>(std::ceil(v0 - half_v)));
-      const int v_end = std::min(height - 1, static_cast<int>(std::floor(v0 + half_v)));
-      if (u_begin > u_end || v_begin > v_end) continue;
+      f.Q = S.inverse();
+      f.u_begin = std::max(0, static_cast<int>(std::ceil(f.u0 - half_u)));
+      f.u_end = std::min(width - 1, static_cast<int>(std::floor(f.u0 + half_u)));
+      f.v_begin = std::max(0, static_cast<int>(std::ceil(f.v0 - half_v)));
+      f.v_end = std::min(height - 1, static_cast<int>(std::floor(f.v0 + half_v)));
       // Each pixel's depth test uses the depth where its ray meets the disc's plane, as the ray
       // caster does (d = ((u - cx) / fx, (v - cy) / fy, 1), depth = (n . p) / (n . d)), plus the
       // centre preference. A disc with relief is tested on the surface beneath it
       // (n . x = n . p - relief): a marking a millimetre proud is 5-10 mm nearer along a
       // grazing ray, ten times the centre preference across a disc, and would otherwise take
       // the pixels of every asphalt disc it overlaps, widening the paint by a disc radius.
-      const float n_dot_p = n_cam.dot(p);
-      const float n_dot_base = map.relief_m.empty() ? n_dot_p : n_dot_p - map.relief_m[index];
-      for (int v = v_begin; v <= v_end; ++v) {
-        const std::uint8_t* mask_row = region.empty() ? nullptr : region.ptr<std::uint8_t>(v);
-        const float dv = static_cast<float>(v) - v0;
-        const float ray_y = (static_cast<float>(v) - cy) / fy;
-        for (int u = u_begin; u <= u_end; ++u) {
-          if (mask_row && mask_row[u] == 0) continue;
-          const float du = static_cast<float>(u) - u0;
-          if (Q(0, 0) * du * du + 2.0F * Q(0, 1) * du * dv + Q(1, 1) * dv * dv > 1.0F) continue;
-          const float ray_x = (static_cast<float>(u) - cx) / fx;
-          const float depth = DiscDepth(n_cam, n_dot_base, ray_x, ray_y, z, r);
-          const Eigen::Vector3f from_centre(depth * ray_x - p.x(), depth * ray_y - p.y(),
-                                            depth - p.z());
-          const float key_depth = depth + centre_preference * from_centre.squaredNorm();
-          AtomicMin(zbuffer[static_cast<std::size_t>(v) * width + u],
-                    PackDepthIndex(key_depth, static_cast<std::uint32_t>(k)));
-        }
-      }
+      const float n_dot_p = f.normal.dot(p);
+      f.n_dot_base = map.relief_m.empty() ? n_dot_p : n_dot_p - map.relief_m[index];
+      ForEachCoveredPixel(f, frame, [&](int u, int v, float, float depth, float ray_x,
+                                        float ray_y) {
+        const Eigen::Vector3f from_centre(depth * ray_x - p.x(), depth * ray_y - p.y(),
+                                          depth - p.z());
+        const float key_depth = depth + centre_preference * from_centre.squaredNorm();
+        AtomicMin(zbuffer[static_cast<std::size_t>(v) * width + u],
+                  PackDepthIndex(key_depth, static_cast<std::uint32_t>(k)));
+      });
     }
   });
 
   RenderedView view = MakeEmptyView(width, height);
+  // The depth of the winner's surface at each pixel, for the blend's surface test.
+  std::vector<float> surface_depth(options_.blend ? pixels : 0);
   tbb::parallel_for(tbb::blocked_range<int>(0, height), [&](const tbb::blocked_range<int>& rows) {
     for (int v = rows.begin(); v < rows.end(); ++v) {
       float* intensity = view.intensity.ptr<float>(v);
@@ -181,22 +274,31 @@ RenderedView SplatRenderer::Render(const PinholeCamera& camera, const Eigen::Iso
       std::uint8_t* valid = view.valid.ptr<std::uint8_t>(v);
       std::int32_t* index = view.point_index.ptr<std::int32_t>(v);
       for (int u = 0; u < width; ++u) {
-        const std::uint64_t key =
-            zbuffer[static_cast<std::size_t>(v) * width + u].load(std::memory_order_relaxed);
+        const std::size_t pixel = static_cast<std::size_t>(v) * width + u;
+        const std::uint64_t key = zbuffer[pixel].load(std::memory_order_relaxed);
         if (key == kEmpty) continue;
         const std::size_t k = key & 0xffffffffU;
         const std::uint32_t point = drawn_[k];
         intensity[u] = map.intensity[point];
         // The key's depth carries the centre preference: the winner's own depth at this pixel.
-        const Eigen::Vector3f& p = centres_cam[k];
-        const Eigen::Vector3f& n_cam = normals_cam[k];
-        depth[u] = DiscDepth(n_cam, n_cam.dot(p), (static_cast<float>(u) - cx) / fx,
-                             (static_cast<float>(v) - cy) / fy, p.z(), map.radius_m[point]);
+        const Footprint& f = footprints[k];
+        const float ray_x = (static_cast<float>(u) - frame.cx) / frame.fx;
+        const float ray_y = (static_cast<float>(v) - frame.cy) / frame.fy;
+        depth[u] = DiscDepth(f.normal, f.normal.dot(f.centre), ray_x, ray_y, f.centre.z(),
+                             f.reach);
+        if (options_.blend) {
+          surface_depth[pixel] =
+              DiscDepth(f.normal, f.n_dot_base, ray_x, ray_y, f.centre.z(), f.reach);
+        }
         valid[u] = 255;
         index[u] = static_cast<std::int32_t>(point);
       }
     }
   });
+  if (options_.blend) {
+    BlendIntensities(footprints, drawn_, map, frame,
+                     static_cast<float>(options_.blend_surface_tolerance_m), surface_depth, &view);
+  }
   return view;
 }
 

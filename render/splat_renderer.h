@@ -1,6 +1,7 @@
 // Renders the map by z-buffered projection of its discs: each disc becomes the ellipse it
 // projects to (linearised at its centre), so the footprint grows with 1/depth and shrinks with
-// the viewing angle as the ray caster's does. Fast enough for the optimiser's inner loop; the
+// the viewing angle as the ray caster's does; optionally a pixel's intensity is blended from the
+// overlapping discs of the surface it sees. Fast enough for the optimiser's inner loop; the
 // DiscRaycaster is its reference, and provides the visible set it draws.
 #pragma once
 
@@ -30,9 +31,21 @@ struct SplatOptions {
   // the costs jitter. Measured in metres on the surface, not in pixels, so that near discs, whose
   // footprints are larger, do not win more than their share.
   double centre_preference_per_m = 0.5;
+  // Blending: a pixel's intensity is the weighted mean of every disc of the winner's surface
+  // that covers it (weight (1 - q)^2, q the pixel's place in the footprint, 0 at the centre and 1
+  // at the rim), not the winning disc's alone. Nearest-centre pixels jump from one disc's return
+  // to the next as the pose moves, so the image costs are steps in the pose: on the simulated
+  // drive f_sum along x has bumps of 0.03 a few millimetres apart; blended, its curve is smooth.
+  // Off by default: a blended render depends more on where its visible set was found (a pose
+  // costs differently through a set found at it than through one found a centimetre away), and
+  // it was measured better on one simulated drive and worse on another (README). A disc belongs
+  // to the winner's surface where its plane meets the pixel's ray within this distance of the
+  // winner's.
+  bool blend = false;
+  double blend_surface_tolerance_m = 0.05;
   bool Check() const {
     return max_half_extent_px > 0.0 && blur_px >= 0.0 && gap_fill >= 0.0 &&
-           centre_preference_per_m >= 0.0;
+           centre_preference_per_m >= 0.0 && blend_surface_tolerance_m > 0.0;
   }
 };
 

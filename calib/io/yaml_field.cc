@@ -1,5 +1,6 @@
 #include "calib/io/yaml_field.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "calib/io/input_error.h"
@@ -27,6 +28,19 @@ void YamlField::Fail(const std::string& problem) const {
 
 bool YamlField::Has(const std::string& key) const {
   return node_.IsMap() && node_[key].IsDefined() && !node_[key].IsNull();
+}
+
+void YamlField::ExpectOnlyKeys(const std::vector<std::string>& known) const {
+  if (!node_.IsDefined() || node_.IsNull()) return;  // an empty file or section sets nothing
+  if (!node_.IsMap()) Fail("expected a map of fields");
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.as<std::string>();
+    if (std::find(known.begin(), known.end(), key) != known.end()) continue;
+    std::string list;
+    for (const std::string& name : known) list += (list.empty() ? "" : ", ") + name;
+    const std::string field = name_.empty() ? key : name_ + "." + key;
+    throw InputError(file_, "unknown field '" + field + "' (expected one of: " + list + ")");
+  }
 }
 
 YamlField YamlField::operator[](const std::string& key) const {

@@ -19,6 +19,9 @@ class YamlField {
 
   [[noreturn]] void Fail(const std::string& problem) const;
   bool Has(const std::string& key) const;
+  // Fails on a key of this map that is not among these, so that a misspelt option is an error
+  // rather than a setting silently left at its default.
+  void ExpectOnlyKeys(const std::vector<std::string>& known) const;
   YamlField operator[](const std::string& key) const;  // throws when the key is missing
   YamlField operator[](std::size_t index) const;
   std::size_t size() const { return node_.size(); }

@@ -1,5 +1,6 @@
 // Renderer speed for a 5M-point map into a 1280x560 camera (issue 4's budget): BVH build, Embree
-// ray casting and the splat at full and half scale, and the visibility refresh the splat needs.
+// ray casting and the splat at full and half scale (nearest-centre and blended), and the
+// visibility refresh the splat needs.
 // Targets: a half-scale splat under 5 ms on 2 cores; the ray caster within 10x of the splat.
 // Run: build/experiments/benchmarks/render_benchmark
 #include <benchmark/benchmark.h>
@@ -60,8 +61,14 @@ struct Scene {
   EmbreeDevice device;
   DiscRaycaster raycaster{device, FiveMillionPointMap()};
   SplatRenderer splat{FiveMillionPointMap()};
+  SplatRenderer blended_splat{FiveMillionPointMap(), [] {
+                                SplatOptions options;
+                                options.blend = true;
+                                return options;
+                              }()};
   Scene() {
     splat.SetVisiblePoints(FindVisiblePoints(raycaster, BenchmarkCamera(), kPose));
+    blended_splat.SetVisiblePoints(FindVisiblePoints(raycaster, BenchmarkCamera(), kPose));
   }
 };
 
@@ -82,14 +89,18 @@ BENCHMARK(BM_RayCast)->Arg(1)->Arg(2)->ArgName("downscale")->Unit(benchmark::kMi
 
 void BM_Splat(benchmark::State& state) {
   Scene& scene = SharedScene();
+  const SplatRenderer& splat = state.range(1) != 0 ? scene.blended_splat : scene.splat;
   RenderOptions options;
   options.scale = 1.0 / static_cast<double>(state.range(0));
   int valid = 0;
-  for (auto _ : state) valid = scene.splat.Render(BenchmarkCamera(), kPose, options).ValidCount();
+  for (auto _ : state) valid = splat.Render(BenchmarkCamera(), kPose, options).ValidCount();
   state.counters["valid_px"] = valid;
-  state.counters["visible_points"] = static_cast<double>(scene.splat.VisibleCount());
+  state.counters["visible_points"] = static_cast<double>(splat.VisibleCount());
 }
-BENCHMARK(BM_Splat)->Arg(1)->Arg(2)->ArgName("downscale")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Splat)
+    ->ArgsProduct({{1, 2}, {0, 1}})
+    ->ArgNames({"downscale", "blend"})
+    ->Unit(benchmark::kMillisecond);
 
 void BM_Visibility(benchmark::State& state) {
   Scene& scene = SharedScene();

@@ -158,10 +158,18 @@ ExperimentOutput RunOptimiserAblation(const ExperimentInput& input) {
 ExperimentOutput RunRendererAblation(const ExperimentInput& input) {
   const CalibrationOptions base = BaseOptions(input);
   Study study{"ablation_renderer", "Ablation: the renderer",
-              "The road map rendered for every evaluation by the z-buffered splat (the default) "
-              "or by Embree ray casting of its surface discs (the reference, slower).",
+              "The road map rendered for every evaluation by the z-buffered splat (the default), "
+              "with each pixel's intensity blended from the discs of its surface or taken from "
+              "the disc whose centre is nearest, or by Embree ray casting of its surface discs "
+              "(the reference, slower).",
               {}};
-  study.variants.push_back(Variant{"splat", base});
+  const auto splat_name = [](bool blend) {
+    return blend ? std::string("splat, blended") : std::string("splat, nearest centre");
+  };
+  study.variants.push_back(Variant{splat_name(base.splat.blend) + " (as configured)", base});
+  Variant other_splat{splat_name(!base.splat.blend), base};
+  other_splat.options.splat.blend = !base.splat.blend;
+  study.variants.push_back(other_splat);
   Variant ray_cast{"ray cast", base};
   ray_cast.options.ray_cast = true;
   study.variants.push_back(ray_cast);

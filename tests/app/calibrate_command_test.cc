@@ -88,6 +88,13 @@ TEST(CalibrateCommand, BadArgumentsExitWithStatusTwo) {
                       "field 'map.keep_marking_relief': expected true or false");
   expect_config_error("map: {min_path_ahead_m: -5}\n",
                       "the options it sets are not valid together");
+  expect_config_error("costs: {edge_border_px: 1.5}\n",
+                      "field 'costs.edge_border_px': expected a whole number of pixels");
+  expect_config_error("render: {blend: often}\n", "field 'render.blend': expected true or false");
+  // A misspelt key is an error, not a setting silently left at its default.
+  expect_config_error("render: {blnd: true}\n",
+                      "unknown field 'render.blnd' (expected one of: blend)");
+  expect_config_error("image: 3\n", "unknown field 'image'");
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <opencv2/core.hpp>
+#include <algorithm>
+#include <cmath>
 
 #include "render/disc_raycaster.h"
 #include "render/visibility.h"
@@ -126,12 +128,81 @@ TEST_F(SplatAgainstRaycast, RendersOnlyInsideTheRegion) {
 
 TEST_F(SplatAgainstRaycast, ResultDoesNotDependOnTheThreadSchedule) {
   const Eigen::Isometry3d T_cam_world = test::RoadCameraPose_T_cam_world(8.0);
-  const SplatRenderer splat(map_);
-  const RenderedView a = splat.Render(camera_, T_cam_world, RenderOptions{});
-  for (int run = 0; run < 3; ++run) {
-    const RenderedView b = splat.Render(camera_, T_cam_world, RenderOptions{});
-    ASSERT_EQ(cv::norm(a.point_index, b.point_index, cv::NORM_INF), 0.0);
+  for (const bool blend : {false, true}) {
+    SplatOptions options;
+    options.blend = blend;
+    const SplatRenderer splat(map_, options);
+    const RenderedView a = splat.Render(camera_, T_cam_world, RenderOptions{});
+    for (int run = 0; run < 3; ++run) {
+      const RenderedView b = splat.Render(camera_, T_cam_world, RenderOptions{});
+      ASSERT_EQ(cv::norm(a.point_index, b.point_index, cv::NORM_INF), 0.0) << "blend " << blend;
+      ASSERT_EQ(cv::norm(a.intensity, b.intensity, cv::NORM_INF), 0.0) << "blend " << blend;
+    }
   }
+}
+
+TEST_F(SplatAgainstRaycast, ABlendedRenderAgreesWithTheReferenceAndKeepsTheWallApart) {
+  const Eigen::Isometry3d T_cam_world = test::RoadCameraPose_T_cam_world(5.0);
+  SplatOptions options;
+  options.blend = true;
+  const RenderedView blended = SplatRenderer(map_, options).Render(camera_, T_cam_world, {});
+  const Agreement a = Compare(raycaster_->Render(camera_, T_cam_world, {}), blended);
+  EXPECT_GT(a.valid_iou, 0.99);
+  EXPECT_LT(a.mean_intensity_error, 0.05);
+  // The road's discs behind the wall are not of the wall's surface: none of their intensity
+  // (0.1 or 0.9) is mixed into the wall's 0.5.
+  int wall_pixels = 0, wall_pure = 0;
+  for (int v = 0; v < camera_.height; ++v) {
+    for (int u = 0; u < camera_.width; ++u) {
+      const auto hit = test::TraceAnalytic(scene_, camera_, T_cam_world, u, v);
+      if (!hit || !hit->on_wall || !blended.valid.at<uchar>(v, u)) continue;
+      ++wall_pixels;
+      wall_pure += std::abs(blended.intensity.at<float>(v, u) - scene_.wall_intensity) < 1e-3F;
+    }
+  }
+  ASSERT_GT(wall_pixels, 1000);
+  EXPECT_GT(wall_pure, 0.95 * wall_pixels);
+}
+
+// How often a pixel's intensity jumps by more than half the stripes' contrast between renders
+// 1 mm apart, as the camera slides 4 cm sideways across the stripes (pixels valid in both
+// renders), drawing the visible set as the optimiser does.
+int JumpsOfAPixel(bool blend) {
+  const test::StripedRoad scene;
+  const PointMap map = scene.Build();
+  const PinholeCamera camera = test::SmallCamera();
+  const EmbreeDevice device;
+  const DiscRaycaster raycaster(device, map);
+  const Eigen::Isometry3d start = test::RoadCameraPose_T_cam_world(8.0);
+  SplatOptions options;
+  options.blend = blend;
+  SplatRenderer splat(map, options);
+  splat.SetVisiblePoints(FindVisiblePoints(raycaster, camera, start, VisibilityOptions{}));
+  RenderedView previous = splat.Render(camera, start, RenderOptions{});
+  int jumps = 0;
+  for (int step = 1; step <= 40; ++step) {
+    const Eigen::Isometry3d pose = start * Eigen::Translation3d(0.0, -0.001 * step, 0.0);
+    RenderedView view = splat.Render(camera, pose, RenderOptions{});
+    cv::Mat both, change;
+    cv::bitwise_and(previous.valid, view.valid, both);
+    cv::absdiff(previous.intensity, view.intensity, change);
+    cv::Mat jumped = change > 0.4F;
+    cv::bitwise_and(jumped, both, jumped);
+    jumps += cv::countNonZero(jumped);
+    previous = std::move(view);
+  }
+  return jumps;
+}
+
+TEST(SplatBlend, PixelsChangeGraduallyWhenThePoseMovesLittle) {
+  // Nearest-centre pixels jump from a dark disc's 0.1 to a bright one's 0.9 as a stripe edge
+  // crosses them; blended ones pass through the values between wherever the drawn discs
+  // overlap, so the costs computed on the render change nearly continuously with the pose.
+  const int nearest = JumpsOfAPixel(false);
+  const int blended = JumpsOfAPixel(true);
+  EXPECT_GT(nearest, 1000);  // measured 2073
+  EXPECT_LT(blended, nearest / 20);  // measured 24, where neighbouring drawn discs leave a gap
+
 }
 
 // The bright stripes' share of the road pixels, in a render and in the analytic image.

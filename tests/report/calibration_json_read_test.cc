@@ -64,6 +64,9 @@ TEST(CalibrationJsonRead, TheReportsInputsSurviveTheRoundTrip) {
   options.costs.k_nid = 42.0;
   options.schedule = {{0.5, 0.0, 77}};
   options.map.discs.keep_marking_relief = !options.map.discs.keep_marking_relief;
+  options.splat.blend = !options.splat.blend;
+  options.ray_cast = !options.ray_cast;
+  options.costs.edge.border_px = 3;
   record.options = options;
   record.config_file = "cfg.yaml";
   const std::filesystem::path file = test::ScratchDir("json_round_trip") / "calibration.json";
@@ -105,6 +108,9 @@ TEST(CalibrationJsonRead, TheReportsInputsSurviveTheRoundTrip) {
   ASSERT_EQ(back.options.schedule.size(), 1u);
   EXPECT_EQ(back.options.schedule[0].max_evaluations, 77);
   EXPECT_EQ(back.options.map.discs.keep_marking_relief, options.map.discs.keep_marking_relief);
+  EXPECT_EQ(back.options.splat.blend, options.splat.blend);
+  EXPECT_EQ(back.options.ray_cast, options.ray_cast);
+  EXPECT_EQ(back.options.costs.edge.border_px, 3);
   EXPECT_DOUBLE_EQ(back.result.marking_relief_m_per_intensity, result.marking_relief_m_per_intensity);
   EXPECT_EQ(back.record.config_file, "cfg.yaml");
 }
