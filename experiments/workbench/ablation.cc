@@ -164,7 +164,7 @@ ExperimentOutput RunRendererAblation(const ExperimentInput& input) {
               "(the reference, slower).",
               {}};
   const auto splat_name = [](bool blend) {
-    return blend ? std::string("splat, blended") : std::string("splat, nearest centre");
+    return blend ? std::string("blended splat") : std::string("nearest-centre splat");
   };
   study.variants.push_back(Variant{splat_name(base.splat.blend) + " (as configured)", base});
   Variant other_splat{splat_name(!base.splat.blend), base};

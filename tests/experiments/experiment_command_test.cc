@@ -63,7 +63,7 @@ TEST(ExperimentCommand, RunsTheRendererAblationOnTheDriveGiven) {
   const auto result = RunRoadcalib("experiment ablation-renderer --threads 2 --drive " +
                                    drive.result.folder.string() + " --out " + out.string());
   EXPECT_EQ(result.exit_code, 0) << result.output;
-  EXPECT_NE(result.output.find("ablation_renderer, variant 2 of 2 (ray cast)"), std::string::npos)
+  EXPECT_NE(result.output.find("ablation_renderer, variant 3 of 3 (ray cast)"), std::string::npos)
       << result.output;
   EXPECT_NE(result.output.find("page           "), std::string::npos) << result.output;
   EXPECT_TRUE(std::filesystem::is_regular_file(out / "ablation_renderer.html"));

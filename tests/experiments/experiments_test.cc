@@ -167,7 +167,8 @@ TEST(Experiments, OptimiserAblationQuick) {
 }
 
 TEST(Experiments, RendererAblationQuick) {
-  ExpectSaneRuns(RunQuick("ablation-renderer", "experiment_ablation_renderer"), 2, 2);
+  // The splat as configured, the splat with the other intensity rule, the ray caster.
+  ExpectSaneRuns(RunQuick("ablation-renderer", "experiment_ablation_renderer"), 3, 3);
 }
 
 TEST(Experiments, ImagesAblationQuick) {
