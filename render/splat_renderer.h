@@ -35,12 +35,11 @@ struct SplatOptions {
   // that covers it (weight (1 - q)^2, q the pixel's place in the footprint, 0 at the centre and 1
   // at the rim), not the winning disc's alone. Nearest-centre pixels jump from one disc's return
   // to the next as the pose moves, so the image costs are steps in the pose: on the simulated
-  // drive f_sum along x has bumps of 0.03 a few millimetres apart; blended, its curve is smooth.
-  // Off by default: a blended render depends more on where its visible set was found (a pose
-  // costs differently through a set found at it than through one found a centimetre away), and
-  // it was measured better on one simulated drive and worse on another (README). A disc belongs
-  // to the winner's surface where its plane meets the pixel's ray within this distance of the
-  // winner's.
+  // drive f_sum along x has bumps of 0.01-0.03 a few millimetres apart; blended, its curve is
+  // smooth. Off by default: on three simulated drives it lowered the translation error on two and
+  // raised the rotation error on two, and started at the truth of the test suite's short drive its
+  // search ends where the cost is higher (README, "Blended intensities"). A disc belongs to the
+  // winner's surface where its plane meets the pixel's ray within this distance of the winner's.
   bool blend = false;
   double blend_surface_tolerance_m = 0.05;
   bool Check() const {
