@@ -22,7 +22,7 @@ struct EdgeAlignmentOptions {
   int min_edge_pixels = 10; // less LiDAR edge weight than this many pixels: not enough overlap
   // LiDAR edges this close to the render's empty pixels are ignored. The eroded border moves by
   // whole pixels as holes in the render open and close with the pose, which makes f_edge jump by
-  // 0.02-0.04 between poses 2.5 mm apart; 0 (the smoothing below already ignores empty pixels)
+  // 0.01-0.02 between poses 2.5 mm apart; 0 (the smoothing below already ignores empty pixels)
   // removes those jumps, and is measured with blending only (README).
   int border_px = 2;
   // Each pixel of a render shows one disc, whose intensity is one noisy LiDAR return: the render
