@@ -113,7 +113,7 @@ Drive LoadNativeDrive(const fs::path& folder, const DriveLoadOptions& options) {
   const fs::path manifest_file = folder / kNativeManifestName;
   if (!fs::is_regular_file(manifest_file)) throw InputError(manifest_file, "manifest is missing");
   const YamlField manifest = YamlField::Load(manifest_file);
-  if (const int version = static_cast<int>(manifest["roadcalib_drive"].Number());
+  if (const int version = manifest["roadcalib_drive"].WholeNumber(1);
       version != kFormatVersion) {
     manifest["roadcalib_drive"].Fail("format version " + std::to_string(version) +
                                      " is not supported (expected " +
@@ -127,8 +127,8 @@ Drive LoadNativeDrive(const fs::path& folder, const DriveLoadOptions& options) {
   const YamlField camera = manifest["camera"];
   drive.camera_name = camera["name"].Text();
   PinholeCamera& model = drive.stereo.camera;
-  model.width = static_cast<int>(camera["width"].Number());
-  model.height = static_cast<int>(camera["height"].Number());
+  model.width = camera["width"].WholeNumber(1);
+  model.height = camera["height"].WholeNumber(1);
   model.fx = camera["fx"].Number();
   model.fy = camera["fy"].Number();
   model.cx = camera["cx"].Number();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "calib/io/input_error.h"
 #include "render/geometry/rigid_transform.h"
@@ -66,6 +67,15 @@ double YamlField::Number() const {
   const double value = As<double>("a number");
   if (!std::isfinite(value)) Fail("expected a finite number");
   return value;
+}
+
+int YamlField::WholeNumber(int at_least) const {
+  const double value = Number();
+  if (value != std::floor(value) || value < at_least ||
+      value > std::numeric_limits<int>::max()) {
+    Fail("expected a whole number, " + std::to_string(at_least) + " or more");
+  }
+  return static_cast<int>(value);
 }
 
 std::string YamlField::Text() const { return As<std::string>("a string"); }

@@ -28,6 +28,9 @@ class YamlField {
   bool IsList() const { return node_.IsSequence(); }
 
   double Number() const;
+  // A number that must be a whole one, at least `at_least` ("expected a whole number, 1 or
+  // more"): counts and pixel sizes, which a cast would otherwise truncate without a word.
+  int WholeNumber(int at_least) const;
   std::string Text() const;
   bool Flag() const;
   std::vector<double> Numbers(std::size_t count) const;

@@ -83,13 +83,16 @@ TEST(CalibrateCommand, BadArgumentsExitWithStatusTwo) {
   expect_config_error("costs: {preset: mine}\n", "field 'costs.preset': expected default or paper");
   expect_config_error("costs: {edges: sobel}\n", "field 'costs.edges': expected gradient or canny");
   expect_config_error("optimizer: {restarts_from_cost_curves: -1}\n",
-                      "the options it sets are not valid together");
+                      "field 'optimizer.restarts_from_cost_curves': expected a whole number, 0 or more");
+  expect_config_error("optimizer: {max_evaluations_per_level: 0}\n",
+                      "field 'optimizer.max_evaluations_per_level': expected a whole number, 1 or more");
+  expect_config_error("images: 2.5\n", "field 'images': expected a whole number, 1 or more");
   expect_config_error("map: {keep_marking_relief: maybe}\n",
                       "field 'map.keep_marking_relief': expected true or false");
   expect_config_error("map: {min_path_ahead_m: -5}\n",
                       "the options it sets are not valid together");
   expect_config_error("costs: {edge_border_px: 1.5}\n",
-                      "field 'costs.edge_border_px': expected a whole number of pixels");
+                      "field 'costs.edge_border_px': expected a whole number, 0 or more");
   expect_config_error("render: {blend: often}\n", "field 'render.blend': expected true or false");
   // A misspelt key is an error, not a setting silently left at its default.
   expect_config_error("render: {blnd: true}\n",

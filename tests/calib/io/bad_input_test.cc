@@ -138,6 +138,11 @@ TEST(BadInput, NativeManifestFieldMissingOrMistyped) {
   EditFile(manifest, "width: 64", "width: wide");
   ExpectInputError([&] { Load(folder); }, {"drive.yaml", "field 'camera.width'", "number"});
   WriteText(manifest, original);
+  // A fractional size is not cut down to a whole one without a word.
+  EditFile(manifest, "width: 64", "width: 64.5");
+  ExpectInputError([&] { Load(folder); },
+                   {"drive.yaml", "field 'camera.width': expected a whole number, 1 or more"});
+  WriteText(manifest, original);
   EditFile(manifest, "roadcalib_drive: 1", "roadcalib_drive: 7");
   ExpectInputError([&] { Load(folder); }, {"drive.yaml", "version 7"});
   WriteText(manifest, original);
