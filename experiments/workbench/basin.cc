@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <utility>
 
 #include "experiments/workbench/experiments.h"
 #include "experiments/workbench/run_table.h"
@@ -70,7 +71,6 @@ ExperimentOutput RunBasin(const ExperimentInput& input) {
   rate.title = "Basin of convergence";
   rate.x_label = fmt::format("initial offset [m] (and {:g} deg per m)", config.deg_per_m);
   rate.y_label = "success rate";
-  rate.legend_position = plots::LegendPosition::kTopRight;
   plots::Series series;
   series.markers = true;
   for (std::size_t s = 0; s < groups.size(); ++s) {
@@ -79,15 +79,11 @@ ExperimentOutput RunBasin(const ExperimentInput& input) {
     series.x.push_back(config.sizes[s]);
     series.y.push_back(static_cast<double>(successes) / static_cast<double>(groups[s].runs.size()));
   }
-  // The line of every run succeeding keeps the axis at 0..1 even when the rate is flat.
-  plots::Series all;
-  all.name = "every run";
-  all.x = {config.sizes.front(), config.sizes.back()};
-  all.y = {1.0, 1.0};
-  all.color_rgb = Eigen::Vector3d(0.7, 0.7, 0.7);
-  all.line_width_px = 1.0;
-  series.name = "success rate";
-  rate.series = {series, all};
+  // A rate reads against the whole of 0..1, with a margin so that a rate of 0 or 1 is not drawn
+  // on the frame.
+  rate.y_range = std::make_pair(-0.05, 1.05);
+  rate.show_legend = false;
+  rate.series = {series};
   output.png = {input.out / "basin_success.png"};
   plots::WriteLinePlot(rate, output.png[0]);
   for (const auto& png : WriteErrorBoxPlots(groups, "initial offset", "Basin", input.out,
@@ -111,7 +107,7 @@ ExperimentOutput RunBasin(const ExperimentInput& input) {
   page.Section("Errors");
   page.Figure(output.png[1].filename().string(), "Translation error per offset size");
   page.Figure(output.png[2].filename().string(), "Rotation error per offset size");
-  page.Table(SummaryHeader(), SummaryRows(groups, success));
+  AddSummaryTable(groups, success, &page);
   page.DataFiles(output.csv);
   output.html = input.out / "basin.html";
   page.Write(output.html);

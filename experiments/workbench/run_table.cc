@@ -27,6 +27,36 @@ std::vector<double> RotationErrorsDeg(const RunGroup& group) {
 double AxisValue(const Vector6d& v, int axis) { return axis < 3 ? v[axis] : v[axis] * kRadToDeg; }
 std::string AxisUnit(int axis) { return axis < 3 ? "_m" : "_deg"; }
 
+// What the summary says of one group.
+struct GroupStats {
+  std::size_t runs = 0;
+  int successes = 0;
+  plots::BoxStatistics translation, rotation;  // m, deg
+  double translation_max = 0.0, rotation_max = 0.0;
+  double mean_seconds = 0.0;
+};
+
+GroupStats StatsOf(const RunGroup& group, const SuccessCriterion& success) {
+  GroupStats stats;
+  stats.runs = group.runs.size();
+  for (const RunRecord& run : group.runs) {
+    stats.successes += success.Accepts(run.error) ? 1 : 0;
+    stats.mean_seconds += run.seconds / static_cast<double>(stats.runs);
+  }
+  const std::vector<double> ts = TranslationErrors(group);
+  const std::vector<double> rs = RotationErrorsDeg(group);
+  stats.translation = plots::ComputeBoxStatistics(ts);
+  stats.rotation = plots::ComputeBoxStatistics(rs);
+  stats.translation_max = *std::max_element(ts.begin(), ts.end());
+  stats.rotation_max = *std::max_element(rs.begin(), rs.end());
+  return stats;
+}
+
+// "0.36 cm, 0.047 deg": an error pair as the page shows it.
+std::string ErrorPair(double translation_m, double rotation_deg) {
+  return fmt::format("{:.3g} cm, {:.2g} deg", 100.0 * translation_m, rotation_deg);
+}
+
 }  // namespace
 
 CsvTable RunsCsv(const std::vector<RunGroup>& groups) {
@@ -79,22 +109,12 @@ std::vector<std::vector<std::string>> SummaryRows(const std::vector<RunGroup>& g
   std::vector<std::vector<std::string>> rows;
   for (const RunGroup& group : groups) {
     if (group.runs.empty()) continue;
-    int successes = 0;
-    double seconds = 0.0;
-    for (const RunRecord& run : group.runs) {
-      successes += success.Accepts(run.error) ? 1 : 0;
-      seconds += run.seconds;
-    }
-    const double n = static_cast<double>(group.runs.size());
-    const std::vector<double> ts = TranslationErrors(group);
-    const std::vector<double> rs = RotationErrorsDeg(group);
-    const plots::BoxStatistics t = plots::ComputeBoxStatistics(ts);
-    const plots::BoxStatistics r = plots::ComputeBoxStatistics(rs);
-    rows.push_back({group.label, std::to_string(group.runs.size()), Number(successes / n),
-                    Number(t.median), Number(t.q1), Number(t.q3),
-                    Number(*std::max_element(ts.begin(), ts.end())), Number(r.median),
-                    Number(r.q1), Number(r.q3), Number(*std::max_element(rs.begin(), rs.end())),
-                    Number(seconds / n)});
+    const GroupStats s = StatsOf(group, success);
+    rows.push_back({group.label, std::to_string(s.runs),
+                    Number(s.successes / static_cast<double>(s.runs)), Number(s.translation.median),
+                    Number(s.translation.q1), Number(s.translation.q3), Number(s.translation_max),
+                    Number(s.rotation.median), Number(s.rotation.q1), Number(s.rotation.q3),
+                    Number(s.rotation_max), Number(s.mean_seconds)});
   }
   return rows;
 }
@@ -155,8 +175,24 @@ void AddRunSections(const std::vector<RunGroup>& groups, const SuccessCriterion&
   page->Section("Summary");
   page->Paragraph(fmt::format("Success: within {:g} m and {:g} deg of the reference.",
                               success.translation_m, success.rotation_rad * kRadToDeg));
-  page->Table(SummaryHeader(), SummaryRows(groups, success));
+  AddSummaryTable(groups, success, page);
   page->DataFiles(csv);
+}
+
+void AddSummaryTable(const std::vector<RunGroup>& groups, const SuccessCriterion& success,
+                     ExperimentPage* page) {
+  std::vector<std::vector<std::string>> rows;
+  for (const RunGroup& group : groups) {
+    if (group.runs.empty()) continue;
+    const GroupStats s = StatsOf(group, success);
+    rows.push_back({group.label, fmt::format("{}/{}", s.successes, s.runs),
+                    ErrorPair(s.translation.median, s.rotation.median),
+                    ErrorPair(s.translation.q3, s.rotation.q3),
+                    ErrorPair(s.translation_max, s.rotation_max),
+                    fmt::format("{:.0f} s", s.mean_seconds)});
+  }
+  page->Table({"group", "success", "median error", "75th percentile", "worst error", "mean time"},
+              rows);
 }
 
 }  // namespace roadcalib::experiments

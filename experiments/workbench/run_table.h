@@ -20,7 +20,7 @@ struct RunGroup {
 CsvTable RunsCsv(const std::vector<RunGroup>& groups);
 // Per group: runs, success rate, median / quartiles / maximum of both errors, mean time.
 CsvTable SummaryCsv(const std::vector<RunGroup>& groups, const SuccessCriterion& success);
-// The same summary as page rows.
+// The same summary as rows of the CSV (every digit).
 std::vector<std::vector<std::string>> SummaryRows(const std::vector<RunGroup>& groups,
                                                   const SuccessCriterion& success);
 std::vector<std::string> SummaryHeader();
@@ -39,6 +39,11 @@ std::vector<std::filesystem::path> WriteRunCsvs(const std::vector<RunGroup>& gro
                                                 const SuccessCriterion& success,
                                                 const std::filesystem::path& folder,
                                                 const std::string& prefix);
+
+// The summary as a page table people read: successes of runs, the median, 75th percentile and
+// worst of both errors (cm, deg; the worst translation and rotation may be two runs'), mean time.
+void AddSummaryTable(const std::vector<RunGroup>& groups, const SuccessCriterion& success,
+                     ExperimentPage* page);
 
 // The page of grouped runs: "Errors" with the two box plots (box_pngs from WriteErrorBoxPlots,
 // captioned "... error per PER"), then "Summary" with the success criterion, the per-group

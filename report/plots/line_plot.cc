@@ -104,6 +104,11 @@ vtkSmartPointer<vtkImageData> RenderChart(const LinePlot& plot) {
   legend->SetVerticalAlignment(bottom ? vtkChartLegend::BOTTOM : vtkChartLegend::TOP);
   legend->GetBrush()->SetColor(255, 255, 255, 220);
 
+  if (plot.y_range) {
+    vtkAxis* left = chart->GetAxis(vtkAxis::LEFT);
+    left->SetUnscaledRange(plot.y_range->first, plot.y_range->second);
+    left->SetBehavior(vtkAxis::FIXED);
+  }
   return internal::RenderChartCanvas(canvas, plot.log_y);
 }
 
@@ -137,10 +142,19 @@ std::string LinePlot::Problem() const {
     if (log_y && std::any_of(s.y.begin(), s.y.end(), [](double v) { return v <= 0.0; })) {
       return where + "log_y needs every y > 0";
     }
+    if (y_range && std::any_of(s.y.begin(), s.y.end(), [this](double v) {
+          return v < y_range->first || v > y_range->second;
+        })) {
+      return where + "y lies outside y_range";
+    }
     if (!(s.line_width_px > 0.0)) return where + "line_width_px must be > 0";
     if (s.color_rgb && (s.color_rgb->minCoeff() < 0.0 || s.color_rgb->maxCoeff() > 1.0)) {
       return where + "color_rgb components must lie in [0, 1]";
     }
+  }
+  if (y_range && !(std::isfinite(y_range->first) && std::isfinite(y_range->second) &&
+                   y_range->first < y_range->second && (!log_y || y_range->first > 0.0))) {
+    return "y_range must be finite with low < high (and low > 0 with log_y)";
   }
   if (marker_x && !std::isfinite(*marker_x)) return "marker_x is not finite";
   return {};

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace roadcalib::plots {
@@ -36,6 +37,9 @@ struct LinePlot {
   bool show_legend = true;
   LegendPosition legend_position = LegendPosition::kTopRight;
   bool log_y = false;  // logarithmic y axis (all y must then be > 0)
+  // A fixed y axis [low, high] instead of one fitted to the data: a rate reads against 0..1
+  // whatever its values. Every y must lie inside it.
+  std::optional<std::pair<double, double>> y_range;
   int width_px = 640;  // image size, 64 to 8192
   int height_px = 420;
 

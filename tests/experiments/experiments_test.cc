@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 
 #include "calib/io/native_drive.h"
@@ -60,11 +61,19 @@ void ExpectSaneRuns(const ExperimentOutput& output, std::size_t runs, std::size_
   const Csv summary = ReadCsv(output.csv[1]);
   EXPECT_EQ(summary.rows.size(), groups);
   EXPECT_TRUE(NumbersAreFinite(summary, kSummaryNumbers));
+  const std::string page = ReadText(output.html);
   for (const auto& row : summary.rows) {
     const double rate = std::stod(row[summary.Column("success_rate")]);
     EXPECT_GE(rate, 0.0);
     EXPECT_LE(rate, 1.0);
+    // The page's table says the same as the CSV, as successes of runs.
+    const int n = std::stoi(row[summary.Column("runs")]);
+    const std::string cells = "<td>" + row[summary.Column("group")] + "</td><td>" +
+                              std::to_string(static_cast<int>(std::lround(rate * n))) + "/" +
+                              std::to_string(n) + "</td>";
+    EXPECT_NE(page.find(cells), std::string::npos) << cells;
   }
+  EXPECT_NE(page.find("<th>median error</th>"), std::string::npos);
   EXPECT_TRUE(PageShowsOutputs(output));
   EXPECT_GT(output.seconds, 0.0);
 }

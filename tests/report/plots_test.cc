@@ -5,6 +5,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <random>
 #include <stdexcept>
+#include <utility>
 
 #include "report/plots/gl_interpose.h"
 #include "report/plots/line_plot.h"
@@ -159,6 +160,32 @@ TEST(LinePlot, ConvergencePlotWithLogAxisAndMarkers) {
   const int third = image.rows / 3;
   EXPECT_GT(CountNear(image.rowRange(2 * third, image.rows - 30), kBlue), 20);
   EXPECT_GT(CountNear(image.rowRange(0, third), kBlue), 20);
+}
+
+TEST(LinePlot, AFixedYRangeHoldsTheAxisWhateverTheData) {
+  // A success rate between 0.9 and 1: fitted, the curve would span the plot's whole height; on a
+  // fixed 0..1.05 axis it stays in the top part and the lower half is empty.
+  const auto png = test::ScratchDir("plots_y_range") / "rate.png";
+  LinePlot plot;
+  plot.title = "Success rate";
+  plot.x_label = "initial offset [m]";
+  plot.y_label = "rate";
+  plot.show_legend = false;
+  plot.series = {Series{"rate", {0.1, 0.5, 1.0}, {1.0, 0.95, 0.9}, {}, 2.0, true}};
+  plot.y_range = std::make_pair(0.0, 1.05);
+  WriteLinePlot(plot, png);
+  const cv::Mat image = cv::imread(png.string());
+  ASSERT_FALSE(image.empty());
+  const int half = image.rows / 2;
+  EXPECT_GT(CountNear(image.rowRange(0, image.rows / 3), kBlue), 300);
+  EXPECT_EQ(CountNear(image.rowRange(half, image.rows), kBlue), 0);
+
+  LinePlot outside = plot;
+  outside.series[0].y[1] = 1.2;
+  EXPECT_NE(outside.Problem().find("outside y_range"), std::string::npos) << outside.Problem();
+  LinePlot reversed = plot;
+  reversed.y_range = std::make_pair(1.0, 0.0);
+  EXPECT_THROW(WriteLinePlot(reversed, png), std::invalid_argument);
 }
 
 TEST(PlotGrid, LaysSixParametersOutTwoByThree) {
