@@ -130,6 +130,11 @@ std::string LinePlot::Problem() const {
            ", expected 64..8192 each";
   }
   if (series.empty()) return "series is empty, expected at least one";
+  // The range first: with a bad one, every y would seem to lie outside it.
+  if (y_range && !(std::isfinite(y_range->first) && std::isfinite(y_range->second) &&
+                   y_range->first < y_range->second && (!log_y || y_range->first > 0.0))) {
+    return "y_range must be finite with low < high (and low > 0 with log_y)";
+  }
   for (size_t i = 0; i < series.size(); ++i) {
     const Series& s = series[i];
     const std::string where = "series[" + std::to_string(i) + "] (" + s.name + "): ";
@@ -151,10 +156,6 @@ std::string LinePlot::Problem() const {
     if (s.color_rgb && (s.color_rgb->minCoeff() < 0.0 || s.color_rgb->maxCoeff() > 1.0)) {
       return where + "color_rgb components must lie in [0, 1]";
     }
-  }
-  if (y_range && !(std::isfinite(y_range->first) && std::isfinite(y_range->second) &&
-                   y_range->first < y_range->second && (!log_y || y_range->first > 0.0))) {
-    return "y_range must be finite with low < high (and low > 0 with log_y)";
   }
   if (marker_x && !std::isfinite(*marker_x)) return "marker_x is not finite";
   return {};

@@ -185,6 +185,7 @@ TEST(LinePlot, AFixedYRangeHoldsTheAxisWhateverTheData) {
   EXPECT_NE(outside.Problem().find("outside y_range"), std::string::npos) << outside.Problem();
   LinePlot reversed = plot;
   reversed.y_range = std::make_pair(1.0, 0.0);
+  EXPECT_NE(reversed.Problem().find("low < high"), std::string::npos) << reversed.Problem();
   EXPECT_THROW(WriteLinePlot(reversed, png), std::invalid_argument);
 }
 
