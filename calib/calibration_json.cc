@@ -114,7 +114,8 @@ nlohmann::json OptionsJson(const CalibrationOptions& o, const std::string& confi
           {"optimizer", {{"algorithm", o.minimizer.algorithm},
                          {"lower", VectorJson(o.minimizer.lower)},
                          {"upper", VectorJson(o.minimizer.upper)},
-                         {"max_restarts", o.max_restarts}}},
+                         {"max_restarts", o.max_restarts},
+                         {"along_road_probe", o.along_road_probe}}},
           {"schedule", schedule},
           {"map", {{"window_behind_m", o.map.window_behind_m},
                    {"window_ahead_m", o.map.window_ahead_m},
@@ -232,6 +233,7 @@ CalibrationOptions ReadOptions(const nlohmann::json& c, const Reader& r) {
     if (k.contains("lower")) o.minimizer.lower = r.Vector(k, "lower", "configuration.optimizer.");
     if (k.contains("upper")) o.minimizer.upper = r.Vector(k, "upper", "configuration.optimizer.");
     o.max_restarts = r.GetOr<int>(k, "max_restarts", o.max_restarts);
+    o.along_road_probe = r.GetOr<bool>(k, "along_road_probe", o.along_road_probe);
   }
   if (c.contains("schedule")) {
     o.schedule.clear();

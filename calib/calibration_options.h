@@ -54,6 +54,15 @@ struct CalibrationOptions {
   bool lateral_grid = true;
   int lateral_grid_steps = 6;  // per side, over the minimizer's bounds on y and yaw (halved)
   PyramidLevel lateral_grid_level = {0.5, 0.0, 1};
+  // After the pyramid, f_sum along the road (the vehicle's x) over the minimizer's whole x range
+  // at this step, the other parameters held at the optimum: the lateral grid's counterpart for
+  // the weakest axis. Transverse markings metres apart leave side minima along x that the simplex
+  // does not leave (the basin experiment: starts more than 0.3 m off along x ended 0.3-1 m off
+  // at f_sum 96-100, against 92.6 at the truth, all reporting converged). A sample lower than the
+  // optimum starts the pyramid again from it, and the lower of the two optima is kept.
+  bool along_road_probe = true;
+  double along_road_probe_step_m = 0.05;
+  PyramidLevel along_road_probe_level = {0.5, 0.0, 1};
   // Coarse to fine: blurred quarter-scale renders first, then half and full scale. The full
   // scale level halves the rotation error of a half-scale finish (0.05 against 0.1 degree on the
   // simulated drive): paint edges are a pixel or two wide at half scale.

@@ -128,7 +128,53 @@ double SweepCosts(const CalibrationProblem& problem, const Eigen::Isometry3d& in
   return f_best;
 }
 
+// f_sum at options.along_road_probe_level over the minimizer's x range, every
+// along_road_probe_step_m from delta, the other parameters held (CalibrationOptions::
+// along_road_probe). Each sample goes to record. Returns whether one is lower than f_sum at delta
+// by options.restart_improvement, and sets *lowest to the lowest (delta when none is).
+bool ProbeAlongRoad(const CalibrationProblem& problem, const Eigen::Isometry3d& initial_T_cam_vehicle,
+                    const Vector6d& delta, const CalibrationOptions& options,
+                    const std::function<void(const Vector6d&, const CostBreakdown&)>& record,
+                    Vector6d* lowest) {
+  CalibrationObjective objective(problem, options.costs, options.along_road_probe_level, options);
+  const CostBreakdown centre = objective.Evaluate(PerturbExtrinsic(initial_T_cam_vehicle, delta));
+  record(delta, centre);
+  double lowest_total = centre.total;
+  *lowest = delta;
+  // In order from the lower bound up, so that the visible set is found again only every
+  // visibility_refresh_m rather than at every sample.
+  // (A bound a whole number of steps away is sampled despite rounding.)
+  const double step = options.along_road_probe_step_m;
+  const auto first = static_cast<int>(std::ceil((options.minimizer.lower[0] - delta[0]) / step - 1e-9));
+  const auto last = static_cast<int>(std::floor((options.minimizer.upper[0] - delta[0]) / step + 1e-9));
+  for (int k = first; k <= last; ++k) {
+    if (k == 0) continue;
+    Vector6d x = delta;
+    x[0] += step * k;
+    const CostBreakdown costs = objective.Evaluate(PerturbExtrinsic(initial_T_cam_vehicle, x));
+    record(x, costs);
+    if (costs.total < lowest_total) {
+      lowest_total = costs.total;
+      *lowest = x;
+    }
+  }
+  return lowest_total < centre.total - options.restart_improvement * std::abs(centre.total);
+}
+
 }  // namespace
+
+std::string TraceStageName(int level) {
+  switch (level) {
+    case kPlaneFirstLevel:
+      return "plane first";
+    case kLateralGridLevel:
+      return "lateral grid";
+    case kAlongRoadProbeLevel:
+      return "probe along the road";
+    default:
+      return "level " + std::to_string(level + 1);
+  }
+}
 
 std::string ToString(CalibrationResult::Status status) {
   switch (status) {
@@ -171,8 +217,7 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
   Vector6d delta = Vector6d::Zero();
   int evaluations = 0;
   MinimizerResult last;
-  // Every evaluation goes into the trace and through the callback, tagged with its level (-1: the
-  // stages before the pyramid).
+  // Every evaluation goes into the trace and through the callback, tagged with its level.
   const auto record = [&](int level, const Vector6d& x, const CostBreakdown& costs) {
     const TraceEntry entry{level, ++evaluations, x, costs.total};
     result.trace.push_back(entry);
@@ -194,7 +239,7 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
     MinimizerOptions minimizer = options.minimizer;
     minimizer.max_evaluations = options.plane_first_evaluations;
     for (int axis : {0, 1, 5}) minimizer.lower[axis] = minimizer.upper[axis] = 0.0;
-    const MinimizerResult plane = Minimize(recorded(plane_objective, -1), delta, minimizer);
+    const MinimizerResult plane = Minimize(recorded(plane_objective, kPlaneFirstLevel), delta, minimizer);
     delta = plane.x;
   }
   if (options.lateral_grid) {
@@ -210,7 +255,7 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
         x[1] += y_range * i / n;
         x[5] += yaw_range * j / n;
         const CostBreakdown costs = objective.Evaluate(PerturbExtrinsic(initial_T_cam_vehicle, x));
-        record(-1, x, costs);
+        record(kLateralGridLevel, x, costs);
         if (costs.total < best_total) {
           best_total = costs.total;
           best = x;
@@ -219,35 +264,59 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
     }
     delta = best;
   }
-  for (std::size_t level_index = 0; level_index < options.schedule.size(); ++level_index) {
-    const PyramidLevel& level = options.schedule[level_index];
-    CalibrationObjective objective(problem, options.costs, level, options);
-    MinimizerOptions minimizer = options.minimizer;
-    // Finer levels start near the coarser optimum: a first simplex half as large per level.
-    minimizer.initial_step *= std::pow(0.5, static_cast<double>(level_index));
-    last = MinimizeWithRestarts(recorded(objective, static_cast<int>(level_index)), delta,
-                                minimizer, level.max_evaluations, options);
+  // The levels from `from`; the last level's result.
+  const auto pyramid = [&](Vector6d from) {
+    MinimizerResult level_result;
+    for (std::size_t level_index = 0; level_index < options.schedule.size(); ++level_index) {
+      CalibrationObjective objective(problem, options.costs, options.schedule[level_index], options);
+      MinimizerOptions minimizer = options.minimizer;
+      // Finer levels start near the coarser optimum: a first simplex half as large per level.
+      minimizer.initial_step *= std::pow(0.5, static_cast<double>(level_index));
+      level_result = MinimizeWithRestarts(recorded(objective, static_cast<int>(level_index)), from,
+                                          minimizer, options.schedule[level_index].max_evaluations,
+                                          options);
+      from = level_result.x;
+    }
+    return level_result;
+  };
+  // The search again from `from`: kept, with its termination noted as `why`, when its optimum is
+  // lower than the current one by the final level's costs (each found by an objective whose
+  // visible set is found at it). Returns whether it was kept.
+  CostBreakdown current = CostsAt(problem, options, initial_T_cam_vehicle, Vector6d::Zero());
+  const auto search_again = [&](const Vector6d& from, const std::string& stage, const std::string& why) {
+    ReportProgress(callbacks.progress, stage, 0, 1);
+    MinimizerResult again = pyramid(from);
+    ReportProgress(callbacks.progress, stage, 1, 1);
+    const CostBreakdown after = CostsAt(problem, options, initial_T_cam_vehicle, again.x);
+    if (!(after.total < current.total)) return false;
+    last = std::move(again);
+    last.termination += "; " + why;
     delta = last.x;
-    if (level_index + 1 == options.schedule.size()) {
-      result.initial_costs = objective.Evaluate(initial_T_cam_vehicle);
-      result.final_costs = objective.Evaluate(PerturbExtrinsic(initial_T_cam_vehicle, delta));
+    current = after;
+    return true;
+  };
+  result.initial_costs = current;
+  last = pyramid(delta);
+  delta = last.x;
+  current = CostsAt(problem, options, initial_T_cam_vehicle, delta);
+  if (options.along_road_probe) {
+    Vector6d lowest;
+    const auto record_probe = [&](const Vector6d& x, const CostBreakdown& costs) {
+      record(kAlongRoadProbeLevel, x, costs);
+    };
+    if (ProbeAlongRoad(problem, initial_T_cam_vehicle, delta, options, record_probe, &lowest)) {
+      search_again(lowest, "optimising again from a lower cost along the road",
+                   "restarted from a lower cost along the road");
     }
   }
   result.timings.push_back({"optimisation", Seconds(start)});
-  result.evaluations = evaluations;
-  result.termination = last.termination;
-  result.delta = delta;
-  result.T_cam_vehicle = PerturbExtrinsic(initial_T_cam_vehicle, delta);
 
   // 4. Cost curves around the optimum and the width of the basin per axis. A sample lower than
   // the optimum means Nelder-Mead stopped in a side basin (a weak axis, such as x on a road with
-  // few transverse markings); the final level then starts again from the lowest sample, and the
-  // lower of the two optima, each costed by an objective whose visible set was found at it, is
-  // kept and swept again.
+  // few transverse markings); the search then starts again from the lowest sample, and the
+  // lower of the two optima is kept and swept again.
   if (options.sweep.enabled) {
     start = Clock::now();
-    const PyramidLevel& final_level = options.schedule.back();
-    const int final_index = static_cast<int>(options.schedule.size()) - 1;
     for (int round = 0;; ++round) {
       Vector6d lowest;
       const double centre = SweepCosts(problem, initial_T_cam_vehicle, delta, options, callbacks,
@@ -258,27 +327,18 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
             centre - options.restart_improvement * std::abs(centre))) {
         break;
       }
-      CalibrationObjective objective(problem, options.costs, final_level, options);
-      MinimizerOptions minimizer = options.minimizer;
-      minimizer.initial_step *= std::pow(0.5, static_cast<double>(final_index));
-      ReportProgress(callbacks.progress, "optimising again from a lower cost-curve sample", 0, 1);
-      MinimizerResult again = MinimizeWithRestarts(recorded(objective, final_index), lowest,
-                                                   minimizer, final_level.max_evaluations, options);
-      ReportProgress(callbacks.progress, "optimising again from a lower cost-curve sample", 1, 1);
-      const CostBreakdown after = CostsAt(problem, options, initial_T_cam_vehicle, again.x);
-      if (!(after.total < centre)) break;
-      last = std::move(again);
-      delta = last.x;
-      last.termination += "; restarted from a cost-curve sample lower than the first optimum";
-      result.termination = last.termination;
-      result.delta = delta;
-      result.T_cam_vehicle = PerturbExtrinsic(initial_T_cam_vehicle, delta);
-      result.initial_costs = CostsAt(problem, options, initial_T_cam_vehicle, Vector6d::Zero());
-      result.final_costs = after;
+      if (!search_again(lowest, "optimising again from a lower cost-curve sample",
+                        "restarted from a cost-curve sample lower than the first optimum")) {
+        break;
+      }
     }
-    result.evaluations = evaluations;  // with those of a restart, which the trace holds too
     result.timings.push_back({"cost curves", Seconds(start)});
   }
+  result.evaluations = evaluations;
+  result.termination = last.termination;
+  result.delta = delta;
+  result.T_cam_vehicle = PerturbExtrinsic(initial_T_cam_vehicle, delta);
+  result.final_costs = current;
 
   // Verdict.
   const Vector6d margin = (options.minimizer.upper - delta).cwiseMin(delta - options.minimizer.lower);

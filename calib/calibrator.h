@@ -24,8 +24,16 @@
 
 namespace roadcalib {
 
+// TraceEntry::level of the evaluations outside the pyramid.
+constexpr int kLateralGridLevel = -1;
+constexpr int kAlongRoadProbeLevel = -2;
+constexpr int kPlaneFirstLevel = -3;  // its total is f_plane alone (eq. 10), not f_sum
+
+// "plane first", "lateral grid", "probe along the road" or "level N" (1-based).
+std::string TraceStageName(int level);
+
 struct TraceEntry {
-  int level = 0;  // index into the schedule; -1 for the plane and lateral-grid stages
+  int level = 0;  // index into the schedule, or one of the two above
   int evaluation = 0;  // 1-based over the whole calibration
   Vector6d delta = Vector6d::Zero();
   double total = 0.0;

@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
+#include <set>
+#include <string>
 
 #include "report/plots/line_plot.h"
 
@@ -18,6 +19,14 @@ std::vector<double> Normalised(const std::vector<double>& values) {
   std::vector<double> out;
   for (const double v : values) out.push_back(*high > *low ? (v - *low) / (*high - *low) : 0.0);
   return out;
+}
+
+Eigen::Vector3d StageColour(int level) {
+  if (level == kLateralGridLevel) return {0.85, 0.37, 0.01};
+  if (level == kAlongRoadProbeLevel) return {0.0, 0.45, 0.95};
+  static const Eigen::Vector3d kLevels[] = {{0.20, 0.63, 0.17}, {0.46, 0.44, 0.70},
+                                            {0.91, 0.16, 0.54}, {0.65, 0.46, 0.11}};
+  return kLevels[level % 4];
 }
 
 }  // namespace
@@ -98,34 +107,41 @@ bool WriteCostCurves(const std::vector<CostSweep>& sweeps, const std::filesystem
 bool WriteConvergencePlot(const std::vector<TraceEntry>& trace, const std::filesystem::path& png) {
   if (trace.empty()) return false;
   plots::LinePlot plot;
-  plot.title = "Convergence: f_sum at every evaluation";
+  // The plane-first stage's evaluations are left out: their f_plane alone would squash the axis.
+  plot.title = "Convergence: f_sum at every evaluation after the plane-first stage";
   plot.x_label = "evaluation";
   plot.y_label = "f_sum";
   plot.width_px = 960;
   plot.height_px = 400;
-  std::map<int, plots::Series> levels;
+  // One polyline per run of a stage, in the stage's colour, named once: a search restarted
+  // from the probe or the cost curves runs the levels again, and one line per level would join
+  // its runs across the evaluations between them.
+  std::set<int> named;
   plots::Series best;
   best.name = "best so far";
   best.line_width_px = 2.5;
   best.color_rgb = Eigen::Vector3d(0.1, 0.1, 0.1);
-  double lowest = trace.front().total;
-  int last_level = trace.front().level;
-  for (const TraceEntry& entry : trace) {
-    plots::Series& series = levels[entry.level];
-    if (series.name.empty()) {
-      series.name = entry.level < 0 ? "plane first" : "level " + std::to_string(entry.level + 1);
-      series.line_width_px = 1.0;
+  double lowest = 0.0;
+  for (std::size_t i = 0; i < trace.size(); ++i) {
+    const TraceEntry& entry = trace[i];
+    if (entry.level == kPlaneFirstLevel) continue;
+    const bool new_run = plot.series.empty() || entry.level != trace[i - 1].level;
+    if (new_run) {
+      plots::Series run;
+      if (named.insert(entry.level).second) run.name = TraceStageName(entry.level);
+      run.color_rgb = StageColour(entry.level);
+      run.line_width_px = 1.0;
+      plot.series.push_back(std::move(run));
+      // f_sum of different levels differ (scale, blur): the best-so-far restarts at each run.
+      lowest = entry.total;
     }
-    series.x.push_back(entry.evaluation);
-    series.y.push_back(entry.total);
-    // f_sum of different levels differ (scale, blur): the best-so-far restarts at each level.
-    if (entry.level != last_level) lowest = entry.total;
-    last_level = entry.level;
+    plot.series.back().x.push_back(entry.evaluation);
+    plot.series.back().y.push_back(entry.total);
     lowest = std::min(lowest, entry.total);
     best.x.push_back(entry.evaluation);
     best.y.push_back(lowest);
   }
-  for (auto& [level, series] : levels) plot.series.push_back(std::move(series));
+  if (plot.series.empty()) return false;
   plot.series.push_back(best);
   plot.legend_position = plots::LegendPosition::kTopRight;
   plots::WriteLinePlot(plot, png);

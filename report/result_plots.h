@@ -18,8 +18,9 @@ bool WriteUtilityPlot(const ImageSelection& selection, const std::filesystem::pa
 // sweep so that their shapes compare (the terms' units differ). False when there is no sweep.
 bool WriteCostCurves(const std::vector<CostSweep>& sweeps, const std::filesystem::path& png);
 
-// f_sum against the evaluation number, one series per pyramid level, and the best value so far.
-// False when the trace is empty.
+// f_sum against the evaluation number, one colour per stage (lateral grid, probe along the road,
+// each pyramid level), and the best value so far; the plane-first stage, whose cost is f_plane
+// alone, is left out. False when nothing is left to draw.
 bool WriteConvergencePlot(const std::vector<TraceEntry>& trace, const std::filesystem::path& png);
 
 }  // namespace roadcalib

@@ -81,10 +81,8 @@ int RunCalibrate(const CalibrateArguments& arguments) {
   CalibrationCallbacks callbacks;
   callbacks.progress = progress.Callback();
   callbacks.evaluation = [&](const TraceEntry& entry, const CostBreakdown& costs) {
-    const std::string stage =
-        entry.level < 0 ? std::string("optimising, plane and lateral stages")
-                        : fmt::format("optimising, level {} of {}", entry.level + 1,
-                                      options.schedule.size());
+    std::string stage = "optimising, " + TraceStageName(entry.level);
+    if (entry.level >= 0) stage += fmt::format(" of {}", options.schedule.size());
     progress.Callback()(Progress{stage,
                                  static_cast<std::size_t>(entry.evaluation), 0,
                                  fmt::format("f_sum {:.4f}", costs.total)});

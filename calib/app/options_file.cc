@@ -1,5 +1,6 @@
 #include "calib/app/options_file.h"
 
+#include <cmath>
 #include <functional>
 #include <vector>
 
@@ -59,6 +60,20 @@ std::vector<Setting> CostSettings(CostOptions* costs) {
   };
 }
 
+double PositiveNumber(const YamlField& f) {
+  const double value = f.Number();
+  if (!(value > 0)) f.Fail("expected a number above 0");
+  return value;
+}
+
+// +-bound on the three axes from `first` (0: translation, 3: rotation).
+void SetBounds(double bound, int first, MinimizerOptions* minimizer) {
+  for (int axis = first; axis < first + 3; ++axis) {
+    minimizer->lower[axis] = -bound;
+    minimizer->upper[axis] = bound;
+  }
+}
+
 std::vector<Setting> OptimizerSettings(CalibrationOptions* options) {
   return {
       {"algorithm", [options](const YamlField& f) { options->minimizer.algorithm = f.Text(); }},
@@ -69,6 +84,15 @@ std::vector<Setting> OptimizerSettings(CalibrationOptions* options) {
        }},
       {"restarts_from_cost_curves",
        [options](const YamlField& f) { options->sweep.max_reoptimisations = f.WholeNumber(0); }},
+      {"along_road_probe", [options](const YamlField& f) { options->along_road_probe = f.Flag(); }},
+      // Symmetric bounds on the perturbation of the initial guess, for a guess farther off than
+      // the defaults allow (0.6 m and 6 degrees per axis).
+      {"translation_bound_m",
+       [options](const YamlField& f) { SetBounds(PositiveNumber(f), 0, &options->minimizer); }},
+      {"rotation_bound_deg",
+       [options](const YamlField& f) {
+         SetBounds(PositiveNumber(f) * M_PI / 180.0, 3, &options->minimizer);
+       }},
   };
 }
 

@@ -1,6 +1,7 @@
 // `roadcalib calibrate` run as a user runs it.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -36,14 +37,23 @@ TEST(CalibrateCommand, AConfigurationCanLowerThePathAheadThatTheMapNeeds) {
   // the 30 m of driving that a rear-looking LiDAR needs after the image do not apply.
   const auto& drive = sim::test::StraightTestDrive();
   const auto out = test::ScratchDir("calibrate_command_path_ahead");
-  std::ofstream(out / "config.yaml") << "map: {min_path_ahead_m: 0}\n"
-                                        "optimizer: {max_evaluations_per_level: 5}\n";
+  std::ofstream(out / "config.yaml")
+      << "map: {min_path_ahead_m: 0}\n"
+         "optimizer: {max_evaluations_per_level: 5, translation_bound_m: 1.2,\n"
+         "            rotation_bound_deg: 9, along_road_probe: false}\n";
   const auto result = RunRoadcalib("calibrate " + drive.result.folder.string() + " --out " +
                                    out.string() + " --no-sweep --config " +
                                    (out / "config.yaml").string());
   EXPECT_EQ(result.output.find("too short"), std::string::npos) << result.output;
   EXPECT_NE(result.output.find("optimising, level 3 of 3"), std::string::npos) << result.output;
-  EXPECT_EQ(ReadJson(out / "calibration.json")["selected_images"].size(), 5u);
+  const nlohmann::json json = ReadJson(out / "calibration.json");
+  EXPECT_EQ(json["selected_images"].size(), 5u);
+  // The other settings reached the search, as the result's record of its options says.
+  const nlohmann::json& optimizer = json["configuration"]["optimizer"];
+  EXPECT_DOUBLE_EQ(optimizer["upper"][0].get<double>(), 1.2);
+  EXPECT_DOUBLE_EQ(optimizer["lower"][2].get<double>(), -1.2);
+  EXPECT_NEAR(optimizer["upper"][5].get<double>(), 9.0 * M_PI / 180.0, 1e-12);
+  EXPECT_FALSE(optimizer["along_road_probe"].get<bool>());
 }
 
 TEST(CalibrateCommand, CalibratesASimulatedDriveAndWritesTheResult) {
@@ -86,6 +96,8 @@ TEST(CalibrateCommand, BadArgumentsExitWithStatusTwo) {
                       "field 'optimizer.restarts_from_cost_curves': expected a whole number, 0 or more");
   expect_config_error("optimizer: {max_evaluations_per_level: 0}\n",
                       "field 'optimizer.max_evaluations_per_level': expected a whole number, 1 or more");
+  expect_config_error("optimizer: {translation_bound_m: 0}\n",
+                      "field 'optimizer.translation_bound_m': expected a number above 0");
   expect_config_error("images: 2.5\n", "field 'images': expected a whole number, 1 or more");
   expect_config_error("map: {keep_marking_relief: maybe}\n",
                       "field 'map.keep_marking_relief': expected true or false");

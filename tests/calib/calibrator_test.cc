@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <iterator>
+
 #include "calib/calibration_json.h"
 #include "calib/optim/extrinsic_perturbation.h"
 #include "tests/render/sim/sim_test_drive.h"
@@ -15,6 +18,17 @@ constexpr double kRadToDeg = 180.0 / M_PI;
 CalibrationOptions FastOptions() {
   CalibrationOptions options;
   options.sweep.steps_per_side = 3;
+  return options;
+}
+
+// A search that stays where it starts: one evaluation per level, no restarts, no plane or
+// lateral stage; only the probe along the road and the cost curves can move it.
+CalibrationOptions StalledSearchOptions() {
+  CalibrationOptions options = FastOptions();
+  options.plane_first = false;
+  options.lateral_grid = false;
+  options.max_restarts = 0;
+  for (PyramidLevel& level : options.schedule) level.max_evaluations = 1;
   return options;
 }
 
@@ -76,15 +90,12 @@ TEST(Calibrator, FromASeededOffsetItLowersTheCostAndTheRotationError) {
 
 TEST(Calibrator, ACostCurveSampleBelowTheOptimumRestartsTheSearchFromIt) {
   // Nelder-Mead given one evaluation per level stays at a start 2 degrees off in yaw. The cost
-  // curve of yaw then has its lowest sample at the truth, 2 degrees back: the final level starts
-  // again from there and the result keeps it. Without the restart, the result stays off.
+  // curve of yaw then has its lowest sample at the truth, 2 degrees back: the coarse-to-fine
+  // search starts again from there and the result keeps it. Without the restart, it stays off.
   const Drive& drive = sim::test::CalibrationTestDrive().drive;
-  CalibrationOptions options = FastOptions();
+  CalibrationOptions options = StalledSearchOptions();
   options.sweep.range_rad = 3.0 / kRadToDeg;  // samples every degree
-  options.plane_first = false;
-  options.lateral_grid = false;
-  options.max_restarts = 0;
-  for (PyramidLevel& level : options.schedule) level.max_evaluations = 1;
+  options.along_road_probe = false;
   const CalibrationProblem problem(drive, options);
   const Eigen::Isometry3d start = PerturbExtrinsic(
       *drive.ground_truth_T_cam_vehicle, (Vector6d() << 0, 0, 0, 0, 0, 2.0 / kRadToDeg).finished());
@@ -105,6 +116,41 @@ TEST(Calibrator, ACostCurveSampleBelowTheOptimumRestartsTheSearchFromIt) {
   const CalibrationResult kept = Calibrate(problem, start, options);
   EXPECT_GT(ErrorAgainst(*drive.ground_truth_T_cam_vehicle, kept.T_cam_vehicle).rotation_rad * kRadToDeg,
             1.5);
+}
+
+TEST(Calibrator, TheProbeAlongTheRoadRestartsTheSearchFromItsLowestSample) {
+  // Nelder-Mead given one evaluation per level stays at a start 0.5 m ahead along the road. The
+  // probe samples x every 5 cm over the bounds (+-0.6 m), the rest held; the pyramid starts again
+  // from the lowest sample (and, given one evaluation per level, stays there), and the result
+  // keeps it: nearer the truth than the start, at a lower cost than without the probe. (This
+  // short drive's x is weak, its curve flat to within 1 in f_sum over the 0.6 m behind the start:
+  // the lowest sample is 0.15 m from the truth. The probe's accuracy is measured on the default
+  // drive, README.)
+  const Drive& drive = sim::test::CalibrationTestDrive().drive;
+  CalibrationOptions options = StalledSearchOptions();
+  options.sweep.enabled = false;
+  const CalibrationProblem problem(drive, options);
+  const Eigen::Isometry3d start = PerturbExtrinsic(
+      *drive.ground_truth_T_cam_vehicle, (Vector6d() << 0.5, 0, 0, 0, 0, 0).finished());
+
+  const CalibrationResult probed = Calibrate(problem, start, options);
+  ASSERT_NE(probed.status, CalibrationResult::Status::kFailed) << probed.message;
+  EXPECT_NE(probed.termination.find("restarted from a lower cost along the road"), std::string::npos)
+      << probed.termination;
+  std::vector<TraceEntry> samples;
+  std::copy_if(probed.trace.begin(), probed.trace.end(), std::back_inserter(samples),
+               [](const TraceEntry& e) { return e.level == kAlongRoadProbeLevel; });
+  ASSERT_EQ(samples.size(), 25u);  // the optimum and 24 samples
+  const auto lowest = std::min_element(samples.begin(), samples.end(),
+                                       [](const TraceEntry& a, const TraceEntry& b) { return a.total < b.total; });
+  EXPECT_NE(lowest->delta[0], 0.0);
+  EXPECT_NEAR(probed.delta[0], lowest->delta[0], 1e-12);
+  EXPECT_LT(ErrorAgainst(*drive.ground_truth_T_cam_vehicle, probed.T_cam_vehicle).translation_m, 0.3);
+
+  options.along_road_probe = false;
+  const CalibrationResult kept = Calibrate(problem, start, options);
+  EXPECT_GT(ErrorAgainst(*drive.ground_truth_T_cam_vehicle, kept.T_cam_vehicle).translation_m, 0.45);
+  EXPECT_LT(probed.final_costs.total, kept.final_costs.total);
 }
 
 TEST(Calibrator, ADriveTooShortToMapTheRoadAheadFailsWithAReason) {

@@ -36,7 +36,8 @@ bool Mentions(const Verdict& verdict, const std::string& part) {
 
 TEST(Verdict, ConvergedAndConstrainedIsUsable) {
   const CalibrationResult result = Converged();
-  const Verdict verdict = JudgeCalibration(result, result.T_cam_vehicle, CalibrationOptions{});
+  const CalibrationOptions defaults;
+  const Verdict verdict = JudgeCalibration(result, result.T_cam_vehicle, defaults);
   EXPECT_EQ(verdict.level, Verdict::Level::kUsable);
   EXPECT_TRUE(Mentions(verdict, "ground truth"));
 }
