@@ -131,7 +131,7 @@ double SweepCosts(const CalibrationProblem& problem, const Eigen::Isometry3d& in
 // f_sum at options.along_road_probe_level over the minimizer's x range, every
 // along_road_probe_step_m from delta, the other parameters held (CalibrationOptions::
 // along_road_probe). Each sample goes to record. Returns whether one is lower than f_sum at delta
-// by options.restart_improvement, and sets *lowest to the lowest (delta when none is).
+// by options.along_road_probe_drop, and sets *lowest to the lowest (delta when none is).
 bool ProbeAlongRoad(const CalibrationProblem& problem, const Eigen::Isometry3d& initial_T_cam_vehicle,
                     const Vector6d& delta, const CalibrationOptions& options,
                     const std::function<void(const Vector6d&, const CostBreakdown&)>& record,
@@ -142,8 +142,8 @@ bool ProbeAlongRoad(const CalibrationProblem& problem, const Eigen::Isometry3d& 
   double lowest_total = centre.total;
   *lowest = delta;
   // In order from the lower bound up, so that the visible set is found again only every
-  // visibility_refresh_m rather than at every sample.
-  // (A bound a whole number of steps away is sampled despite rounding.)
+  // visibility_refresh_m rather than at every sample; a bound a whole number of steps away is
+  // sampled despite rounding.
   const double step = options.along_road_probe_step_m;
   const auto first = static_cast<int>(std::ceil((options.minimizer.lower[0] - delta[0]) / step - 1e-9));
   const auto last = static_cast<int>(std::floor((options.minimizer.upper[0] - delta[0]) / step + 1e-9));
@@ -158,7 +158,7 @@ bool ProbeAlongRoad(const CalibrationProblem& problem, const Eigen::Isometry3d& 
       *lowest = x;
     }
   }
-  return lowest_total < centre.total - options.restart_improvement * std::abs(centre.total);
+  return lowest_total < centre.total - options.along_road_probe_drop;
 }
 
 }  // namespace
@@ -264,10 +264,10 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
     }
     delta = best;
   }
-  // The levels from `from`; the last level's result.
-  const auto pyramid = [&](Vector6d from) {
+  // The levels from first_level on, from `from`; the last level's result.
+  const auto pyramid = [&](Vector6d from, std::size_t first_level) {
     MinimizerResult level_result;
-    for (std::size_t level_index = 0; level_index < options.schedule.size(); ++level_index) {
+    for (std::size_t level_index = first_level; level_index < options.schedule.size(); ++level_index) {
       CalibrationObjective objective(problem, options.costs, options.schedule[level_index], options);
       MinimizerOptions minimizer = options.minimizer;
       // Finer levels start near the coarser optimum: a first simplex half as large per level.
@@ -279,13 +279,14 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
     }
     return level_result;
   };
-  // The search again from `from`: kept, with its termination noted as `why`, when its optimum is
-  // lower than the current one by the final level's costs (each found by an objective whose
-  // visible set is found at it). Returns whether it was kept.
-  CostBreakdown current = CostsAt(problem, options, initial_T_cam_vehicle, Vector6d::Zero());
-  const auto search_again = [&](const Vector6d& from, const std::string& stage, const std::string& why) {
+  // The search again from `from` (the levels from first_level on): kept, with its termination
+  // noted as `why`, when its optimum is lower than the current one by the final level's costs
+  // (each found by an objective whose visible set is found at it). Returns whether it was kept.
+  CostBreakdown current;  // the final level's costs at delta
+  const auto search_again = [&](const Vector6d& from, std::size_t first_level,
+                                const std::string& stage, const std::string& why) {
     ReportProgress(callbacks.progress, stage, 0, 1);
-    MinimizerResult again = pyramid(from);
+    MinimizerResult again = pyramid(from, first_level);
     ReportProgress(callbacks.progress, stage, 1, 1);
     const CostBreakdown after = CostsAt(problem, options, initial_T_cam_vehicle, again.x);
     if (!(after.total < current.total)) return false;
@@ -295,8 +296,8 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
     current = after;
     return true;
   };
-  result.initial_costs = current;
-  last = pyramid(delta);
+  result.initial_costs = CostsAt(problem, options, initial_T_cam_vehicle, Vector6d::Zero());
+  last = pyramid(delta, 0);
   delta = last.x;
   current = CostsAt(problem, options, initial_T_cam_vehicle, delta);
   if (options.along_road_probe) {
@@ -305,7 +306,8 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
       record(kAlongRoadProbeLevel, x, costs);
     };
     if (ProbeAlongRoad(problem, initial_T_cam_vehicle, delta, options, record_probe, &lowest)) {
-      search_again(lowest, "optimising again from a lower cost along the road",
+      // A sample up to the whole bounds away: the whole coarse-to-fine search again.
+      search_again(lowest, 0, "optimising again from a lower cost along the road",
                    "restarted from a lower cost along the road");
     }
   }
@@ -313,7 +315,7 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
 
   // 4. Cost curves around the optimum and the width of the basin per axis. A sample lower than
   // the optimum means Nelder-Mead stopped in a side basin (a weak axis, such as x on a road with
-  // few transverse markings); the search then starts again from the lowest sample, and the
+  // few transverse markings); the final level then starts again from the lowest sample, and the
   // lower of the two optima is kept and swept again.
   if (options.sweep.enabled) {
     start = Clock::now();
@@ -327,7 +329,11 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
             centre - options.restart_improvement * std::abs(centre))) {
         break;
       }
-      if (!search_again(lowest, "optimising again from a lower cost-curve sample",
+      // A sample within the sweep's range: the final level again. (The whole search from there
+      // ends farther off on the dashes-only drive, among the flat curve's bumps: seeds 1 and 2
+      // 1.6 and 4.3 cm from the truth, against 1.1 and 2.2 cm.)
+      if (!search_again(lowest, options.schedule.size() - 1,
+                        "optimising again from a lower cost-curve sample",
                         "restarted from a cost-curve sample lower than the first optimum")) {
         break;
       }

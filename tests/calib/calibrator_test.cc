@@ -122,13 +122,15 @@ TEST(Calibrator, TheProbeAlongTheRoadRestartsTheSearchFromItsLowestSample) {
   // Nelder-Mead given one evaluation per level stays at a start 0.5 m ahead along the road. The
   // probe samples x every 5 cm over the bounds (+-0.6 m), the rest held; the pyramid starts again
   // from the lowest sample (and, given one evaluation per level, stays there), and the result
-  // keeps it: nearer the truth than the start, at a lower cost than without the probe. (This
-  // short drive's x is weak, its curve flat to within 1 in f_sum over the 0.6 m behind the start:
-  // the lowest sample is 0.15 m from the truth. The probe's accuracy is measured on the default
+  // keeps it: nearer the truth than the start, at a lower cost than without the probe. A sample
+  // must be lower by along_road_probe_drop: one that is not restarts nothing. (This short
+  // drive's x is weak, its curve flat to within 1 in f_sum over the 0.6 m behind the start: the
+  // lowest sample is 0.15 m from the truth. The probe's accuracy is measured on the default
   // drive, README.)
   const Drive& drive = sim::test::CalibrationTestDrive().drive;
   CalibrationOptions options = StalledSearchOptions();
   options.sweep.enabled = false;
+  options.along_road_probe_drop = 0.0;
   const CalibrationProblem problem(drive, options);
   const Eigen::Isometry3d start = PerturbExtrinsic(
       *drive.ground_truth_T_cam_vehicle, (Vector6d() << 0.5, 0, 0, 0, 0, 0).finished());
@@ -146,6 +148,12 @@ TEST(Calibrator, TheProbeAlongTheRoadRestartsTheSearchFromItsLowestSample) {
   EXPECT_NE(lowest->delta[0], 0.0);
   EXPECT_NEAR(probed.delta[0], lowest->delta[0], 1e-12);
   EXPECT_LT(ErrorAgainst(*drive.ground_truth_T_cam_vehicle, probed.T_cam_vehicle).translation_m, 0.3);
+
+  options.along_road_probe_drop = samples.front().total - lowest->total + 0.01;
+  const CalibrationResult not_low_enough = Calibrate(problem, start, options);
+  EXPECT_EQ(not_low_enough.termination.find("restarted"), std::string::npos)
+      << not_low_enough.termination;
+  EXPECT_EQ(not_low_enough.delta, Vector6d::Zero());
 
   options.along_road_probe = false;
   const CalibrationResult kept = Calibrate(problem, start, options);
