@@ -90,8 +90,8 @@ TEST(Calibrator, FromASeededOffsetItLowersTheCostAndTheRotationError) {
 
 TEST(Calibrator, ACostCurveSampleBelowTheOptimumRestartsTheSearchFromIt) {
   // Nelder-Mead given one evaluation per level stays at a start 2 degrees off in yaw. The cost
-  // curve of yaw then has its lowest sample at the truth, 2 degrees back: the coarse-to-fine
-  // search starts again from there and the result keeps it. Without the restart, it stays off.
+  // curve of yaw then has its lowest sample at the truth, 2 degrees back: the final level starts
+  // again from there and the result keeps it. Without the restart, the result stays off.
   const Drive& drive = sim::test::CalibrationTestDrive().drive;
   CalibrationOptions options = StalledSearchOptions();
   options.sweep.range_rad = 3.0 / kRadToDeg;  // samples every degree
