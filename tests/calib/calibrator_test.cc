@@ -82,10 +82,15 @@ TEST(Calibrator, FromASeededOffsetItLowersTheCostAndTheRotationError) {
   EXPECT_LT(result.final_costs.total, result.initial_costs.total);
   EXPECT_LT(after.rotation_rad, before.rotation_rad);
   EXPECT_LT(after.translation_m, 0.5);
-  // Every evaluation went through the callback and into the trace, down to the finest level.
+  // Every evaluation went through the callback and into the trace: the pyramid down to the
+  // finest level, and the probe along the road after it (or before a search again from it).
   EXPECT_EQ(seen.size(), result.trace.size());
   EXPECT_EQ(static_cast<int>(seen.size()), result.evaluations);
-  EXPECT_EQ(result.trace.back().level, static_cast<int>(options.schedule.size()) - 1);
+  const auto is_probe = [](const TraceEntry& entry) { return entry.level == kAlongRoadProbeLevel; };
+  EXPECT_TRUE(std::any_of(result.trace.begin(), result.trace.end(), is_probe));
+  const auto last_search = std::find_if_not(result.trace.rbegin(), result.trace.rend(), is_probe);
+  ASSERT_NE(last_search, result.trace.rend());
+  EXPECT_EQ(last_search->level, static_cast<int>(options.schedule.size()) - 1);
 }
 
 TEST(Calibrator, ACostCurveSampleBelowTheOptimumRestartsTheSearchFromIt) {
