@@ -59,10 +59,11 @@ struct CalibrationOptions {
   // the weakest axis. Transverse markings metres apart leave side minima along x that the simplex
   // does not leave (the basin experiment: starts more than 0.3 m off along x ended 0.3-1 m off
   // at f_sum 96-100, against 92.6 at the truth, all reporting converged). A sample lower than the
-  // optimum by along_road_probe_drop starts the pyramid again from it, and the lower of the two
-  // optima is kept. The drop is the cost sweep's rise: less is within the flatness that the
-  // uncertainty along x already reports (on the dashes-only drive the probe finds samples 0.1-0.3
-  // lower, and chasing them ended seeds 1 and 2 3.8 and 4.3 cm off, against 1.1 and 2.2 cm).
+  // optimum by along_road_probe_drop starts the pyramid again from it, and its optimum is kept
+  // when it is lower by the drop as well. The drop is the cost sweep's rise: less is within the
+  // flatness that the uncertainty along x already reports (on the dashes-only drive the probe finds
+  // samples 0.1-0.3 lower, and chasing them ended seeds 1 and 2 3.8 and 4.3 cm off, against 1.1
+  // and 2.2 cm).
   bool along_road_probe = true;
   double along_road_probe_step_m = 0.05;
   double along_road_probe_drop = 0.5;

@@ -100,7 +100,8 @@ double SweepCosts(const CalibrationProblem& problem, const Eigen::Isometry3d& in
         for (const TermValue& term : costs.terms) sweep.names.push_back(term.name);
         sweep.terms.resize(costs.terms.size());
       }
-      for (std::size_t t = 0; t < costs.terms.size(); ++t) sweep.terms[t].push_back(costs.terms[t].value);
+      for (std::size_t t = 0; t < costs.terms.size(); ++t)
+        sweep.terms[t].push_back(costs.terms[t].value);
     }
     // Each side: the first sample above f_best + rise, the crossing interpolated linearly from
     // the sample before it; the whole range when the curve never gets there.
@@ -113,7 +114,8 @@ double SweepCosts(const CalibrationProblem& problem, const Eigen::Isometry3d& in
         const double rise = sweep.total[static_cast<std::size_t>(n + side * k)] - f_best;
         const double offset = range * k / n;
         if (rise > options.sweep.rise) {
-          width = below + (offset - below) * (options.sweep.rise - below_rise) / (rise - below_rise);
+          width =
+              below + (offset - below) * (options.sweep.rise - below_rise) / (rise - below_rise);
           break;
         }
         below = offset;
@@ -132,8 +134,9 @@ double SweepCosts(const CalibrationProblem& problem, const Eigen::Isometry3d& in
 // along_road_probe_step_m from delta, the other parameters held (CalibrationOptions::
 // along_road_probe). Each sample goes to record. Returns whether one is lower than f_sum at delta
 // by options.along_road_probe_drop, and sets *lowest to the lowest (delta when none is).
-bool ProbeAlongRoad(const CalibrationProblem& problem, const Eigen::Isometry3d& initial_T_cam_vehicle,
-                    const Vector6d& delta, const CalibrationOptions& options,
+bool ProbeAlongRoad(const CalibrationProblem& problem,
+                    const Eigen::Isometry3d& initial_T_cam_vehicle, const Vector6d& delta,
+                    const CalibrationOptions& options,
                     const std::function<void(const Vector6d&, const CostBreakdown&)>& record,
                     Vector6d* lowest) {
   CalibrationObjective objective(problem, options.costs, options.along_road_probe_level, options);
@@ -145,8 +148,10 @@ bool ProbeAlongRoad(const CalibrationProblem& problem, const Eigen::Isometry3d& 
   // visibility_refresh_m rather than at every sample; a bound a whole number of steps away is
   // sampled despite rounding.
   const double step = options.along_road_probe_step_m;
-  const auto first = static_cast<int>(std::ceil((options.minimizer.lower[0] - delta[0]) / step - 1e-9));
-  const auto last = static_cast<int>(std::floor((options.minimizer.upper[0] - delta[0]) / step + 1e-9));
+  const auto first =
+      static_cast<int>(std::ceil((options.minimizer.lower[0] - delta[0]) / step - 1e-9));
+  const auto last =
+      static_cast<int>(std::floor((options.minimizer.upper[0] - delta[0]) / step + 1e-9));
   for (int k = first; k <= last; ++k) {
     if (k == 0) continue;
     Vector6d x = delta;
@@ -239,7 +244,8 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
     MinimizerOptions minimizer = options.minimizer;
     minimizer.max_evaluations = options.plane_first_evaluations;
     for (int axis : {0, 1, 5}) minimizer.lower[axis] = minimizer.upper[axis] = 0.0;
-    const MinimizerResult plane = Minimize(recorded(plane_objective, kPlaneFirstLevel), delta, minimizer);
+    const MinimizerResult plane =
+        Minimize(recorded(plane_objective, kPlaneFirstLevel), delta, minimizer);
     delta = plane.x;
   }
   if (options.lateral_grid) {
@@ -267,29 +273,32 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
   // The levels from first_level on, from `from`; the last level's result.
   const auto pyramid = [&](Vector6d from, std::size_t first_level) {
     MinimizerResult level_result;
-    for (std::size_t level_index = first_level; level_index < options.schedule.size(); ++level_index) {
-      CalibrationObjective objective(problem, options.costs, options.schedule[level_index], options);
+    for (std::size_t level_index = first_level; level_index < options.schedule.size();
+         ++level_index) {
+      CalibrationObjective objective(problem, options.costs, options.schedule[level_index],
+                                     options);
       MinimizerOptions minimizer = options.minimizer;
       // Finer levels start near the coarser optimum: a first simplex half as large per level.
       minimizer.initial_step *= std::pow(0.5, static_cast<double>(level_index));
-      level_result = MinimizeWithRestarts(recorded(objective, static_cast<int>(level_index)), from,
-                                          minimizer, options.schedule[level_index].max_evaluations,
-                                          options);
+      level_result =
+          MinimizeWithRestarts(recorded(objective, static_cast<int>(level_index)), from, minimizer,
+                               options.schedule[level_index].max_evaluations, options);
       from = level_result.x;
     }
     return level_result;
   };
   // The search again from `from` (the levels from first_level on): kept, with its termination
-  // noted as `why`, when its optimum is lower than the current one by the final level's costs
-  // (each found by an objective whose visible set is found at it). Returns whether it was kept.
+  // noted as `why`, when its optimum is lower than the current one by more than `min_gain` by
+  // the final level's costs (each found by an objective whose visible set is found at it).
+  // Returns whether it was kept.
   CostBreakdown current;  // the final level's costs at delta
-  const auto search_again = [&](const Vector6d& from, std::size_t first_level,
+  const auto search_again = [&](const Vector6d& from, std::size_t first_level, double min_gain,
                                 const std::string& stage, const std::string& why) {
     ReportProgress(callbacks.progress, stage, 0, 1);
     MinimizerResult again = pyramid(from, first_level);
     ReportProgress(callbacks.progress, stage, 1, 1);
     const CostBreakdown after = CostsAt(problem, options, initial_T_cam_vehicle, again.x);
-    if (!(after.total < current.total)) return false;
+    if (!(after.total < current.total - min_gain)) return false;
     last = std::move(again);
     last.termination += "; " + why;
     delta = last.x;
@@ -306,8 +315,12 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
       record(kAlongRoadProbeLevel, x, costs);
     };
     if (ProbeAlongRoad(problem, initial_T_cam_vehicle, delta, options, record_probe, &lowest)) {
-      // A sample up to the whole bounds away: the whole coarse-to-fine search again.
-      search_again(lowest, 0, "optimising again from a lower cost along the road",
+      // A sample up to the whole bounds away: the whole coarse-to-fine search again, kept only
+      // when its optimum is lower by the drop too. Where f_sum drifts along x with no minimum
+      // (KITTI 0009, almost no markings), a gain of any size took the search to the x bound:
+      // f_sum 0.17 lower, 0.38 m from KITTI's calibration against 0.20 m.
+      search_again(lowest, 0, options.along_road_probe_drop,
+                   "optimising again from a lower cost along the road",
                    "restarted from a lower cost along the road");
     }
   }
@@ -321,8 +334,8 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
     start = Clock::now();
     for (int round = 0;; ++round) {
       Vector6d lowest;
-      const double centre = SweepCosts(problem, initial_T_cam_vehicle, delta, options, callbacks,
-                                       &result, &lowest);
+      const double centre =
+          SweepCosts(problem, initial_T_cam_vehicle, delta, options, callbacks, &result, &lowest);
       // centre: f_sum at delta by the sweep's objective, whose visible set was found at delta.
       if (round == options.sweep.max_reoptimisations || lowest == delta ||
           !(CostsAt(problem, options, initial_T_cam_vehicle, lowest).total <
@@ -332,7 +345,7 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
       // A sample within the sweep's range: the final level again. (The whole search from there
       // ends farther off on the dashes-only drive, among the flat curve's bumps: seeds 1 and 2
       // 1.6 and 4.3 cm from the truth, against 1.1 and 2.2 cm.)
-      if (!search_again(lowest, options.schedule.size() - 1,
+      if (!search_again(lowest, options.schedule.size() - 1, 0.0,
                         "optimising again from a lower cost-curve sample",
                         "restarted from a cost-curve sample lower than the first optimum")) {
         break;
@@ -347,7 +360,8 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
   result.final_costs = current;
 
   // Verdict.
-  const Vector6d margin = (options.minimizer.upper - delta).cwiseMin(delta - options.minimizer.lower);
+  const Vector6d margin =
+      (options.minimizer.upper - delta).cwiseMin(delta - options.minimizer.lower);
   if (!last.converged) {
     result.status = CalibrationResult::Status::kNotConverged;
     result.message = "the optimiser did not converge (" + last.termination + ")";

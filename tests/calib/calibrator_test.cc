@@ -164,6 +164,49 @@ TEST(Calibrator, TheProbeAlongTheRoadRestartsTheSearchFromItsLowestSample) {
   const CalibrationResult kept = Calibrate(problem, start, options);
   EXPECT_GT(ErrorAgainst(*drive.ground_truth_T_cam_vehicle, kept.T_cam_vehicle).translation_m, 0.45);
   EXPECT_LT(probed.final_costs.total, kept.final_costs.total);
+
+}
+
+TEST(Calibrator, TheSearchAgainFromTheProbeIsKeptOnlyWhenLowerByTheDrop) {
+  // Started 0.3 m behind on this short drive, the probe's lowest sample is 0.43 below the
+  // optimum and the search again from it, given one evaluation per level, ends 0.18 lower by the
+  // final level's costs. With a drop between the two the search runs again (its levels follow
+  // the probe in the trace) and the first optimum stays: a gain within the flatness along x is
+  // not taken (on KITTI 0009 such a restart took x to the search bound, README).
+  const Drive& drive = sim::test::CalibrationTestDrive().drive;
+  CalibrationOptions options = StalledSearchOptions();
+  options.sweep.enabled = false;
+  options.along_road_probe_drop = 0.0;
+  const CalibrationProblem problem(drive, options);
+  const Eigen::Isometry3d start = PerturbExtrinsic(
+      *drive.ground_truth_T_cam_vehicle, (Vector6d() << -0.3, 0, 0, 0, 0, 0).finished());
+  const auto is_sample = [](const TraceEntry& e) { return e.level == kAlongRoadProbeLevel; };
+
+  const CalibrationResult probed = Calibrate(problem, start, options);
+  ASSERT_NE(probed.status, CalibrationResult::Status::kFailed) << probed.message;
+  std::vector<TraceEntry> samples;
+  std::copy_if(probed.trace.begin(), probed.trace.end(), std::back_inserter(samples), is_sample);
+  ASSERT_FALSE(samples.empty());
+  const auto by_total = [](const TraceEntry& a, const TraceEntry& b) { return a.total < b.total; };
+  const double sample_gain =
+      samples.front().total - std::min_element(samples.begin(), samples.end(), by_total)->total;
+  options.along_road_probe = false;
+  const CalibrationResult unprobed = Calibrate(problem, start, options);
+  const double search_gain = unprobed.final_costs.total - probed.final_costs.total;
+  ASSERT_GT(search_gain, 0.0);
+  ASSERT_GT(sample_gain, search_gain);
+
+  options.along_road_probe = true;
+  options.along_road_probe_drop = 0.5 * (sample_gain + search_gain);
+  const CalibrationResult small_gain = Calibrate(problem, start, options);
+  EXPECT_EQ(small_gain.termination.find("restarted"), std::string::npos) << small_gain.termination;
+  EXPECT_EQ(small_gain.delta, Vector6d::Zero());
+  EXPECT_DOUBLE_EQ(small_gain.final_costs.total, unprobed.final_costs.total);
+  const auto last_sample =
+      std::find_if(small_gain.trace.rbegin(), small_gain.trace.rend(), is_sample);
+  ASSERT_NE(last_sample, small_gain.trace.rend());
+  ASSERT_NE(last_sample, small_gain.trace.rbegin());
+  EXPECT_EQ(std::prev(last_sample)->level, 0);
 }
 
 TEST(Calibrator, ADriveTooShortToMapTheRoadAheadFailsWithAReason) {
