@@ -32,6 +32,35 @@ CalibrationOptions StalledSearchOptions() {
   return options;
 }
 
+// The stalled search with no cost curves, and a probe that restarts from any lower sample.
+CalibrationOptions StalledProbeOptions() {
+  CalibrationOptions options = StalledSearchOptions();
+  options.sweep.enabled = false;
+  options.along_road_probe_drop = 0.0;
+  return options;
+}
+
+// The truth moved x_m along the vehicle's x.
+Eigen::Isometry3d AlongRoadFromTheTruth(const Drive& drive, double x_m) {
+  return PerturbExtrinsic(*drive.ground_truth_T_cam_vehicle,
+                          (Vector6d() << x_m, 0, 0, 0, 0, 0).finished());
+}
+
+bool IsProbeSample(const TraceEntry& entry) { return entry.level == kAlongRoadProbeLevel; }
+
+// The probe's entries of a result's trace, in order: f_sum at the optimum, then the samples.
+std::vector<TraceEntry> ProbeSamples(const CalibrationResult& result) {
+  std::vector<TraceEntry> samples;
+  std::copy_if(result.trace.begin(), result.trace.end(), std::back_inserter(samples),
+               IsProbeSample);
+  return samples;
+}
+
+const TraceEntry& LowestOf(const std::vector<TraceEntry>& entries) {
+  const auto by_total = [](const TraceEntry& a, const TraceEntry& b) { return a.total < b.total; };
+  return *std::min_element(entries.begin(), entries.end(), by_total);
+}
+
 TEST(Calibrator, StartedAtTheTruthItStaysNearIt) {
   // The costs' minimum over the whole pipeline (selection, map, road, splat renders) lies near
   // the truth: started there, the optimiser moves by little. This short half-resolution drive is
@@ -86,9 +115,9 @@ TEST(Calibrator, FromASeededOffsetItLowersTheCostAndTheRotationError) {
   // finest level, and the probe along the road after it (or before a search again from it).
   EXPECT_EQ(seen.size(), result.trace.size());
   EXPECT_EQ(static_cast<int>(seen.size()), result.evaluations);
-  const auto is_probe = [](const TraceEntry& entry) { return entry.level == kAlongRoadProbeLevel; };
-  EXPECT_TRUE(std::any_of(result.trace.begin(), result.trace.end(), is_probe));
-  const auto last_search = std::find_if_not(result.trace.rbegin(), result.trace.rend(), is_probe);
+  EXPECT_TRUE(std::any_of(result.trace.begin(), result.trace.end(), IsProbeSample));
+  const auto last_search =
+      std::find_if_not(result.trace.rbegin(), result.trace.rend(), IsProbeSample);
   ASSERT_NE(last_search, result.trace.rend());
   EXPECT_EQ(last_search->level, static_cast<int>(options.schedule.size()) - 1);
 }
@@ -133,28 +162,22 @@ TEST(Calibrator, TheProbeAlongTheRoadRestartsTheSearchFromItsLowestSample) {
   // lowest sample is 0.15 m from the truth. The probe's accuracy is measured on the default
   // drive, README.)
   const Drive& drive = sim::test::CalibrationTestDrive().drive;
-  CalibrationOptions options = StalledSearchOptions();
-  options.sweep.enabled = false;
-  options.along_road_probe_drop = 0.0;
+  CalibrationOptions options = StalledProbeOptions();
   const CalibrationProblem problem(drive, options);
-  const Eigen::Isometry3d start = PerturbExtrinsic(
-      *drive.ground_truth_T_cam_vehicle, (Vector6d() << 0.5, 0, 0, 0, 0, 0).finished());
+  const Eigen::Isometry3d start = AlongRoadFromTheTruth(drive, 0.5);
 
   const CalibrationResult probed = Calibrate(problem, start, options);
   ASSERT_NE(probed.status, CalibrationResult::Status::kFailed) << probed.message;
   EXPECT_NE(probed.termination.find("restarted from a lower cost along the road"), std::string::npos)
       << probed.termination;
-  std::vector<TraceEntry> samples;
-  std::copy_if(probed.trace.begin(), probed.trace.end(), std::back_inserter(samples),
-               [](const TraceEntry& e) { return e.level == kAlongRoadProbeLevel; });
+  const std::vector<TraceEntry> samples = ProbeSamples(probed);
   ASSERT_EQ(samples.size(), 25u);  // the optimum and 24 samples
-  const auto lowest = std::min_element(samples.begin(), samples.end(),
-                                       [](const TraceEntry& a, const TraceEntry& b) { return a.total < b.total; });
-  EXPECT_NE(lowest->delta[0], 0.0);
-  EXPECT_NEAR(probed.delta[0], lowest->delta[0], 1e-12);
+  const TraceEntry& lowest = LowestOf(samples);
+  EXPECT_NE(lowest.delta[0], 0.0);
+  EXPECT_NEAR(probed.delta[0], lowest.delta[0], 1e-12);
   EXPECT_LT(ErrorAgainst(*drive.ground_truth_T_cam_vehicle, probed.T_cam_vehicle).translation_m, 0.3);
 
-  options.along_road_probe_drop = samples.front().total - lowest->total + 0.01;
+  options.along_road_probe_drop = samples.front().total - lowest.total + 0.01;
   const CalibrationResult not_low_enough = Calibrate(problem, start, options);
   EXPECT_EQ(not_low_enough.termination.find("restarted"), std::string::npos)
       << not_low_enough.termination;
@@ -174,22 +197,15 @@ TEST(Calibrator, TheSearchAgainFromTheProbeIsKeptOnlyWhenLowerByTheDrop) {
   // the probe in the trace) and the first optimum stays: a gain within the flatness along x is
   // not taken (on KITTI 0009 such a restart took x to the search bound, README).
   const Drive& drive = sim::test::CalibrationTestDrive().drive;
-  CalibrationOptions options = StalledSearchOptions();
-  options.sweep.enabled = false;
-  options.along_road_probe_drop = 0.0;
+  CalibrationOptions options = StalledProbeOptions();
   const CalibrationProblem problem(drive, options);
-  const Eigen::Isometry3d start = PerturbExtrinsic(
-      *drive.ground_truth_T_cam_vehicle, (Vector6d() << -0.3, 0, 0, 0, 0, 0).finished());
-  const auto is_sample = [](const TraceEntry& e) { return e.level == kAlongRoadProbeLevel; };
+  const Eigen::Isometry3d start = AlongRoadFromTheTruth(drive, -0.3);
 
   const CalibrationResult probed = Calibrate(problem, start, options);
   ASSERT_NE(probed.status, CalibrationResult::Status::kFailed) << probed.message;
-  std::vector<TraceEntry> samples;
-  std::copy_if(probed.trace.begin(), probed.trace.end(), std::back_inserter(samples), is_sample);
+  const std::vector<TraceEntry> samples = ProbeSamples(probed);
   ASSERT_FALSE(samples.empty());
-  const auto by_total = [](const TraceEntry& a, const TraceEntry& b) { return a.total < b.total; };
-  const double sample_gain =
-      samples.front().total - std::min_element(samples.begin(), samples.end(), by_total)->total;
+  const double sample_gain = samples.front().total - LowestOf(samples).total;
   options.along_road_probe = false;
   const CalibrationResult unprobed = Calibrate(problem, start, options);
   const double search_gain = unprobed.final_costs.total - probed.final_costs.total;
@@ -203,7 +219,7 @@ TEST(Calibrator, TheSearchAgainFromTheProbeIsKeptOnlyWhenLowerByTheDrop) {
   EXPECT_EQ(small_gain.delta, Vector6d::Zero());
   EXPECT_DOUBLE_EQ(small_gain.final_costs.total, unprobed.final_costs.total);
   const auto last_sample =
-      std::find_if(small_gain.trace.rbegin(), small_gain.trace.rend(), is_sample);
+      std::find_if(small_gain.trace.rbegin(), small_gain.trace.rend(), IsProbeSample);
   ASSERT_NE(last_sample, small_gain.trace.rend());
   ASSERT_NE(last_sample, small_gain.trace.rbegin());
   EXPECT_EQ(std::prev(last_sample)->level, 0);
