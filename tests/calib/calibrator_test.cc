@@ -187,7 +187,6 @@ TEST(Calibrator, TheProbeAlongTheRoadRestartsTheSearchFromItsLowestSample) {
   const CalibrationResult kept = Calibrate(problem, start, options);
   EXPECT_GT(ErrorAgainst(*drive.ground_truth_T_cam_vehicle, kept.T_cam_vehicle).translation_m, 0.45);
   EXPECT_LT(probed.final_costs.total, kept.final_costs.total);
-
 }
 
 TEST(Calibrator, TheSearchAgainFromTheProbeIsKeptOnlyWhenLowerByTheDrop) {
