@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -128,6 +129,19 @@ double SweepCosts(const CalibrationProblem& problem, const Eigen::Isometry3d& in
     ReportProgress(callbacks.progress, "sweeping the cost", static_cast<std::size_t>(axis + 1), 6);
   }
   return f_best;
+}
+
+// Why a search again (`stage`, "optimising again from ...") is not kept: it lowered f_sum by
+// `gain` (negative: raised it), not more than `min_gain`.
+std::string NotKeptNote(const std::string& stage, double gain, double min_gain) {
+  char note[160];
+  if (gain > 0.0) {
+    std::snprintf(note, sizeof(note), " ended %.2f lower, not more than %.2f: not kept", gain,
+                  min_gain);
+  } else {
+    std::snprintf(note, sizeof(note), " ended no lower (%.2f higher): not kept", -gain);
+  }
+  return stage + note;
 }
 
 // f_sum at options.along_road_probe_level over the minimizer's x range, every
@@ -290,7 +304,9 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
   // The search again from `from` (the levels from first_level on): kept, with its termination
   // noted as `why`, when its optimum is lower than the current one by more than `min_gain` by
   // the final level's costs (each found by an objective whose visible set is found at it).
-  // Returns whether it was kept.
+  // A search that is not kept is noted too, with what it gained: otherwise only the trace would
+  // show that the result is the first optimum after a second look (KITTI 0009). Returns whether
+  // it was kept.
   CostBreakdown current;  // the final level's costs at delta
   const auto search_again = [&](const Vector6d& from, std::size_t first_level, double min_gain,
                                 const std::string& stage, const std::string& why) {
@@ -298,7 +314,10 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
     MinimizerResult again = pyramid(from, first_level);
     ReportProgress(callbacks.progress, stage, 1, 1);
     const CostBreakdown after = CostsAt(problem, options, initial_T_cam_vehicle, again.x);
-    if (!(after.total < current.total - min_gain)) return false;
+    if (!(after.total < current.total - min_gain)) {
+      last.termination += "; " + NotKeptNote(stage, current.total - after.total, min_gain);
+      return false;
+    }
     last = std::move(again);
     last.termination += "; " + why;
     delta = last.x;

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <iterator>
+#include <string>
 
 #include "calib/calibration_json.h"
 #include "calib/optim/extrinsic_perturbation.h"
@@ -215,6 +217,13 @@ TEST(Calibrator, TheSearchAgainFromTheProbeIsKeptOnlyWhenLowerByTheDrop) {
   options.along_road_probe_drop = 0.5 * (sample_gain + search_gain);
   const CalibrationResult small_gain = Calibrate(problem, start, options);
   EXPECT_EQ(small_gain.termination.find("restarted"), std::string::npos) << small_gain.termination;
+  // The result says that the search ran and what it gained.
+  char gain[32];
+  std::snprintf(gain, sizeof(gain), "%.2f lower", search_gain);
+  EXPECT_NE(small_gain.termination.find("along the road ended " + std::string(gain) +
+                                        ", not more than"),
+            std::string::npos)
+      << small_gain.termination;
   EXPECT_EQ(small_gain.delta, Vector6d::Zero());
   EXPECT_DOUBLE_EQ(small_gain.final_costs.total, unprobed.final_costs.total);
   const auto last_sample =
