@@ -31,6 +31,9 @@ plots::Series Trace(const CalibrationResult& result, const std::string& name) {
   plots::Series series;
   series.name = name;
   for (const TraceEntry& entry : result.trace) {
+    // The plane-first stage's totals are f_plane alone, about 0.3 against f_sum's 90-120: drawn,
+    // they squash the axis until the search's curves are flat lines (as in the report's plot).
+    if (entry.level == kPlaneFirstLevel) continue;
     series.x.push_back(entry.evaluation);
     series.y.push_back(entry.total);
   }
@@ -134,7 +137,8 @@ ExperimentOutput RunStereoConsistency(const ExperimentInput& input) {
                              rotation_error_rad * kRadToDeg, ToString(a.status),
                              ToString(b.status)));
   page.Section("Convergence");
-  page.Figure(output.png[0].filename().string(), "f_sum against the evaluation, both cameras");
+  page.Figure(output.png[0].filename().string(),
+              "f_sum against the evaluation after the plane-first stage, both cameras");
   page.DataFiles(output.csv);
   output.html = input.out / "stereo.html";
   page.Write(output.html);
