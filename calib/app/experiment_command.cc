@@ -22,6 +22,7 @@ struct ExperimentArguments {
   std::string size = "quick";
   DriveArguments drive;  // folder empty: a simulated drive
   std::string config;    // YAML options on top of the size's (empty: none)
+  std::string variants;  // an ablation's variant numbers, "1-4,9" (empty: all)
   int threads = 0;       // 0: all cores
   bool list = false;
 };
@@ -43,6 +44,13 @@ int RunExperiment(const ExperimentArguments& arguments) {
   if (arguments.list) {
     for (const experiments::ExperimentInfo& info : experiments::Experiments()) {
       fmt::print("{:20} {}\n", info.name, info.description);
+      if (!info.variants) continue;
+      experiments::ExperimentInput full;  // the variants of the full size, numbered for --variants
+      full.size = experiments::ExperimentSize::kFull;
+      const std::vector<std::string> names = info.variants(full);
+      for (std::size_t v = 0; v < names.size(); ++v) {
+        fmt::print("{:20} {:>4}  {}\n", "", v + 1, names[v]);
+      }
     }
     return 0;
   }
@@ -53,10 +61,21 @@ int RunExperiment(const ExperimentArguments& arguments) {
   }
   if (arguments.out.empty()) throw std::invalid_argument("--out DIR is required");
   const experiments::ExperimentSize size = experiments::ParseExperimentSize(arguments.size);
+  experiments::ExperimentInput input;
+  input.size = size;
+  input.out = arguments.out;
   if (!arguments.config.empty()) {
     // Read once before any work, so that a malformed file stops the command at once.
     CalibrationOptions checked;
     ApplyOptionsFile(arguments.config, &checked);
+    input.tune_options = [file = arguments.config](CalibrationOptions* options) {
+      ApplyOptionsFile(file, options);
+    };
+    input.tune_options_source = arguments.config;
+  }
+  if (!arguments.variants.empty()) {
+    input.variants = experiments::ParseVariantNumbers(arguments.variants);
+    experiments::CheckVariants(*info, input);
   }
   std::optional<tbb::global_control> threads;
   if (arguments.threads > 0) {
@@ -85,18 +104,9 @@ int RunExperiment(const ExperimentArguments& arguments) {
     partner = LoadDriveFromArguments(partner_arguments);
   }
 
-  experiments::ExperimentInput input;
   input.drive = &drive;
   input.partner_drive = partner ? &*partner : nullptr;
-  input.size = size;
-  input.out = arguments.out;
   input.progress = progress.Callback();
-  if (!arguments.config.empty()) {
-    input.tune_options = [file = arguments.config](CalibrationOptions* options) {
-      ApplyOptionsFile(file, options);
-    };
-    input.tune_options_source = arguments.config;
-  }
   const experiments::ExperimentOutput output = info->run(input);
   progress.Finish();
 
@@ -136,6 +146,8 @@ void AddExperimentCommand(CLI::App* app) {
   command->add_option("--poses", arguments->drive.poses, "KITTI odometry: the poses file");
   command->add_option("--config", arguments->config,
                       "YAML options on top of the size's, as for calibrate (costs, optimizer, images)");
+  command->add_option("--variants", arguments->variants,
+                      "an ablation's variants to run, numbered as --list shows them: 1-4,9 (default: all)");
   command->add_option("--threads", arguments->threads, "worker threads (default: all cores)")
       ->check(CLI::PositiveNumber);
   command->callback([arguments]() {

@@ -3,7 +3,9 @@
 // the same reference. Each study writes the runs, a per-variant summary and error box plots.
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <chrono>
+#include <stdexcept>
 
 #include "experiments/workbench/experiments.h"
 #include "experiments/workbench/run_table.h"
@@ -23,14 +25,41 @@ struct Study {
   std::string name;  // file prefix and page name
   std::string title;
   std::string introduction;
+  CalibrationOptions base;  // the problem's (the selection, the reference's calibration)
   std::vector<Variant> variants;
 };
 
 int RunsFor(ExperimentSize size) { return size == ExperimentSize::kQuick ? 1 : 20; }
 
-ExperimentOutput RunStudy(const ExperimentInput& input, const Study& study,
-                          const CalibrationOptions& base) {
+std::vector<std::string> VariantNames(const Study& study) {
+  std::vector<std::string> names;
+  for (const Variant& variant : study.variants) names.push_back(variant.name);
+  return names;
+}
+
+// The variants to run, in the study's order: all, or those input.variants numbers (from 1).
+std::vector<std::size_t> ChosenVariants(const Study& study, const std::vector<int>& numbers) {
+  CheckVariantNumbers(study.name, VariantNames(study), numbers);
+  std::vector<std::size_t> chosen;
+  for (std::size_t v = 0; v < study.variants.size(); ++v) {
+    if (numbers.empty() ||
+        std::find(numbers.begin(), numbers.end(), static_cast<int>(v + 1)) != numbers.end()) {
+      chosen.push_back(v);
+    }
+  }
+  return chosen;
+}
+
+std::string NumberList(const std::vector<std::size_t>& chosen) {
+  std::string text;
+  for (std::size_t v : chosen) text += fmt::format("{}{}", text.empty() ? "" : ", ", v + 1);
+  return text;
+}
+
+ExperimentOutput RunStudy(const ExperimentInput& input, const Study& study) {
+  const CalibrationOptions& base = study.base;
   const auto start = std::chrono::steady_clock::now();
+  const std::vector<std::size_t> chosen = ChosenVariants(study, input.variants);
   const CalibrationProblem problem(*input.drive, base, input.progress);
   RequireUsable(problem, *input.drive, study.name);
   const Reference reference = FindReference(*input.drive, problem, base, input.progress);
@@ -38,7 +67,7 @@ ExperimentOutput RunStudy(const ExperimentInput& input, const Study& study,
   const std::vector<Vector6d> offsets = UniformOffsets(runs, 0.3, 3.0 * kDegToRad, 1);
 
   std::vector<RunGroup> groups;
-  for (std::size_t v = 0; v < study.variants.size(); ++v) {
+  for (std::size_t v : chosen) {
     const Variant& variant = study.variants[v];
     std::unique_ptr<CalibrationProblem> own;
     if (variant.own_problem) {
@@ -75,7 +104,12 @@ ExperimentOutput RunStudy(const ExperimentInput& input, const Study& study,
                                       "random offsets within 0.3 m and 3 deg per axis; errors "
                                       "against {}. Size: {}.",
                                       input.drive->name, runs, reference.source,
-                                      ToString(input.size)));
+                                      ToString(input.size)) +
+                          (chosen.size() == study.variants.size()
+                               ? std::string()
+                               : fmt::format(" Only variants {} of its {} are run here (the "
+                                             "command's --variants).",
+                                             NumberList(chosen), study.variants.size())));
   NoteTunedOptions(input, &page);
   AddRunSections(groups, success, output.png, "variant", output.csv, &page);
   output.html = input.out / (study.name + ".html");
@@ -105,14 +139,13 @@ Variant WithWeight(const std::string& name, const CalibrationOptions& base, doub
   return variant;
 }
 
-}  // namespace
-
-ExperimentOutput RunCostAblation(const ExperimentInput& input) {
+Study CostStudy(const ExperimentInput& input) {
   const CalibrationOptions base = BaseOptions(input);
   Study study{"ablation_costs", "Ablation: costs, their forms and weights",
               "Each cost of f_sum (eq. 11) alone and in pairs, the paper's raw edge sum and "
               "signed plane sum with its weights k = (2, 500, 0.1) (CostOptions::Paper), and "
               "each default weight divided and multiplied by 5.",
+              base,
               {}};
   study.variants = {
       WithCosts("all (default)", base, true, true, true),
@@ -132,15 +165,16 @@ ExperimentOutput RunCostAblation(const ExperimentInput& input) {
     study.variants.push_back(WithWeight(std::string(label) + " /5", base, k, 0.2));
     study.variants.push_back(WithWeight(std::string(label) + " x5", base, k, 5.0));
   }
-  return RunStudy(input, study, base);
+  return study;
 }
 
-ExperimentOutput RunOptimiserAblation(const ExperimentInput& input) {
+Study OptimiserStudy(const ExperimentInput& input) {
   const CalibrationOptions base = BaseOptions(input);
   Study study{"ablation_optimiser", "Ablation: the optimiser",
               "The paper's downhill simplex (Nelder-Mead, eq. 12) against NLopt's Sbplx and "
               "BOBYQA in every stage of the calibrator, and a global first stage (DIRECT-L over "
               "the search bounds at the coarsest level) before the default local search.",
+              base,
               {}};
   for (const auto& [label, algorithm] :
        {std::pair{"Nelder-Mead", "LN_NELDERMEAD"}, std::pair{"Sbplx", "LN_SBPLX"},
@@ -152,16 +186,17 @@ ExperimentOutput RunOptimiserAblation(const ExperimentInput& input) {
   Variant global{"DIRECT-L + Nelder-Mead", base};
   global.global_evaluations = input.size == ExperimentSize::kQuick ? 30 : 400;
   study.variants.push_back(global);
-  return RunStudy(input, study, base);
+  return study;
 }
 
-ExperimentOutput RunRendererAblation(const ExperimentInput& input) {
+Study RendererStudy(const ExperimentInput& input) {
   const CalibrationOptions base = BaseOptions(input);
   Study study{"ablation_renderer", "Ablation: the renderer",
               "The road map rendered for every evaluation by the z-buffered splat (the default), "
               "with each pixel's intensity blended from the discs of its surface or taken from "
               "the disc whose centre is nearest, or by Embree ray casting of its surface discs "
               "(the reference, slower).",
+              base,
               {}};
   const auto splat_name = [](bool blend) {
     return blend ? std::string("blended splat") : std::string("nearest-centre splat");
@@ -173,10 +208,10 @@ ExperimentOutput RunRendererAblation(const ExperimentInput& input) {
   Variant ray_cast{"ray cast", base};
   ray_cast.options.ray_cast = true;
   study.variants.push_back(ray_cast);
-  return RunStudy(input, study, base);
+  return study;
 }
 
-ExperimentOutput RunImagesAblation(const ExperimentInput& input) {
+Study ImagesStudy(const ExperimentInput& input) {
   CalibrationOptions base = BaseOptions(input);
   const int most = input.size == ExperimentSize::kQuick ? 2 : 5;
   base.selection.choice.count = most;
@@ -184,6 +219,7 @@ ExperimentOutput RunImagesAblation(const ExperimentInput& input) {
               "The first k informative images (utility order), the paper's choice of the K "
               "highest utilities without spacing (often neighbouring frames of one stretch of "
               "road), and K images chosen at random (the paper's last row of Fig. 8).",
+              base,
               {}};
   for (int k = 1; k <= most; ++k) {
     Variant variant{fmt::format("{} spaced", k), base};
@@ -199,7 +235,37 @@ ExperimentOutput RunImagesAblation(const ExperimentInput& input) {
   random.options.selection.choice.random = true;
   random.own_problem = true;
   study.variants.push_back(random);
-  return RunStudy(input, study, base);
+  return study;
+}
+
+}  // namespace
+
+ExperimentOutput RunCostAblation(const ExperimentInput& input) {
+  return RunStudy(input, CostStudy(input));
+}
+std::vector<std::string> CostAblationVariants(const ExperimentInput& input) {
+  return VariantNames(CostStudy(input));
+}
+
+ExperimentOutput RunOptimiserAblation(const ExperimentInput& input) {
+  return RunStudy(input, OptimiserStudy(input));
+}
+std::vector<std::string> OptimiserAblationVariants(const ExperimentInput& input) {
+  return VariantNames(OptimiserStudy(input));
+}
+
+ExperimentOutput RunRendererAblation(const ExperimentInput& input) {
+  return RunStudy(input, RendererStudy(input));
+}
+std::vector<std::string> RendererAblationVariants(const ExperimentInput& input) {
+  return VariantNames(RendererStudy(input));
+}
+
+ExperimentOutput RunImagesAblation(const ExperimentInput& input) {
+  return RunStudy(input, ImagesStudy(input));
+}
+std::vector<std::string> ImagesAblationVariants(const ExperimentInput& input) {
+  return VariantNames(ImagesStudy(input));
 }
 
 }  // namespace roadcalib::experiments

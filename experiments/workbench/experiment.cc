@@ -1,5 +1,8 @@
 #include "experiments/workbench/experiment.h"
 
+#include <algorithm>
+#include <cctype>
+#include <sstream>
 #include <stdexcept>
 
 #include "experiments/workbench/experiments.h"
@@ -16,34 +19,68 @@ std::string ToString(ExperimentSize size) {
   return size == ExperimentSize::kQuick ? "quick" : "full";
 }
 
+std::vector<int> ParseVariantNumbers(const std::string& text) {
+  const auto malformed = [&text]() {
+    return std::invalid_argument("--variants '" + text +
+                                 "' is not a list of variant numbers from 1 (for example 1-4,9)");
+  };
+  const auto number = [&](const std::string& part) {
+    std::size_t used = 0;
+    int value = 0;
+    try {
+      value = std::stoi(part, &used);
+    } catch (const std::logic_error&) {
+      throw malformed();
+    }
+    if (used != part.size() || value < 1 || !std::isdigit(static_cast<unsigned char>(part[0]))) {
+      throw malformed();
+    }
+    return value;
+  };
+  std::vector<int> numbers;
+  std::istringstream parts(text);
+  std::string part;
+  while (std::getline(parts, part, ',')) {
+    const auto dash = part.find('-');
+    const int first = number(part.substr(0, dash));
+    const int last = dash == std::string::npos ? first : number(part.substr(dash + 1));
+    if (last < first) throw malformed();
+    for (int n = first; n <= last; ++n) numbers.push_back(n);
+  }
+  if (numbers.empty() || text.back() == ',') throw malformed();
+  std::sort(numbers.begin(), numbers.end());
+  numbers.erase(std::unique(numbers.begin(), numbers.end()), numbers.end());
+  return numbers;
+}
+
 const std::vector<ExperimentInfo>& Experiments() {
   static const std::vector<ExperimentInfo> experiments = {
       {"accuracy",
        "the default calibration from 20 seeded offsets within 0.3 m / 3 deg, errors against the "
        "truth and the verdict against the accuracy target",
-       false, RunAccuracy},
+       false, RunAccuracy, {}},
       {"sensitivity",
        "cost curves around the optimum per parameter, cost and number of images, informative "
        "and random selection (Fig. 8)",
-       false, RunSensitivity},
+       false, RunSensitivity, {}},
       {"repeatability",
        "calibrations from random offsets within 0.3 m / 3 deg for 1..5 images, error box plots "
        "(Fig. 9)",
-       false, RunRepeatability},
+       false, RunRepeatability, {}},
       {"stereo",
        "left and right cameras calibrated independently, their difference against the baseline "
        "(Table I)",
-       true, RunStereoConsistency},
+       true, RunStereoConsistency, {}},
       {"ablation-costs", "each cost alone and in pairs, the paper's raw forms, the weights", false,
-       RunCostAblation},
+       RunCostAblation, CostAblationVariants},
       {"ablation-optimiser", "Nelder-Mead, Sbplx, BOBYQA, and a global DIRECT-L first stage",
-       false, RunOptimiserAblation},
+       false, RunOptimiserAblation, OptimiserAblationVariants},
       {"ablation-renderer", "splat against Embree ray casting for every evaluation", false,
-       RunRendererAblation},
+       RunRendererAblation, RendererAblationVariants},
       {"ablation-images", "number of images, the paper's unspaced choice, random choice", false,
-       RunImagesAblation},
+       RunImagesAblation, ImagesAblationVariants},
       {"basin", "success rate against the size of the initial offset (0.1..1 m, 1..10 deg)",
-       false, RunBasin},
+       false, RunBasin, {}},
   };
   return experiments;
 }
@@ -53,6 +90,30 @@ const ExperimentInfo* FindExperiment(const std::string& name) {
     if (info.name == name) return &info;
   }
   return nullptr;
+}
+
+void CheckVariantNumbers(const std::string& experiment, const std::vector<std::string>& names,
+                         const std::vector<int>& numbers) {
+  const int count = static_cast<int>(names.size());
+  const bool all_known = std::all_of(numbers.begin(), numbers.end(),
+                                     [count](int n) { return n >= 1 && n <= count; });
+  if (all_known) return;
+  if (names.empty()) {
+    throw std::invalid_argument("--variants chooses among an ablation's variants; " + experiment +
+                                " has none");
+  }
+  std::string listed;
+  for (int v = 0; v < count; ++v) {
+    listed += (v == 0 ? "" : ", ") + std::to_string(v + 1) + " " + names[v];
+  }
+  throw std::invalid_argument("--variants: " + experiment + " has " + std::to_string(count) +
+                              " variants: " + listed);
+}
+
+void CheckVariants(const ExperimentInfo& info, const ExperimentInput& input) {
+  if (input.variants.empty()) return;
+  CheckVariantNumbers(info.name, info.variants ? info.variants(input) : std::vector<std::string>{},
+                      input.variants);
 }
 
 }  // namespace roadcalib::experiments

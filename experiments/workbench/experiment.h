@@ -22,6 +22,10 @@ enum class ExperimentSize { kQuick, kFull };
 ExperimentSize ParseExperimentSize(const std::string& text);  // throws std::invalid_argument
 std::string ToString(ExperimentSize size);
 
+// The command's --variants: numbers from 1 and inclusive ranges, comma-separated ("1-4,9"),
+// sorted and without repeats. Throws std::invalid_argument naming the text when malformed.
+std::vector<int> ParseVariantNumbers(const std::string& text);
+
 struct ExperimentInput {
   const Drive* drive = nullptr;  // the calibrated camera
   // The same drive with the stereo partner as the calibrated camera (Table I needs both);
@@ -34,6 +38,9 @@ struct ExperimentInput {
   // keeps the defaults. Variants of an ablation change their own field on top of it.
   std::function<void(CalibrationOptions*)> tune_options;
   std::string tune_options_source;  // what tune_options applies (the --config file), for the page
+  // An ablation's variants to run, numbered from 1 in the order of its page (docs/experiments.md
+  // lists them); empty: all. Lets a long ablation run in parts, each from the same offsets.
+  std::vector<int> variants;
 };
 
 struct ExperimentOutput {
@@ -49,11 +56,22 @@ struct ExperimentInfo {
   std::string description;
   bool needs_partner = false;
   std::function<ExperimentOutput(const ExperimentInput&)> run;
+  // An ablation's variants for this input's size and options, in the order they run; empty
+  // (no function) for the other experiments.
+  std::function<std::vector<std::string>(const ExperimentInput&)> variants;
 };
 
 // Every experiment, in the order of docs/experiments.md.
 const std::vector<ExperimentInfo>& Experiments();
 // nullptr when no experiment has that name.
 const ExperimentInfo* FindExperiment(const std::string& name);
+
+// Throws std::invalid_argument, listing the experiment's variants with their numbers, when
+// `numbers` (ExperimentInput::variants) holds one outside 1..names.size().
+void CheckVariantNumbers(const std::string& experiment, const std::vector<std::string>& names,
+                         const std::vector<int>& numbers);
+// The same for an experiment and input before any work; any number is refused for an
+// experiment without variants.
+void CheckVariants(const ExperimentInfo& info, const ExperimentInput& input);
 
 }  // namespace roadcalib::experiments

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "tests/app/run_roadcalib.h"
+#include "tests/experiments/experiment_outputs.h"
 #include "tests/render/sim/sim_test_drive.h"
 #include "tests/test_support.h"
 
@@ -57,17 +58,56 @@ TEST(ExperimentCommand, AMissingDriveOrSizeExitsTwo) {
       << result.output;
 }
 
-TEST(ExperimentCommand, RunsTheRendererAblationOnTheDriveGiven) {
+TEST(ExperimentCommand, VariantsOutOfRangeOrForAnExperimentWithoutThemStopItAtOnce) {
+  const auto out = test::ScratchDir("experiment_command_variants");
+  auto result = RunRoadcalib("experiment ablation-renderer --out " + (out / "run").string() +
+                             " --variants 2-4");
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("ablation-renderer has 3 variants: 1 nearest-centre splat"),
+            std::string::npos)
+      << result.output;
+  result = RunRoadcalib("experiment basin --out " + (out / "run").string() + " --variants 1");
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("basin has none"), std::string::npos) << result.output;
+  result = RunRoadcalib("experiment ablation-costs --out " + (out / "run").string() +
+                        " --variants 3-1");
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("--variants '3-1' is not a list"), std::string::npos)
+      << result.output;
+  // Nothing was simulated or written.
+  EXPECT_FALSE(std::filesystem::exists(out / "run"));
+}
+
+TEST(ExperimentCommand, ListsEachAblationsVariantsWithTheirNumbers) {
+  const auto result = RunRoadcalib("experiment --list");
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("   3  ray cast\n"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("  14  k_plane x5\n"), std::string::npos) << result.output;
+}
+
+// Only the variants asked for run (the splat's other rule and the ray caster), and the page says
+// that the others were left out.
+TEST(ExperimentCommand, RunsTheRendererAblationsVariantsAskedForOnTheDriveGiven) {
   const auto& drive = sim::test::CalibrationTestDrive();
   const auto out = test::ScratchDir("experiment_command_renderer");
-  const auto result = RunRoadcalib("experiment ablation-renderer --threads 2 --drive " +
-                                   drive.result.folder.string() + " --out " + out.string());
+  const auto result =
+      RunRoadcalib("experiment ablation-renderer --threads 2 --variants 2-3 --drive " +
+                   drive.result.folder.string() + " --out " + out.string());
   EXPECT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_EQ(result.output.find("variant 1 of 3"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("ablation_renderer, variant 2 of 3 (blended splat)"),
+            std::string::npos)
+      << result.output;
   EXPECT_NE(result.output.find("ablation_renderer, variant 3 of 3 (ray cast)"), std::string::npos)
       << result.output;
   EXPECT_NE(result.output.find("page           "), std::string::npos) << result.output;
-  EXPECT_TRUE(std::filesystem::is_regular_file(out / "ablation_renderer.html"));
-  EXPECT_TRUE(std::filesystem::is_regular_file(out / "ablation_renderer_runs.csv"));
+  const experiments::test::Csv runs = experiments::test::ReadCsv(out / "ablation_renderer_runs.csv");
+  ASSERT_EQ(runs.rows.size(), 2u);
+  EXPECT_EQ(runs.rows[0][runs.Column("group")], "blended splat");
+  EXPECT_EQ(runs.rows[1][runs.Column("group")], "ray cast");
+  EXPECT_NE(experiments::test::ReadText(out / "ablation_renderer.html")
+                .find("Only variants 2, 3 of its 3 are run here"),
+            std::string::npos);
   EXPECT_TRUE(std::filesystem::is_regular_file(out / "ablation_renderer_translation.png"));
 }
 

@@ -85,6 +85,36 @@ TEST(Experiments, EveryNameIsFoundAndUnknownOnesAreNot) {
   EXPECT_THROW(ParseExperimentSize("medium"), std::invalid_argument);
 }
 
+TEST(Experiments, VariantNumbersAreListsOfNumbersAndRanges) {
+  EXPECT_EQ(ParseVariantNumbers("3"), std::vector<int>({3}));
+  EXPECT_EQ(ParseVariantNumbers("9,1-3,2"), std::vector<int>({1, 2, 3, 9}));
+  for (const char* bad : {"", "0", "2-1", "1,", ",1", "1,,2", "a", "1-", "-2", "+2", " 2", "1.5"}) {
+    EXPECT_THROW(ParseVariantNumbers(bad), std::invalid_argument) << "'" << bad << "'";
+  }
+}
+
+TEST(Experiments, VariantsOutsideTheAblationOrOfAnotherExperimentAreRefusedNamingThem) {
+  ExperimentInput input;
+  input.size = ExperimentSize::kFull;
+  input.variants = {1, 3};
+  EXPECT_NO_THROW(CheckVariants(*FindExperiment("ablation-renderer"), input));
+  input.variants = {1, 4};
+  try {
+    CheckVariants(*FindExperiment("ablation-renderer"), input);
+    ADD_FAILURE() << "variant 4 of 3 was accepted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("ablation-renderer has 3 variants: 1 nearest-centre "
+                                             "splat (as configured), 2 blended splat, 3 ray cast"),
+              std::string::npos)
+        << error.what();
+  }
+  // The full size of the images ablation has 1..5 spaced, 5 unspaced and 5 random.
+  EXPECT_EQ(FindExperiment("ablation-images")->variants(input).size(), 7u);
+  input.variants = {1};
+  EXPECT_THROW(CheckVariants(*FindExperiment("accuracy"), input), std::invalid_argument);
+  EXPECT_FALSE(FindExperiment("accuracy")->variants);
+}
+
 TEST(Experiments, AccuracyQuick) {
   const ExperimentOutput output = RunQuick("accuracy", "experiment_accuracy");
   ASSERT_EQ(output.csv.size(), 2u);
