@@ -146,8 +146,9 @@ void AddExperimentCommand(CLI::App* app) {
   command->add_option("--poses", arguments->drive.poses, "KITTI odometry: the poses file");
   command->add_option("--config", arguments->config,
                       "YAML options on top of the size's, as for calibrate (costs, optimizer, images)");
-  command->add_option("--variants", arguments->variants,
-                      "an ablation's variants to run, numbered as --list shows them: 1-4,9 (default: all)");
+  command->add_option(
+      "--variants", arguments->variants,
+      "an ablation's variants to run, numbered as --list shows them: 1-4,9 (default: all)");
   command->add_option("--threads", arguments->threads, "worker threads (default: all cores)")
       ->check(CLI::PositiveNumber);
   command->callback([arguments]() {

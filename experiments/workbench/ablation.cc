@@ -98,18 +98,19 @@ ExperimentOutput RunStudy(const ExperimentInput& input, const Study& study) {
   output.csv = WriteRunCsvs(groups, success, input.out, study.name);
   output.png = WriteErrorBoxPlots(groups, "variant", study.title, input.out, study.name);
 
-  ExperimentPage page(study.title,
-                      study.introduction +
-                          fmt::format(" Drive {}: {} calibrations per variant from the same "
-                                      "random offsets within 0.3 m and 3 deg per axis; errors "
-                                      "against {}. Size: {}.",
-                                      input.drive->name, runs, reference.source,
-                                      ToString(input.size)) +
-                          (chosen.size() == study.variants.size()
-                               ? std::string()
-                               : fmt::format(" Only variants {} of its {} are run here (the "
-                                             "command's --variants).",
-                                             NumberList(chosen), study.variants.size())));
+  std::string introduction =
+      study.introduction +
+      fmt::format(
+          " Drive {}: {} calibrations per variant from the same random offsets within "
+          "0.3 m and 3 deg per axis; errors against {}. Size: {}.",
+          input.drive->name, runs, reference.source, ToString(input.size));
+  if (chosen.size() < study.variants.size()) {
+    introduction += fmt::format(
+        " Only variants {} of its {} are run here (the command's "
+        "--variants).",
+        NumberList(chosen), study.variants.size());
+  }
+  ExperimentPage page(study.title, introduction);
   NoteTunedOptions(input, &page);
   AddRunSections(groups, success, output.png, "variant", output.csv, &page);
   output.html = input.out / (study.name + ".html");
@@ -141,7 +142,8 @@ Variant WithWeight(const std::string& name, const CalibrationOptions& base, doub
 
 Study CostStudy(const ExperimentInput& input) {
   const CalibrationOptions base = BaseOptions(input);
-  Study study{"ablation_costs", "Ablation: costs, their forms and weights",
+  Study study{"ablation_costs",
+              "Ablation: costs, their forms and weights",
               "Each cost of f_sum (eq. 11) alone and in pairs, the paper's raw edge sum and "
               "signed plane sum with its weights k = (2, 500, 0.1) (CostOptions::Paper), and "
               "each default weight divided and multiplied by 5.",
@@ -170,7 +172,8 @@ Study CostStudy(const ExperimentInput& input) {
 
 Study OptimiserStudy(const ExperimentInput& input) {
   const CalibrationOptions base = BaseOptions(input);
-  Study study{"ablation_optimiser", "Ablation: the optimiser",
+  Study study{"ablation_optimiser",
+              "Ablation: the optimiser",
               "The paper's downhill simplex (Nelder-Mead, eq. 12) against NLopt's Sbplx and "
               "BOBYQA in every stage of the calibrator, and a global first stage (DIRECT-L over "
               "the search bounds at the coarsest level) before the default local search.",
@@ -191,7 +194,8 @@ Study OptimiserStudy(const ExperimentInput& input) {
 
 Study RendererStudy(const ExperimentInput& input) {
   const CalibrationOptions base = BaseOptions(input);
-  Study study{"ablation_renderer", "Ablation: the renderer",
+  Study study{"ablation_renderer",
+              "Ablation: the renderer",
               "The road map rendered for every evaluation by the z-buffered splat (the default), "
               "with each pixel's intensity blended from the discs of its surface or taken from "
               "the disc whose centre is nearest, or by Embree ray casting of its surface discs "
@@ -215,7 +219,8 @@ Study ImagesStudy(const ExperimentInput& input) {
   CalibrationOptions base = BaseOptions(input);
   const int most = input.size == ExperimentSize::kQuick ? 2 : 5;
   base.selection.choice.count = most;
-  Study study{"ablation_images", "Ablation: number, spacing and choice of images",
+  Study study{"ablation_images",
+              "Ablation: number, spacing and choice of images",
               "The first k informative images (utility order), the paper's choice of the K "
               "highest utilities without spacing (often neighbouring frames of one stretch of "
               "road), and K images chosen at random (the paper's last row of Fig. 8).",

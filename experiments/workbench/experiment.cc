@@ -58,29 +58,29 @@ const std::vector<ExperimentInfo>& Experiments() {
       {"accuracy",
        "the default calibration from 20 seeded offsets within 0.3 m / 3 deg, errors against the "
        "truth and the verdict against the accuracy target",
-       false, RunAccuracy, {}},
+       false, RunAccuracy, nullptr},
       {"sensitivity",
        "cost curves around the optimum per parameter, cost and number of images, informative "
        "and random selection (Fig. 8)",
-       false, RunSensitivity, {}},
+       false, RunSensitivity, nullptr},
       {"repeatability",
        "calibrations from random offsets within 0.3 m / 3 deg for 1..5 images, error box plots "
        "(Fig. 9)",
-       false, RunRepeatability, {}},
+       false, RunRepeatability, nullptr},
       {"stereo",
        "left and right cameras calibrated independently, their difference against the baseline "
        "(Table I)",
-       true, RunStereoConsistency, {}},
+       true, RunStereoConsistency, nullptr},
       {"ablation-costs", "each cost alone and in pairs, the paper's raw forms, the weights", false,
        RunCostAblation, CostAblationVariants},
-      {"ablation-optimiser", "Nelder-Mead, Sbplx, BOBYQA, and a global DIRECT-L first stage",
-       false, RunOptimiserAblation, OptimiserAblationVariants},
+      {"ablation-optimiser", "Nelder-Mead, Sbplx, BOBYQA, and a global DIRECT-L first stage", false,
+       RunOptimiserAblation, OptimiserAblationVariants},
       {"ablation-renderer", "splat against Embree ray casting for every evaluation", false,
        RunRendererAblation, RendererAblationVariants},
       {"ablation-images", "number of images, the paper's unspaced choice, random choice", false,
        RunImagesAblation, ImagesAblationVariants},
-      {"basin", "success rate against the size of the initial offset (0.1..1 m, 1..10 deg)",
-       false, RunBasin, {}},
+      {"basin", "success rate against the size of the initial offset (0.1..1 m, 1..10 deg)", false,
+       RunBasin, nullptr},
   };
   return experiments;
 }
@@ -95,8 +95,8 @@ const ExperimentInfo* FindExperiment(const std::string& name) {
 void CheckVariantNumbers(const std::string& experiment, const std::vector<std::string>& names,
                          const std::vector<int>& numbers) {
   const int count = static_cast<int>(names.size());
-  const bool all_known = std::all_of(numbers.begin(), numbers.end(),
-                                     [count](int n) { return n >= 1 && n <= count; });
+  const bool all_known =
+      std::all_of(numbers.begin(), numbers.end(), [count](int n) { return n >= 1 && n <= count; });
   if (all_known) return;
   if (names.empty()) {
     throw std::invalid_argument("--variants chooses among an ablation's variants; " + experiment +

@@ -69,8 +69,8 @@ TEST(ExperimentCommand, VariantsOutOfRangeOrForAnExperimentWithoutThemStopItAtOn
   result = RunRoadcalib("experiment basin --out " + (out / "run").string() + " --variants 1");
   EXPECT_EQ(result.exit_code, 2) << result.output;
   EXPECT_NE(result.output.find("basin has none"), std::string::npos) << result.output;
-  result = RunRoadcalib("experiment ablation-costs --out " + (out / "run").string() +
-                        " --variants 3-1");
+  result =
+      RunRoadcalib("experiment ablation-costs --out " + (out / "run").string() + " --variants 3-1");
   EXPECT_EQ(result.exit_code, 2) << result.output;
   EXPECT_NE(result.output.find("--variants '3-1' is not a list"), std::string::npos)
       << result.output;
@@ -101,7 +101,8 @@ TEST(ExperimentCommand, RunsTheRendererAblationsVariantsAskedForOnTheDriveGiven)
   EXPECT_NE(result.output.find("ablation_renderer, variant 3 of 3 (ray cast)"), std::string::npos)
       << result.output;
   EXPECT_NE(result.output.find("page           "), std::string::npos) << result.output;
-  const experiments::test::Csv runs = experiments::test::ReadCsv(out / "ablation_renderer_runs.csv");
+  const experiments::test::Csv runs =
+      experiments::test::ReadCsv(out / "ablation_renderer_runs.csv");
   ASSERT_EQ(runs.rows.size(), 2u);
   EXPECT_EQ(runs.rows[0][runs.Column("group")], "blended splat");
   EXPECT_EQ(runs.rows[1][runs.Column("group")], "ray cast");

@@ -103,8 +103,9 @@ TEST(Experiments, VariantsOutsideTheAblationOrOfAnotherExperimentAreRefusedNamin
     CheckVariants(*FindExperiment("ablation-renderer"), input);
     ADD_FAILURE() << "variant 4 of 3 was accepted";
   } catch (const std::invalid_argument& error) {
-    EXPECT_NE(std::string(error.what()).find("ablation-renderer has 3 variants: 1 nearest-centre "
-                                             "splat (as configured), 2 blended splat, 3 ray cast"),
+    EXPECT_NE(std::string(error.what())
+                  .find("ablation-renderer has 3 variants: 1 nearest-centre "
+                        "splat (as configured), 2 blended splat, 3 ray cast"),
               std::string::npos)
         << error.what();
   }
