@@ -105,7 +105,8 @@ std::vector<Setting> MapSettings(CalibrationOptions* options) {
 }
 
 std::vector<Setting> RenderSettings(CalibrationOptions* options) {
-  return {{"blend", [options](const YamlField& f) { options->splat.blend = f.Flag(); }}};
+  return {{"blend", [options](const YamlField& f) { options->splat.blend = f.Flag(); }},
+          {"ray_cast", [options](const YamlField& f) { options->ray_cast = f.Flag(); }}};
 }
 
 }  // namespace

@@ -34,13 +34,15 @@ TEST(CalibrateCommand, ADriveWhereCalibrationCannotWorkSaysSoAndExitsThree) {
 
 TEST(CalibrateCommand, AConfigurationCanLowerThePathAheadThatTheMapNeeds) {
   // With a LiDAR that sees ahead (KITTI's whole scan), the road an image sees is scanned at once;
-  // the 30 m of driving that a rear-looking LiDAR needs after the image do not apply.
+  // the 30 m of driving that a rear-looking LiDAR needs after the image do not apply. The other
+  // settings (the search's, the ray caster for every render) reach the calibration too.
   const auto& drive = sim::test::StraightTestDrive();
   const auto out = test::ScratchDir("calibrate_command_path_ahead");
   std::ofstream(out / "config.yaml")
       << "map: {min_path_ahead_m: 0}\n"
          "optimizer: {max_evaluations_per_level: 5, translation_bound_m: 1.2,\n"
-         "            rotation_bound_deg: 9, along_road_probe: false}\n";
+         "            rotation_bound_deg: 9, along_road_probe: false}\n"
+         "render: {ray_cast: true}\n";
   const auto result = RunRoadcalib("calibrate " + drive.result.folder.string() + " --out " +
                                    out.string() + " --no-sweep --config " +
                                    (out / "config.yaml").string());
@@ -54,6 +56,7 @@ TEST(CalibrateCommand, AConfigurationCanLowerThePathAheadThatTheMapNeeds) {
   EXPECT_DOUBLE_EQ(optimizer["lower"][2].get<double>(), -1.2);
   EXPECT_NEAR(optimizer["upper"][5].get<double>(), 9.0 * M_PI / 180.0, 1e-12);
   EXPECT_FALSE(optimizer["along_road_probe"].get<bool>());
+  EXPECT_TRUE(json["configuration"]["render"]["ray_cast"].get<bool>());
 }
 
 TEST(CalibrateCommand, CalibratesASimulatedDriveAndWritesTheResult) {
@@ -108,7 +111,7 @@ TEST(CalibrateCommand, BadArgumentsExitWithStatusTwo) {
   expect_config_error("render: {blend: often}\n", "field 'render.blend': expected true or false");
   // A misspelt key is an error, not a setting silently left at its default.
   expect_config_error("render: {blnd: true}\n",
-                      "unknown field 'render.blnd' (expected one of: blend)");
+                      "unknown field 'render.blnd' (expected one of: blend, ray_cast)");
   expect_config_error("image: 3\n", "unknown field 'image'");
 }
 
