@@ -105,10 +105,10 @@ ExperimentOutput RunStudy(const ExperimentInput& input, const Study& study) {
           "0.3 m and 3 deg per axis; errors against {}. Size: {}.",
           input.drive->name, runs, reference.source, ToString(input.size));
   if (chosen.size() < study.variants.size()) {
-    introduction += fmt::format(
-        " Only variants {} of its {} are run here (the command's "
-        "--variants).",
-        NumberList(chosen), study.variants.size());
+    const bool one = chosen.size() == 1;
+    introduction +=
+        fmt::format(" Only variant{} {} of its {} {} run here (the command's --variants).",
+                    one ? "" : "s", NumberList(chosen), study.variants.size(), one ? "is" : "are");
   }
   ExperimentPage page(study.title, introduction);
   NoteTunedOptions(input, &page);
