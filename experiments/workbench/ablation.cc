@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <stdexcept>
 
 #include "experiments/workbench/experiments.h"
 #include "experiments/workbench/run_table.h"
