@@ -38,8 +38,8 @@ struct ExperimentInput {
   // keeps the defaults. Variants of an ablation change their own field on top of it.
   std::function<void(CalibrationOptions*)> tune_options;
   std::string tune_options_source;  // what tune_options applies (the --config file), for the page
-  // An ablation's variants to run, numbered from 1 in the order of its page (docs/experiments.md
-  // lists them); empty: all. Lets a long ablation run in parts, each from the same offsets.
+  // An ablation's variants to run, numbered from 1 in the order they run (`roadcalib experiment
+  // --list` shows them); empty: all. Lets a long ablation run in parts, each from the same offsets.
   std::vector<int> variants;
 };
 
