@@ -20,9 +20,13 @@ std::string ToString(ExperimentSize size) {
 }
 
 std::vector<int> ParseVariantNumbers(const std::string& text) {
+  // No ablation has anywhere near this many variants; the cap keeps a range such as
+  // 1-2000000000 from being expanded into billions of numbers before it is checked.
+  constexpr int kLargestVariantNumber = 999;
   const auto malformed = [&text]() {
     return std::invalid_argument("--variants '" + text +
-                                 "' is not a list of variant numbers from 1 (for example 1-4,9)");
+                                 "' is not a list of variant numbers from 1 to " +
+                                 std::to_string(kLargestVariantNumber) + " (for example 1-4,9)");
   };
   const auto number = [&](const std::string& part) {
     std::size_t used = 0;
@@ -32,7 +36,8 @@ std::vector<int> ParseVariantNumbers(const std::string& text) {
     } catch (const std::logic_error&) {
       throw malformed();
     }
-    if (used != part.size() || value < 1 || !std::isdigit(static_cast<unsigned char>(part[0]))) {
+    if (used != part.size() || value < 1 || value > kLargestVariantNumber ||
+        !std::isdigit(static_cast<unsigned char>(part[0]))) {
       throw malformed();
     }
     return value;

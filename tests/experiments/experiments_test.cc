@@ -88,7 +88,10 @@ TEST(Experiments, EveryNameIsFoundAndUnknownOnesAreNot) {
 TEST(Experiments, VariantNumbersAreListsOfNumbersAndRanges) {
   EXPECT_EQ(ParseVariantNumbers("3"), std::vector<int>({3}));
   EXPECT_EQ(ParseVariantNumbers("9,1-3,2"), std::vector<int>({1, 2, 3, 9}));
-  for (const char* bad : {"", "0", "2-1", "1,", ",1", "1,,2", "a", "1-", "-2", "+2", " 2", "1.5"}) {
+  EXPECT_EQ(ParseVariantNumbers("998-999"), std::vector<int>({998, 999}));
+  // Numbers past the cap are refused before a range is expanded, huge or not.
+  for (const char* bad : {"", "0", "2-1", "1,", ",1", "1,,2", "a", "1-", "-2", "+2", " 2", "1.5",
+                          "1000", "1-2000000000", "99999999999"}) {
     EXPECT_THROW(ParseVariantNumbers(bad), std::invalid_argument) << "'" << bad << "'";
   }
 }
