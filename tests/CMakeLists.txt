@@ -141,6 +141,7 @@ roadcalib_add_test_program(experiments_tests
     experiments/experiments_test.cc
     experiments/experiment_outputs.cc
     experiments/output_test.cc
+    experiments/merge_runs_test.cc
     experiments/box_plot_test.cc
     experiments/experiment_command_test.cc
     app/run_roadcalib.cc

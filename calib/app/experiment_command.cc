@@ -11,6 +11,7 @@
 #include "calib/app/options_file.h"
 #include "calib/app/terminal_progress.h"
 #include "experiments/workbench/experiment.h"
+#include "experiments/workbench/merge_runs.h"
 #include "experiments/workbench/workbench.h"
 
 namespace roadcalib::app {
@@ -25,6 +26,7 @@ struct ExperimentArguments {
   std::string variants;  // an ablation's variant numbers, "1-4,9" (empty: all)
   int threads = 0;       // 0: all cores
   bool list = false;
+  std::vector<std::string> merge;  // experiment output folders to merge into --out
 };
 
 std::string ExperimentNames() {
@@ -40,7 +42,30 @@ int PartnerCamera(int camera, DriveFormat format) {
   return format == DriveFormat::kNative ? 1 - camera : camera ^ 1;
 }
 
+void PrintOutput(const experiments::ExperimentOutput& output) {
+  for (const std::string& line : output.summary) fmt::print("  {}\n", line);
+  fmt::print("took           {:.1f} s\n", output.seconds);
+  fmt::print("page           {}\n", output.html.string());
+  for (const auto& csv : output.csv) fmt::print("data           {}\n", csv.string());
+}
+
+int MergeExperimentParts(const ExperimentArguments& arguments) {
+  if (!arguments.name.empty() || !arguments.drive.folder.empty() || !arguments.config.empty() ||
+      !arguments.variants.empty()) {
+    throw std::invalid_argument(
+        "--merge reads finished runs: it takes no experiment NAME, --drive, --config or "
+        "--variants");
+  }
+  if (arguments.out.empty()) throw std::invalid_argument("--out DIR is required");
+  std::vector<std::filesystem::path> folders(arguments.merge.begin(), arguments.merge.end());
+  const experiments::ExperimentOutput output = experiments::MergeRuns(folders, arguments.out);
+  fmt::print("merged         {} parts\n", folders.size());
+  PrintOutput(output);
+  return 0;
+}
+
 int RunExperiment(const ExperimentArguments& arguments) {
+  if (!arguments.merge.empty()) return MergeExperimentParts(arguments);
   if (arguments.list) {
     for (const experiments::ExperimentInfo& info : experiments::Experiments()) {
       fmt::print("{:20} {}\n", info.name, info.description);
@@ -112,10 +137,7 @@ int RunExperiment(const ExperimentArguments& arguments) {
 
   fmt::print("experiment     {} ({}) on {}\n", info->name, ToString(size), drive.name);
   if (!arguments.config.empty()) fmt::print("options        {}\n", arguments.config);
-  for (const std::string& line : output.summary) fmt::print("  {}\n", line);
-  fmt::print("took           {:.1f} s\n", output.seconds);
-  fmt::print("page           {}\n", output.html.string());
-  for (const auto& csv : output.csv) fmt::print("data           {}\n", csv.string());
+  PrintOutput(output);
   return 0;
 }
 
@@ -129,6 +151,9 @@ void AddExperimentCommand(CLI::App* app) {
       "its CSV data and HTML page");
   command->add_option("NAME", arguments->name, "experiment name (--list shows them)");
   command->add_flag("--list", arguments->list, "list the experiments and exit");
+  command->add_option("--merge", arguments->merge,
+                      "experiment output folders (parts run with --variants) to merge into one "
+                      "page in --out");
   command->add_option("--out", arguments->out, "output folder");
   command->add_option("--size", arguments->size, "quick (smoke test) or full (the paper's size)")
       ->capture_default_str();

@@ -6,6 +6,7 @@ roadcalib_add_library(roadcalib_experiments SOURCES
   accuracy.cc
   basin.cc
   experiment.cc
+  merge_runs.cc
   output.cc
   repeatability.cc
   run_table.cc

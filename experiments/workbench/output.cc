@@ -3,8 +3,10 @@
 #include <fmt/core.h>
 
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
+#include "calib/io/input_error.h"
 #include "report/html.h"
 
 namespace roadcalib::experiments {
@@ -55,6 +57,56 @@ void CsvTable::Write(const std::filesystem::path& file) const {
   WriteText(text, file);
 }
 
+std::vector<std::vector<std::string>> ReadCsvRows(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file, "cannot be read");
+  std::ostringstream whole;
+  whole << in.rdbuf();
+  const std::string text = whole.str();
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> row;
+  std::string cell;
+  bool quoted = false;
+  bool row_started = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (quoted) {
+      if (c != '"') {
+        cell += c;
+      } else if (i + 1 < text.size() && text[i + 1] == '"') {
+        cell += '"';
+        ++i;
+      } else {
+        quoted = false;
+      }
+    } else if (c == '"') {
+      quoted = row_started = true;
+    } else if (c == ',') {
+      row.push_back(std::move(cell));
+      cell.clear();
+      row_started = true;
+    } else if (c == '\n' || c == '\r') {
+      if (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
+      if (row_started || !cell.empty()) {
+        row.push_back(std::move(cell));
+        rows.push_back(std::move(row));
+      }
+      cell.clear();
+      row.clear();
+      row_started = false;
+    } else {
+      cell += c;
+      row_started = true;
+    }
+  }
+  if (quoted) throw InputError(file, "a quoted cell is not closed before the end of the file");
+  if (row_started || !cell.empty()) {
+    row.push_back(std::move(cell));
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
 ExperimentPage::ExperimentPage(const std::string& title, const std::string& introduction)
     : title_(title) {
   body_ += "<h1>" + HtmlEscape(title) + "</h1>\n";
@@ -67,6 +119,14 @@ void ExperimentPage::Section(const std::string& heading) {
 
 void ExperimentPage::Paragraph(const std::string& text) {
   body_ += "<p>" + HtmlEscape(text) + "</p>\n";
+}
+
+void ExperimentPage::Links(const std::vector<std::pair<std::string, std::string>>& text_and_href) {
+  body_ += "<ul>\n";
+  for (const auto& [text, href] : text_and_href) {
+    body_ += "<li><a href=\"" + HtmlEscape(href) + "\">" + HtmlEscape(text) + "</a></li>\n";
+  }
+  body_ += "</ul>\n";
 }
 
 void ExperimentPage::Figure(const std::string& png, const std::string& caption) {
@@ -89,12 +149,11 @@ void ExperimentPage::Table(const std::vector<std::string>& header,
 
 void ExperimentPage::DataFiles(const std::vector<std::filesystem::path>& csv) {
   Section("Data");
-  body_ += "<ul>\n";
+  std::vector<std::pair<std::string, std::string>> links;
   for (const std::filesystem::path& file : csv) {
-    const std::string name = file.filename().string();
-    body_ += "<li><a href=\"" + HtmlEscape(name) + "\">" + HtmlEscape(name) + "</a></li>\n";
+    links.emplace_back(file.filename().string(), file.filename().string());
   }
-  body_ += "</ul>\n";
+  Links(links);
 }
 
 void ExperimentPage::Write(const std::filesystem::path& html) const {

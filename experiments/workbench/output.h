@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace roadcalib::experiments {
@@ -19,6 +20,7 @@ class CsvTable {
   // Throws std::invalid_argument when the row's width differs from the header's.
   void AddRow(std::vector<std::string> row);
   std::size_t rows() const { return rows_.size(); }
+  const std::vector<std::string>& header() const { return header_; }
   // Writes the header and the rows; throws std::runtime_error naming the file on failure.
   void Write(const std::filesystem::path& file) const;
 
@@ -27,11 +29,16 @@ class CsvTable {
   std::vector<std::vector<std::string>> rows_;
 };
 
+// Reads a CSV file as CsvTable writes it (RFC 4180 quoting): its rows, the header first. Throws
+// roadcalib::InputError naming the file when it is missing or a quoted cell is not closed.
+std::vector<std::vector<std::string>> ReadCsvRows(const std::filesystem::path& file);
+
 class ExperimentPage {
  public:
   ExperimentPage(const std::string& title, const std::string& introduction);
   void Section(const std::string& heading);
   void Paragraph(const std::string& text);  // escaped
+  void Links(const std::vector<std::pair<std::string, std::string>>& text_and_href);  // a list
   // `png` is a file name in the page's folder.
   void Figure(const std::string& png, const std::string& caption);
   void Table(const std::vector<std::string>& header,

@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstdlib>
 
+#include "calib/io/input_error.h"
 #include "report/plots/box_plot.h"
 
 namespace roadcalib::experiments {
@@ -26,6 +28,28 @@ std::vector<double> RotationErrorsDeg(const RunGroup& group) {
 // A per-axis value in metres or degrees.
 double AxisValue(const Vector6d& v, int axis) { return axis < 3 ? v[axis] : v[axis] * kRadToDeg; }
 std::string AxisUnit(int axis) { return axis < 3 ? "_m" : "_deg"; }
+
+// The inverse of AxisValue.
+double AxisFromCsv(double value, int axis) { return axis < 3 ? value : value * kDegToRad; }
+
+CalibrationResult::Status StatusFromCsv(const std::string& text, const std::string& where) {
+  for (const auto status :
+       {CalibrationResult::Status::kConverged, CalibrationResult::Status::kNotConverged,
+        CalibrationResult::Status::kFailed}) {
+    if (ToString(status) == text) return status;
+  }
+  throw std::invalid_argument(where + ": status '" + text +
+                              "' is none of converged, not converged, failed");
+}
+
+double NumberFromCsv(const std::string& text, const std::string& where) {
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size()) {
+    throw std::invalid_argument(where + ": '" + text + "' is not a number");
+  }
+  return value;
+}
 
 // What the summary says of one group.
 struct GroupStats {
@@ -87,6 +111,65 @@ CsvTable RunsCsv(const std::vector<RunGroup>& groups) {
     }
   }
   return table;
+}
+
+std::vector<RunGroup> ReadRunsCsv(const std::filesystem::path& file) {
+  const std::vector<std::vector<std::string>> rows = ReadCsvRows(file);
+  const std::vector<std::string> header = RunsCsv({}).header();
+  if (rows.empty() || rows[0] != header) {
+    throw InputError(file, "line 1: not the header of an experiment's runs (group,run,seed,...)");
+  }
+  std::vector<RunGroup> groups;
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    const std::vector<std::string>& row = rows[r];
+    const std::string line = fmt::format("line {}", r + 1);
+    if (row.size() != header.size()) {
+      throw InputError(file,
+                       fmt::format("{}: {} cells for {} columns", line, row.size(), header.size()));
+    }
+    try {
+      std::size_t c = 0;
+      const std::string& label = row[c++];
+      ++c;  // the run's number within its group, rewritten on output
+      RunRecord run;
+      const double seed = NumberFromCsv(row[c], line + ", column " + header[c]);
+      if (seed < 0.0 || seed != static_cast<double>(static_cast<std::uint64_t>(seed))) {
+        throw std::invalid_argument(line + ": seed '" + row[c] + "' is not a whole number");
+      }
+      run.seed = static_cast<std::uint64_t>(seed);
+      ++c;
+      const auto next = [&]() {
+        const double value = NumberFromCsv(row[c], line + ", column " + header[c]);
+        ++c;
+        return value;
+      };
+      for (int a = 0; a < 6; ++a) run.offset[a] = AxisFromCsv(next(), a);
+      run.status = StatusFromCsv(row[c], line);
+      ++c;
+      run.initial_error.translation_m = next();
+      run.initial_error.rotation_rad = next() * kDegToRad;
+      run.error.translation_m = next();
+      run.error.rotation_rad = next() * kDegToRad;
+      for (int a = 0; a < 6; ++a) run.error.per_axis[a] = AxisFromCsv(next(), a);
+      run.evaluations = static_cast<int>(next());
+      run.final_cost = next();
+      run.seconds = next();
+      if (groups.empty() || groups.back().label != label) {
+        for (const RunGroup& group : groups) {
+          if (group.label == label) {
+            throw std::invalid_argument(line + ": group '" + label +
+                                        "' again after other groups' runs");
+          }
+        }
+        groups.push_back({label, {}});
+      }
+      groups.back().runs.push_back(run);
+    } catch (const std::invalid_argument& error) {
+      throw InputError(file, error.what());
+    }
+  }
+  if (groups.empty()) throw InputError(file, "holds no runs, only the header");
+  return groups;
 }
 
 std::vector<std::string> SummaryHeader() {

@@ -18,6 +18,10 @@ struct RunGroup {
 
 // Every run: group, seed, initial offset, status, errors (total and per axis), evaluations, time.
 CsvTable RunsCsv(const std::vector<RunGroup>& groups);
+// The groups of a file RunsCsv wrote, in the file's order (the angles back in radians). Throws
+// roadcalib::InputError naming the file and line when the header is not RunsCsv's or a cell is
+// not a number or a status where RunsCsv writes one.
+std::vector<RunGroup> ReadRunsCsv(const std::filesystem::path& file);
 // Per group: runs, success rate, median / quartiles / maximum of both errors, mean time.
 CsvTable SummaryCsv(const std::vector<RunGroup>& groups, const SuccessCriterion& success);
 // The same summary as rows of the CSV (every digit).

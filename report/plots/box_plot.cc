@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "report/plots/offscreen_context.h"
@@ -131,16 +132,16 @@ BoxStatistics ComputeBoxStatistics(std::vector<double> values) {
 
 bool OutliersDwarfTheBoxes(const BoxPlot& plot, double factor) {
   double largest = 0.0;
-  double highest_box = 0.0;
+  double lowest_box = std::numeric_limits<double>::infinity();
   for (const BoxGroup& group : plot.groups) {
     if (group.values.empty()) continue;
     for (double v : group.values) {
       if (!(v > 0.0)) return false;
       largest = std::max(largest, v);
     }
-    highest_box = std::max(highest_box, ComputeBoxStatistics(group.values).q3);
+    lowest_box = std::min(lowest_box, ComputeBoxStatistics(group.values).q3);
   }
-  return largest > factor * highest_box;
+  return largest > factor * lowest_box;
 }
 
 std::string BoxPlot::Problem() const {

@@ -44,9 +44,10 @@ struct BoxStatistics {
 BoxStatistics ComputeBoxStatistics(std::vector<double> values);
 
 // Whether the boxes need a logarithmic y axis to be seen: every value is positive and the
-// largest is more than `factor` times every box's top (75th percentile); one run that failed by
-// 30 cm among runs within 1 cm squashes every box into the bottom pixels of a linear axis.
-bool OutliersDwarfTheBoxes(const BoxPlot& plot, double factor = 10.0);
+// largest is more than `factor` times some box's top (75th percentile). One run that failed by
+// 30 cm among runs within 1 cm squashes every box into the bottom pixels of a linear axis, and
+// a cost that fails on its own (an ablation's variant 30 cm off) squashes the others' boxes.
+bool OutliersDwarfTheBoxes(const BoxPlot& plot, double factor = 20.0);
 
 // Writes one chart. Throws std::invalid_argument naming the field for a plot that fails Check(),
 // std::runtime_error when rendering or writing `png` fails.

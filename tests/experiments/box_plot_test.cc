@@ -33,10 +33,19 @@ TEST(BoxPlot, OneFarOutlierAsksForALogarithmicAxis) {
   EXPECT_FALSE(OutliersDwarfTheBoxes(plot));
   plot.groups[1].values.push_back(0.30);  // one run 30 cm off, an outlier of group 2
   EXPECT_TRUE(OutliersDwarfTheBoxes(plot));
-  plot.groups[1].values.back() = 0.08;  // an outlier, but less than ten times the boxes' tops
+  plot.groups[1].values.back() = 0.08;  // an outlier, but under 20 times the lower box's top
   EXPECT_FALSE(OutliersDwarfTheBoxes(plot));
   plot.groups[1].values.back() = 0.30;
   plot.groups[0].values.push_back(0.0);  // an exact zero cannot go on a logarithmic axis
+  EXPECT_FALSE(OutliersDwarfTheBoxes(plot));
+}
+
+TEST(BoxPlot, AGroupFarAboveTheOthersAsksForALogarithmicAxis) {
+  BoxPlot plot;
+  // An ablation: the default within a centimetre, a cost alone 15 to 40 cm off, no outliers.
+  plot.groups = {{"all", {0.002, 0.004, 0.005, 0.006}}, {"edge", {0.15, 0.22, 0.30, 0.40}}};
+  EXPECT_TRUE(OutliersDwarfTheBoxes(plot));
+  plot.groups[1].values = {0.02, 0.03, 0.04, 0.05};  // within ten times: both boxes readable
   EXPECT_FALSE(OutliersDwarfTheBoxes(plot));
 }
 

@@ -87,7 +87,7 @@ TEST(ExperimentCommand, ListsEachAblationsVariantsWithTheirNumbers) {
 
 // Only the variants asked for run (the splat's other rule and the ray caster), and the page says
 // that the others were left out.
-TEST(ExperimentCommand, RunsTheRendererAblationsVariantsAskedForOnTheDriveGiven) {
+TEST(ExperimentCommand, RunsTheRendererAblationsVariantsAskedForAndMergesThemWithAnotherPart) {
   const auto& drive = sim::test::CalibrationTestDrive();
   const auto out = test::ScratchDir("experiment_command_renderer");
   const auto result =
@@ -110,6 +110,40 @@ TEST(ExperimentCommand, RunsTheRendererAblationsVariantsAskedForOnTheDriveGiven)
                 .find("Only variants 2, 3 of its 3 are run here"),
             std::string::npos);
   EXPECT_TRUE(std::filesystem::is_regular_file(out / "ablation_renderer_translation.png"));
+
+  // A second part from the same offsets (this one's runs under other labels), merged with it
+  // into one page.
+  const auto part = test::ScratchDir("experiment_command_renderer_part");
+  std::string text = experiments::test::ReadText(out / "ablation_renderer_runs.csv");
+  for (const std::string label : {"blended splat,", "ray cast,"}) {
+    text.replace(text.find(label), label.size() - 1, label.substr(0, label.size() - 1) + " again");
+  }
+  std::ofstream(part / "ablation_renderer_runs.csv") << text;
+  const auto merged = test::ScratchDir("experiment_command_renderer_merged");
+  const auto merge = RunRoadcalib("experiment --merge " + out.string() + " " + part.string() +
+                                  " --out " + merged.string());
+  EXPECT_EQ(merge.exit_code, 0) << merge.output;
+  EXPECT_NE(merge.output.find("merged         2 parts"), std::string::npos) << merge.output;
+  EXPECT_NE(merge.output.find("ray cast again: median error"), std::string::npos) << merge.output;
+  const experiments::test::Csv all =
+      experiments::test::ReadCsv(merged / "ablation_renderer_runs.csv");
+  ASSERT_EQ(all.rows.size(), 4u);
+  EXPECT_EQ(all.rows[1][all.Column("group")], "ray cast");
+  EXPECT_EQ(all.rows[3][all.Column("group")], "ray cast again");
+  EXPECT_EQ(all.rows[3][all.Column("translation_error_m")],
+            all.rows[1][all.Column("translation_error_m")]);
+  EXPECT_TRUE(std::filesystem::is_regular_file(merged / "ablation_renderer.html"));
+  // Merging reads finished runs: an experiment's name (or --drive, --config, --variants) with it
+  // is refused, and so is a part twice.
+  const auto twice = RunRoadcalib("experiment ablation-costs --merge " + out.string() + " " +
+                                  part.string() + " --out " + (merged / "x").string());
+  EXPECT_EQ(twice.exit_code, 2) << twice.output;
+  EXPECT_NE(twice.output.find("it takes no experiment NAME"), std::string::npos) << twice.output;
+  const auto same = RunRoadcalib("experiment --merge " + out.string() + " " + out.string() +
+                                 " --out " + (merged / "x").string());
+  EXPECT_EQ(same.exit_code, 2) << same.output;
+  EXPECT_NE(same.output.find("group 'blended splat' is also in"), std::string::npos) << same.output;
+  EXPECT_FALSE(std::filesystem::exists(merged / "x"));
 }
 
 }  // namespace

@@ -1,0 +1,130 @@
+#include "experiments/workbench/merge_runs.h"
+
+#include <fmt/core.h>
+
+#include <chrono>
+#include <map>
+
+#include "calib/io/input_error.h"
+#include "experiments/workbench/run_table.h"
+
+namespace roadcalib::experiments {
+namespace {
+
+constexpr const char* kRunsSuffix = "_runs.csv";
+
+struct Part {
+  std::filesystem::path folder;
+  std::filesystem::path runs_csv;
+  std::string prefix;  // the experiment's file prefix, e.g. "ablation_costs"
+  std::vector<RunGroup> groups;
+};
+
+Part ReadPart(const std::filesystem::path& folder) {
+  if (!std::filesystem::is_directory(folder)) throw InputError(folder, "is not a folder");
+  Part part{folder, {}, {}, {}};
+  std::vector<std::filesystem::path> found;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    const std::string name = entry.path().filename().string();
+    const std::size_t suffix = std::string(kRunsSuffix).size();
+    if (name.size() > suffix && name.compare(name.size() - suffix, suffix, kRunsSuffix) == 0) {
+      found.push_back(entry.path());
+    }
+  }
+  if (found.size() != 1) {
+    throw InputError(folder, fmt::format("holds {} files named PREFIX{}; an experiment's output "
+                                         "folder holds one",
+                                         found.size(), kRunsSuffix));
+  }
+  part.runs_csv = found[0];
+  const std::string name = part.runs_csv.filename().string();
+  part.prefix = name.substr(0, name.size() - std::string(kRunsSuffix).size());
+  part.groups = ReadRunsCsv(part.runs_csv);
+  return part;
+}
+
+// The parts' runs must have started from the same offset per seed (UniformOffsets' seeded
+// draws), else their errors do not compare run by run.
+void CheckSameStarts(const std::vector<Part>& parts) {
+  struct Start {
+    Vector6d offset;
+    std::filesystem::path file;
+  };
+  std::map<std::uint64_t, Start> starts;
+  std::map<std::string, std::filesystem::path> labels;
+  for (const Part& part : parts) {
+    for (const RunGroup& group : part.groups) {
+      const auto [label, fresh] = labels.emplace(group.label, part.runs_csv);
+      if (!fresh) {
+        throw InputError(part.runs_csv, "group '" + group.label + "' is also in " +
+                                            label->second.string() + "; merge it once");
+      }
+      for (const RunRecord& run : group.runs) {
+        const auto [start, first] = starts.emplace(run.seed, Start{run.offset, part.runs_csv});
+        // The CSV's 9 significant digits of the same offset read back to the same numbers.
+        if (!first && (start->second.offset - run.offset).cwiseAbs().maxCoeff() > 1e-9) {
+          throw InputError(part.runs_csv,
+                           fmt::format("group '{}': the run of seed {} started from another "
+                                       "offset than {}'s; the parts did not start from the "
+                                       "same offsets and do not compare run by run",
+                                       group.label, run.seed, start->second.file.string()));
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+ExperimentOutput MergeRuns(const std::vector<std::filesystem::path>& folders,
+                           const std::filesystem::path& out) {
+  const auto begin = std::chrono::steady_clock::now();
+  if (folders.size() < 2) {
+    throw std::invalid_argument("merging needs at least two experiment output folders");
+  }
+  std::vector<Part> parts;
+  for (const std::filesystem::path& folder : folders) parts.push_back(ReadPart(folder));
+  CheckSameStarts(parts);
+
+  std::string prefix = parts[0].prefix;
+  std::vector<RunGroup> groups;
+  for (const Part& part : parts) {
+    if (part.prefix != prefix) prefix = "merged";
+    groups.insert(groups.end(), part.groups.begin(), part.groups.end());
+  }
+
+  ExperimentOutput output;
+  const SuccessCriterion success;
+  output.csv = WriteRunCsvs(groups, success, out, prefix);
+  const std::string title =
+      prefix == "merged" ? fmt::format("Runs merged from {} parts", parts.size())
+                         : fmt::format("{}: runs merged from {} parts", prefix, parts.size());
+  output.png = WriteErrorBoxPlots(groups, "group", title, out, prefix);
+  ExperimentPage page(title,
+                      "The groups of these experiment output folders, in this order, from the "
+                      "same seeded offsets; each part's page says its drive, reference and "
+                      "size.");
+  std::vector<std::pair<std::string, std::string>> links;
+  const std::filesystem::path absolute_out = std::filesystem::absolute(out);
+  for (const Part& part : parts) {
+    std::string labels;
+    for (const RunGroup& group : part.groups) labels += (labels.empty() ? "" : ", ") + group.label;
+    std::filesystem::path page_file = part.folder / (part.prefix + ".html");
+    if (!std::filesystem::exists(page_file)) page_file = part.runs_csv;  // only its data left
+    links.emplace_back(
+        fmt::format("{} ({})", part.folder.string(), labels),
+        std::filesystem::absolute(page_file).lexically_relative(absolute_out).string());
+  }
+  page.Links(links);
+  AddRunSections(groups, success, output.png, "group", output.csv, &page);
+  output.html = out / (prefix + ".html");
+  page.Write(output.html);
+  for (const auto& row : SummaryRows(groups, success)) {
+    output.summary.push_back(
+        fmt::format("{}: median error {} m, {} deg, success {}", row[0], row[3], row[7], row[2]));
+  }
+  output.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  return output;
+}
+
+}  // namespace roadcalib::experiments
