@@ -44,8 +44,8 @@ Part ReadPart(const std::filesystem::path& folder) {
 }
 
 // The parts' runs must have started from the same offset per seed (UniformOffsets' seeded
-// draws), else their errors do not compare run by run.
-void CheckSameStarts(const std::vector<Part>& parts) {
+// draws), else their errors do not compare run by run; and a group may be in one part only.
+void CheckComparable(const std::vector<Part>& parts) {
   struct Start {
     Vector6d offset;
     std::filesystem::path file;
@@ -84,7 +84,7 @@ ExperimentOutput MergeRuns(const std::vector<std::filesystem::path>& folders,
   }
   std::vector<Part> parts;
   for (const std::filesystem::path& folder : folders) parts.push_back(ReadPart(folder));
-  CheckSameStarts(parts);
+  CheckComparable(parts);
 
   std::string prefix = parts[0].prefix;
   std::vector<RunGroup> groups;
