@@ -64,7 +64,9 @@ CostBreakdown CostsAt(const CalibrationProblem& problem, const CalibrationOption
 // The paper's Fig. 8 around delta: each parameter alone over +-range at the final level, into
 // result->sweeps (replaced) and result->uncertainty: per axis, the mean half-width at which f_sum
 // has risen by options.sweep.rise above the optimum. Returns f_sum at delta and sets *lowest to
-// the lowest sample (delta itself when none is lower).
+// the lowest sample within the search bounds (delta itself when none is lower). A sample beyond
+// the bounds is drawn but cannot restart the search, which is confined to them: an optimum on a
+// bound (the paper's signed plane sum runs there) has samples past it.
 double SweepCosts(const CalibrationProblem& problem, const Eigen::Isometry3d& initial_T_cam_vehicle,
                   const Vector6d& delta, const CalibrationOptions& options,
                   const CalibrationCallbacks& callbacks, CalibrationResult* result,
@@ -93,7 +95,9 @@ double SweepCosts(const CalibrationProblem& problem, const Eigen::Isometry3d& in
       const CostBreakdown costs = objective.Evaluate(PerturbExtrinsic(initial_T_cam_vehicle, x));
       sweep.offsets.push_back(range * k / n);
       sweep.total.push_back(costs.total);
-      if (k != 0 && costs.total < lowest_total) {
+      const bool within_bounds = (x - options.minimizer.lower).minCoeff() >= 0 &&
+                                 (options.minimizer.upper - x).minCoeff() >= 0;
+      if (k != 0 && within_bounds && costs.total < lowest_total) {
         lowest_total = costs.total;
         *lowest = x;
       }

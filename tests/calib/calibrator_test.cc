@@ -154,6 +154,36 @@ TEST(Calibrator, ACostCurveSampleBelowTheOptimumRestartsTheSearchFromIt) {
             1.5);
 }
 
+TEST(Calibrator, ACostCurveSampleBeyondTheSearchBoundsDoesNotRestartTheSearch) {
+  // As above, but the search may turn only 0.5 degree from the start and not move: every
+  // sample, among them the yaw curve's lowest (the truth, 2 degrees back), lies beyond the
+  // bounds. They are drawn, but the search does not start again from one (NLopt refuses a start
+  // outside the bounds: the paper's forms, whose optimum lies on a bound, ended `calibrate`
+  // with that error).
+  const Drive& drive = sim::test::CalibrationTestDrive().drive;
+  CalibrationOptions options = StalledSearchOptions();
+  options.sweep.range_rad = 3.0 / kRadToDeg;
+  options.along_road_probe = false;
+  const Vector6d bound =
+      (Vector6d() << 0, 0, 0, 0.5 / kRadToDeg, 0.5 / kRadToDeg, 0.5 / kRadToDeg).finished();
+  options.minimizer.lower = -bound;
+  options.minimizer.upper = bound;
+  const CalibrationProblem problem(drive, options);
+  const Eigen::Isometry3d start = PerturbExtrinsic(
+      *drive.ground_truth_T_cam_vehicle, (Vector6d() << 0, 0, 0, 0, 0, 2.0 / kRadToDeg).finished());
+
+  const CalibrationResult result = Calibrate(problem, start, options);
+  ASSERT_NE(result.status, CalibrationResult::Status::kFailed) << result.message;
+  EXPECT_EQ(result.termination.find("cost-curve sample"), std::string::npos) << result.termination;
+  ASSERT_EQ(result.sweeps.size(), 6u);
+  const CostSweep& yaw = result.sweeps[5];
+  const auto lowest = std::min_element(yaw.total.begin(), yaw.total.end());
+  EXPECT_LT(yaw.offsets[static_cast<std::size_t>(lowest - yaw.total.begin())], -1.5 / kRadToDeg);
+  EXPECT_GT(ErrorAgainst(*drive.ground_truth_T_cam_vehicle, result.T_cam_vehicle).rotation_rad *
+                kRadToDeg,
+            1.5);
+}
+
 TEST(Calibrator, TheProbeAlongTheRoadRestartsTheSearchFromItsLowestSample) {
   // Nelder-Mead given one evaluation per level stays at a start 0.5 m ahead along the road. The
   // probe samples x every 5 cm over the bounds (+-0.6 m), the rest held; the pyramid starts again
