@@ -66,7 +66,7 @@ CostBreakdown CostsAt(const CalibrationProblem& problem, const CalibrationOption
 // has risen by options.sweep.rise above the optimum. Returns f_sum at delta and sets *lowest to
 // the lowest sample within the search bounds (delta itself when none is lower). A sample beyond
 // the bounds is drawn but cannot restart the search, which is confined to them: an optimum on a
-// bound (the paper's signed plane sum runs there) has samples past it.
+// bound (the paper's raw forms run there) has samples past it.
 double SweepCosts(const CalibrationProblem& problem, const Eigen::Isometry3d& initial_T_cam_vehicle,
                   const Vector6d& delta, const CalibrationOptions& options,
                   const CalibrationCallbacks& callbacks, CalibrationResult* result,
