@@ -23,7 +23,7 @@ struct ExperimentArguments {
   std::string size = "quick";
   DriveArguments drive;  // folder empty: a simulated drive
   std::string config;    // YAML options on top of the size's (empty: none)
-  std::string variants;  // an ablation's variant numbers, "1-4,9" (empty: all)
+  std::string variants;  // an ablation's variant (basin's size) numbers, "1-4,9" (empty: all)
   int threads = 0;       // 0: all cores
   bool list = false;
   std::vector<std::string> merge;  // experiment output folders to merge into --out
@@ -173,7 +173,8 @@ void AddExperimentCommand(CLI::App* app) {
                       "YAML options on top of the size's, as for calibrate (costs, optimizer, images)");
   command->add_option(
       "--variants", arguments->variants,
-      "an ablation's variants to run, numbered as --list shows them: 1-4,9 (default: all)");
+      "an ablation's variants (the basin's offset sizes) to run, numbered as --list shows them: "
+      "1-4,9 (default: all)");
   command->add_option("--threads", arguments->threads, "worker threads (default: all cores)")
       ->check(CLI::PositiveNumber);
   command->callback([arguments]() {

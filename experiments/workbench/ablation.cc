@@ -3,8 +3,9 @@
 // the same reference. Each study writes the runs, a per-variant summary and error box plots.
 #include <fmt/core.h>
 
-#include <algorithm>
 #include <chrono>
+#include <memory>
+#include <utility>
 
 #include "experiments/workbench/experiments.h"
 #include "experiments/workbench/run_table.h"
@@ -36,29 +37,11 @@ std::vector<std::string> VariantNames(const Study& study) {
   return names;
 }
 
-// The variants to run, in the study's order: all, or those input.variants numbers (from 1).
-std::vector<std::size_t> ChosenVariants(const Study& study, const std::vector<int>& numbers) {
-  CheckVariantNumbers(study.name, VariantNames(study), numbers);
-  std::vector<std::size_t> chosen;
-  for (std::size_t v = 0; v < study.variants.size(); ++v) {
-    if (numbers.empty() ||
-        std::find(numbers.begin(), numbers.end(), static_cast<int>(v + 1)) != numbers.end()) {
-      chosen.push_back(v);
-    }
-  }
-  return chosen;
-}
-
-std::string NumberList(const std::vector<std::size_t>& chosen) {
-  std::string text;
-  for (std::size_t v : chosen) text += fmt::format("{}{}", text.empty() ? "" : ", ", v + 1);
-  return text;
-}
-
 ExperimentOutput RunStudy(const ExperimentInput& input, const Study& study) {
   const CalibrationOptions& base = study.base;
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<std::size_t> chosen = ChosenVariants(study, input.variants);
+  const std::vector<std::size_t> chosen =
+      ChosenVariants(study.name, VariantNames(study), input.variants);
   const CalibrationProblem problem(*input.drive, base, input.progress);
   RequireUsable(problem, *input.drive, study.name);
   const Reference reference = FindReference(*input.drive, problem, base, input.progress);
@@ -103,12 +86,7 @@ ExperimentOutput RunStudy(const ExperimentInput& input, const Study& study) {
           " Drive {}: {} calibrations per variant from the same random offsets within "
           "0.3 m and 3 deg per axis; errors against {}. Size: {}.",
           input.drive->name, runs, reference.source, ToString(input.size));
-  if (chosen.size() < study.variants.size()) {
-    const bool one = chosen.size() == 1;
-    introduction +=
-        fmt::format(" Only variant{} {} of its {} {} run here (the command's --variants).",
-                    one ? "" : "s", NumberList(chosen), study.variants.size(), one ? "is" : "are");
-  }
+  introduction += ChosenVariantsNote(chosen, study.variants.size());
   ExperimentPage page(study.title, introduction);
   NoteTunedOptions(input, &page);
   AddRunSections(groups, success, output.png, "variant", output.csv, &page);

@@ -1,7 +1,9 @@
 // The basin of convergence (issue 8, item 4): the success rate of the calibration against the
 // size of the initial offset, from 0.1 m and 1 deg to 1 m and 10 deg (the two grow together).
 // Offsets have exactly that size in random directions; the search bounds are widened to hold
-// them (the defaults, +-0.6 m and +-6 deg, would cut the larger ones off).
+// them (the defaults, +-0.6 m and +-6 deg, would cut the larger ones off). Each size is a variant
+// (--variants): the sizes start from the same directions, so the basin can run in parts and be
+// merged (MergeRuns).
 #include <fmt/core.h>
 
 #include <algorithm>
@@ -30,19 +32,34 @@ BasinConfig ConfigFor(ExperimentSize size) {
   return config;
 }
 
+std::string SizeLabel(const BasinConfig& config, double t_m) {
+  return fmt::format("{:.1f} m {:.0f} deg", t_m, t_m * config.deg_per_m);
+}
+
 }  // namespace
+
+std::vector<std::string> BasinVariants(const ExperimentInput& input) {
+  const BasinConfig config = ConfigFor(input.size);
+  std::vector<std::string> labels;
+  for (double t_m : config.sizes) labels.push_back(SizeLabel(config, t_m));
+  return labels;
+}
 
 ExperimentOutput RunBasin(const ExperimentInput& input) {
   const auto start = std::chrono::steady_clock::now();
   const BasinConfig config = ConfigFor(input.size);
+  const std::vector<std::size_t> chosen =
+      ChosenVariants("basin", BasinVariants(input), input.variants);
   const CalibrationOptions base = BaseOptions(input);
   const CalibrationProblem problem(*input.drive, base, input.progress);
   RequireUsable(problem, *input.drive, "basin");
   const Reference reference = FindReference(*input.drive, problem, base, input.progress);
 
   std::vector<RunGroup> groups;
-  for (std::size_t s = 0; s < config.sizes.size(); ++s) {
+  std::vector<double> sizes;  // of the groups
+  for (std::size_t s : chosen) {
     const double t_m = config.sizes[s];
+    sizes.push_back(t_m);
     const double r_rad = t_m * config.deg_per_m * kDegToRad;
     CalibrationOptions options = base;
     for (int a = 0; a < 6; ++a) {
@@ -50,7 +67,7 @@ ExperimentOutput RunBasin(const ExperimentInput& input) {
       options.minimizer.upper[a] = std::max(options.minimizer.upper[a], reach);
       options.minimizer.lower[a] = -options.minimizer.upper[a];
     }
-    RunGroup group{fmt::format("{:.1f} m {:.0f} deg", t_m, r_rad * kRadToDeg), {}};
+    RunGroup group{SizeLabel(config, t_m), {}};
     const std::string stage = fmt::format("basin, offset {} of {} ({})", s + 1,
                                           config.sizes.size(), group.label);
     const std::vector<Vector6d> offsets = OffsetsOfSize(config.runs, t_m, r_rad, 1);
@@ -76,7 +93,7 @@ ExperimentOutput RunBasin(const ExperimentInput& input) {
   for (std::size_t s = 0; s < groups.size(); ++s) {
     int successes = 0;
     for (const RunRecord& run : groups[s].runs) successes += success.Accepts(run.error) ? 1 : 0;
-    series.x.push_back(config.sizes[s]);
+    series.x.push_back(sizes[s]);
     series.y.push_back(static_cast<double>(successes) / static_cast<double>(groups[s].runs.size()));
   }
   // A rate reads against the whole of 0..1, with a margin so that a rate of 0 or 1 is not drawn
@@ -96,9 +113,9 @@ ExperimentOutput RunBasin(const ExperimentInput& input) {
       fmt::format("Drive {}: {} calibrations per offset size from offsets of exactly that size "
                   "(translation norm, and rotation angle at {:g} deg per m) in random directions; "
                   "the search bounds are widened to 1.5 times the offset where the defaults are "
-                  "smaller. Errors against {}. Size: {}.",
+                  "smaller. Errors against {}. Size: {}.{}",
                   input.drive->name, config.runs, config.deg_per_m, reference.source,
-                  ToString(input.size)));
+                  ToString(input.size), ChosenVariantsNote(chosen, config.sizes.size())));
   NoteTunedOptions(input, &page);
   page.Section("Success rate");
   page.Paragraph(fmt::format("Success: within {:g} m and {:g} deg of the reference.",

@@ -85,7 +85,7 @@ const std::vector<ExperimentInfo>& Experiments() {
       {"ablation-images", "number of images, the paper's unspaced choice, random choice", false,
        RunImagesAblation, ImagesAblationVariants},
       {"basin", "success rate against the size of the initial offset (0.1..1 m, 1..10 deg)", false,
-       RunBasin, nullptr},
+       RunBasin, BasinVariants},
   };
   return experiments;
 }
@@ -119,6 +119,29 @@ void CheckVariants(const ExperimentInfo& info, const ExperimentInput& input) {
   if (input.variants.empty()) return;
   CheckVariantNumbers(info.name, info.variants ? info.variants(input) : std::vector<std::string>{},
                       input.variants);
+}
+
+std::vector<std::size_t> ChosenVariants(const std::string& experiment,
+                                        const std::vector<std::string>& names,
+                                        const std::vector<int>& numbers) {
+  CheckVariantNumbers(experiment, names, numbers);
+  std::vector<std::size_t> chosen;
+  for (std::size_t v = 0; v < names.size(); ++v) {
+    if (numbers.empty() ||
+        std::find(numbers.begin(), numbers.end(), static_cast<int>(v + 1)) != numbers.end()) {
+      chosen.push_back(v);
+    }
+  }
+  return chosen;
+}
+
+std::string ChosenVariantsNote(const std::vector<std::size_t>& chosen, std::size_t count) {
+  if (chosen.size() == count) return "";
+  std::string numbers;
+  for (std::size_t v : chosen) numbers += (numbers.empty() ? "" : ", ") + std::to_string(v + 1);
+  const bool one = chosen.size() == 1;
+  return " Only variant" + std::string(one ? "" : "s") + " " + numbers + " of its " +
+         std::to_string(count) + (one ? " is" : " are") + " run here (the command's --variants).";
 }
 
 }  // namespace roadcalib::experiments

@@ -38,8 +38,9 @@ struct ExperimentInput {
   // keeps the defaults. Variants of an ablation change their own field on top of it.
   std::function<void(CalibrationOptions*)> tune_options;
   std::string tune_options_source;  // what tune_options applies (the --config file), for the page
-  // An ablation's variants to run, numbered from 1 in the order they run (`roadcalib experiment
-  // --list` shows them); empty: all. Lets a long ablation run in parts, each from the same offsets.
+  // An ablation's variants (the basin's offset sizes) to run, numbered from 1 in the order they
+  // run (`roadcalib experiment --list` shows them); empty: all. Lets a long experiment run in
+  // parts, each from the same offsets (the basin's: the same directions).
   std::vector<int> variants;
 };
 
@@ -56,8 +57,8 @@ struct ExperimentInfo {
   std::string description;
   bool needs_partner = false;
   std::function<ExperimentOutput(const ExperimentInput&)> run;
-  // An ablation's variants for this input's size and options, in the order they run; empty
-  // (no function) for the other experiments.
+  // An ablation's variants (the basin's offset sizes) for this input's size and options, in the
+  // order they run; empty (no function) for the other experiments.
   std::function<std::vector<std::string>(const ExperimentInput&)> variants;
 };
 
@@ -73,5 +74,13 @@ void CheckVariantNumbers(const std::string& experiment, const std::vector<std::s
 // The same for an experiment and input before any work; any number is refused for an
 // experiment without variants.
 void CheckVariants(const ExperimentInfo& info, const ExperimentInput& input);
+// The indices (from 0) of the variants to run, in their order: all when `numbers` is empty, else
+// those it numbers (from 1). Checked as CheckVariantNumbers does.
+std::vector<std::size_t> ChosenVariants(const std::string& experiment,
+                                        const std::vector<std::string>& names,
+                                        const std::vector<int>& numbers);
+// For the page, when only some of `count` variants ran: " Only variants 2, 3 of its 3 are run
+// here (the command's --variants)."; empty when all ran.
+std::string ChosenVariantsNote(const std::vector<std::size_t>& chosen, std::size_t count);
 
 }  // namespace roadcalib::experiments

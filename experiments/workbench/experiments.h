@@ -15,10 +15,12 @@ ExperimentOutput RunRendererAblation(const ExperimentInput& input);    // splat 
 ExperimentOutput RunImagesAblation(const ExperimentInput& input);      // number, spacing, choice
 ExperimentOutput RunBasin(const ExperimentInput& input);               // success vs offset size
 
-// The ablations' variants in the order they run (ExperimentInput::variants numbers them from 1).
+// The ablations' variants, and the basin's offset sizes, in the order they run
+// (ExperimentInput::variants numbers them from 1).
 std::vector<std::string> CostAblationVariants(const ExperimentInput& input);
 std::vector<std::string> OptimiserAblationVariants(const ExperimentInput& input);
 std::vector<std::string> RendererAblationVariants(const ExperimentInput& input);
 std::vector<std::string> ImagesAblationVariants(const ExperimentInput& input);
+std::vector<std::string> BasinVariants(const ExperimentInput& input);
 
 }  // namespace roadcalib::experiments

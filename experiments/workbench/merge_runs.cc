@@ -44,10 +44,12 @@ Part ReadPart(const std::filesystem::path& folder) {
 }
 
 // The parts' runs must have started from the same offset per seed (UniformOffsets' seeded
-// draws), else their errors do not compare run by run; and a group may be in one part only.
+// draws), or, group by group, from those offsets scaled by one factor (the basin's sizes:
+// OffsetsOfSize's seeded directions), else their errors do not compare run by run; and a group
+// may be in one part only.
 void CheckComparable(const std::vector<Part>& parts) {
   struct Start {
-    Vector6d offset;
+    Vector6d offset;  // of the first group that ran this seed
     std::filesystem::path file;
   };
   std::map<std::uint64_t, Start> starts;
@@ -59,14 +61,25 @@ void CheckComparable(const std::vector<Part>& parts) {
         throw InputError(part.runs_csv, "group '" + group.label + "' is also in " +
                                             label->second.string() + "; merge it once");
       }
+      // The group's factor, from its first run of a seed seen before.
+      double scale = 0.0;
+      for (const RunRecord& run : group.runs) {
+        const auto start = starts.find(run.seed);
+        if (start != starts.end() && start->second.offset.norm() > 0.0) {
+          scale = run.offset.norm() / start->second.offset.norm();
+          break;
+        }
+      }
       for (const RunRecord& run : group.runs) {
         const auto [start, first] = starts.emplace(run.seed, Start{run.offset, part.runs_csv});
-        // The CSV's 9 significant digits of the same offset read back to the same numbers.
-        if (!first && (start->second.offset - run.offset).cwiseAbs().maxCoeff() > 1e-9) {
+        // The CSV's 9 significant digits of the same offset read back to within 1e-9 of each
+        // other; a scaled one to within that times the factor.
+        if (!first && (scale * start->second.offset - run.offset).cwiseAbs().maxCoeff() > 1e-8) {
           throw InputError(part.runs_csv,
                            fmt::format("group '{}': the run of seed {} started from another "
-                                       "offset than {}'s; the parts did not start from the "
-                                       "same offsets and do not compare run by run",
+                                       "offset than {}'s (nor from it scaled as the group's "
+                                       "other runs are); the parts did not start from the same "
+                                       "offsets and do not compare run by run",
                                        group.label, run.seed, start->second.file.string()));
         }
       }
@@ -102,8 +115,8 @@ ExperimentOutput MergeRuns(const std::vector<std::filesystem::path>& folders,
   output.png = WriteErrorBoxPlots(groups, "group", title, out, prefix);
   ExperimentPage page(title,
                       "The groups of these experiment output folders, in this order, from the "
-                      "same seeded offsets; each part's page says its drive, reference and "
-                      "size.");
+                      "same seeded offsets (the basin's sizes: scaled); each part's page says "
+                      "its drive, reference and size.");
   std::vector<std::pair<std::string, std::string>> links;
   const std::filesystem::path absolute_out = std::filesystem::absolute(out);
   for (const Part& part : parts) {

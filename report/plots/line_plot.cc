@@ -50,7 +50,9 @@ vtkSmartPointer<vtkImageData> RenderChart(const LinePlot& plot) {
   for (size_t i = 0; i < plot.series.size(); ++i) {
     const Series& series = plot.series[i];
     const Eigen::Vector3d color = series.color_rgb.value_or(internal::PaletteColor(i));
-    vtkPlot* line = chart->AddPlot(vtkChart::LINE);
+    // VTK refuses a line of one point (an error, so no PNG): that one is drawn as its marker.
+    const bool one_point = series.x.size() == 1;
+    vtkPlot* line = chart->AddPlot(one_point ? vtkChart::POINTS : vtkChart::LINE);
     line->SetInputData(internal::XYTable(series.x, series.y), 0, 1);
     line->SetColor(color.x(), color.y(), color.z());
     line->SetWidth(static_cast<float>(series.line_width_px));
@@ -58,7 +60,8 @@ vtkSmartPointer<vtkImageData> RenderChart(const LinePlot& plot) {
     line->SetLegendVisibility(!series.name.empty());
     any_named = any_named || !series.name.empty();
     if (auto* points = vtkPlotPoints::SafeDownCast(line)) {
-      points->SetMarkerStyle(series.markers ? vtkPlotPoints::CIRCLE : vtkPlotPoints::NONE);
+      points->SetMarkerStyle(series.markers || one_point ? vtkPlotPoints::CIRCLE
+                                                         : vtkPlotPoints::NONE);
       points->SetMarkerSize(static_cast<float>(3.0 * series.line_width_px));
     }
     for (double y : series.y) {

@@ -66,9 +66,14 @@ TEST(ExperimentCommand, VariantsOutOfRangeOrForAnExperimentWithoutThemStopItAtOn
   EXPECT_NE(result.output.find("ablation-renderer has 3 variants: 1 nearest-centre splat"),
             std::string::npos)
       << result.output;
-  result = RunRoadcalib("experiment basin --out " + (out / "run").string() + " --variants 1");
+  result = RunRoadcalib("experiment stereo --out " + (out / "run").string() + " --variants 1");
   EXPECT_EQ(result.exit_code, 2) << result.output;
-  EXPECT_NE(result.output.find("basin has none"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("stereo has none"), std::string::npos) << result.output;
+  result = RunRoadcalib("experiment basin --out " + (out / "run").string() + " --variants 3");
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("basin has 2 variants: 1 0.1 m 1 deg, 2 0.5 m 5 deg"),
+            std::string::npos)
+      << result.output;
   result =
       RunRoadcalib("experiment ablation-costs --out " + (out / "run").string() + " --variants 3-1");
   EXPECT_EQ(result.exit_code, 2) << result.output;
@@ -83,6 +88,7 @@ TEST(ExperimentCommand, ListsEachAblationsVariantsWithTheirNumbers) {
   EXPECT_EQ(result.exit_code, 0) << result.output;
   EXPECT_NE(result.output.find("   3  ray cast\n"), std::string::npos) << result.output;
   EXPECT_NE(result.output.find("  14  k_plane x5\n"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("  10  1.0 m 10 deg\n"), std::string::npos) << result.output;
 }
 
 // Only the variants asked for run (the splat's other rule and the ray caster), and the page says

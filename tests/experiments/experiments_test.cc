@@ -9,6 +9,7 @@
 
 #include "calib/io/native_drive.h"
 #include "experiments/workbench/experiment.h"
+#include "experiments/workbench/merge_runs.h"
 #include "experiments/workbench/workbench.h"
 #include "tests/experiments/experiment_outputs.h"
 #include "tests/render/sim/sim_test_drive.h"
@@ -34,7 +35,8 @@ const std::vector<std::string> kSummaryNumbers = {
 ExperimentOutput RunQuick(const std::string& name, const std::string& folder,
                           const Drive* partner = nullptr,
                           std::function<void(CalibrationOptions*)> tune_options = {},
-                          const std::string& tune_options_source = "") {
+                          const std::string& tune_options_source = "",
+                          const std::vector<int>& variants = {}) {
   const ExperimentInfo* info = FindExperiment(name);
   EXPECT_NE(info, nullptr) << name;
   ExperimentInput input;
@@ -44,6 +46,7 @@ ExperimentOutput RunQuick(const std::string& name, const std::string& folder,
   input.out = roadcalib::test::ScratchDir(folder);
   input.tune_options = std::move(tune_options);
   input.tune_options_source = tune_options_source;
+  input.variants = variants;
   return info->run(input);
 }
 
@@ -226,6 +229,27 @@ TEST(Experiments, BasinQuick) {
   const Csv runs = ReadCsv(output.csv[0]);
   EXPECT_NEAR(std::stod(runs.rows[0][runs.Column("initial_translation_error_m")]), 0.1, 1e-6);
   EXPECT_NEAR(std::stod(runs.rows[1][runs.Column("initial_translation_error_m")]), 0.5, 1e-6);
+}
+
+// Each offset size is a variant: run one at a time, the sizes merge back into one table, their
+// runs from the same seeded directions.
+TEST(Experiments, TheBasinRunsInPartsThatMerge) {
+  const ExperimentOutput large = RunQuick("basin", "experiment_basin_large", nullptr, {}, "", {2});
+  ExpectSaneRuns(large, 1, 1);
+  const Csv runs = ReadCsv(large.csv[0]);
+  EXPECT_EQ(runs.rows[0][runs.Column("group")], "0.5 m 5 deg");
+  EXPECT_NEAR(std::stod(runs.rows[0][runs.Column("initial_translation_error_m")]), 0.5, 1e-6);
+  EXPECT_NE(ReadText(large.html).find("Only variant 2 of its 2 is run here"), std::string::npos);
+
+  const ExperimentOutput small = RunQuick("basin", "experiment_basin_small", nullptr, {}, "", {1});
+  const auto out = roadcalib::test::ScratchDir("experiment_basin_merged");
+  const ExperimentOutput merged =
+      MergeRuns({small.html.parent_path(), large.html.parent_path()}, out);
+  const Csv all = ReadCsv(out / "basin_runs.csv");
+  ASSERT_EQ(all.rows.size(), 2u);
+  EXPECT_EQ(all.rows[0][all.Column("group")], "0.1 m 1 deg");
+  EXPECT_EQ(all.rows[1][all.Column("group")], "0.5 m 5 deg");
+  EXPECT_TRUE(PageShowsOutputs(merged));
 }
 
 TEST(Experiments, WithFramesKeepsOnlyThoseFrames) {

@@ -50,6 +50,13 @@ std::filesystem::path WritePart(const std::string& name, const std::vector<RunGr
   return folder;
 }
 
+// The basin's groups: the same seeded directions, every offset of a group scaled by `factor`.
+RunGroup ScaledGroup(const std::string& label, double factor) {
+  RunGroup group = SyntheticGroup(label, 0.01);
+  for (RunRecord& run : group.runs) run.offset *= factor;
+  return group;
+}
+
 void ExpectSameRuns(const RunGroup& expected, const RunGroup& actual) {
   EXPECT_EQ(actual.label, expected.label);
   ASSERT_EQ(actual.runs.size(), expected.runs.size());
@@ -163,6 +170,29 @@ TEST(MergeRuns, PartsOfDifferentExperimentsAreMergedUnderAPlainName) {
   const auto out = roadcalib::test::ScratchDir("merge_named_out");
   EXPECT_EQ(MergeRuns({a, b}, out).html, out / "merged.html");
   EXPECT_TRUE(std::filesystem::exists(out / "merged_runs.csv"));
+}
+
+// The basin's sizes run apart (--variants) start from one set of directions at their sizes: they
+// merge, but a group whose runs are not all scaled by the same factor does not.
+TEST(MergeRuns, GroupsFromTheSameOffsetsScaledByOneFactorEachMerge) {
+  const auto a = WritePart("merge_scaled_a", {ScaledGroup("0.4 m 4 deg", 4.0)}, "basin");
+  const auto b =
+      WritePart("merge_scaled_b",
+                {ScaledGroup("0.8 m 8 deg", 8.0), ScaledGroup("1.0 m 10 deg", 10.0)}, "basin");
+  const auto out = roadcalib::test::ScratchDir("merge_scaled_out");
+  EXPECT_EQ(MergeRuns({a, b}, out).html, out / "basin.html");
+  const std::vector<RunGroup> merged = ReadRunsCsv(out / "basin_runs.csv");
+  ASSERT_EQ(merged.size(), 3u);
+  EXPECT_EQ(merged[2].label, "1.0 m 10 deg");
+
+  RunGroup uneven = ScaledGroup("0.6 m 6 deg", 6.0);
+  uneven.runs[2].offset *= 1.01;  // seed 3 a little farther out than the group's other runs
+  const auto c = WritePart("merge_scaled_uneven", {uneven}, "basin");
+  ExpectInputError(
+      [&] {
+        MergeRuns({a, c}, roadcalib::test::ScratchDir("merge_scaled_refused"));
+      },
+      "merge_scaled_uneven", "the run of seed 3 started from another offset");
 }
 
 TEST(MergeRuns, PartsThatDoNotCompareRunByRunAreRefusedAndNothingIsWritten) {

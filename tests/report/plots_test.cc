@@ -189,6 +189,24 @@ TEST(LinePlot, AFixedYRangeHoldsTheAxisWhateverTheData) {
   EXPECT_THROW(WriteLinePlot(reversed, png), std::invalid_argument);
 }
 
+// The basin run for one offset size: its success-rate curve has one point, drawn as a dot.
+TEST(LinePlot, ASeriesOfOnePointIsDrawnAsItsMarker) {
+  const auto png = test::ScratchDir("plots_one_point") / "rate.png";
+  LinePlot plot;
+  plot.x_label = "initial offset [m]";
+  plot.y_label = "rate";
+  plot.show_legend = false;
+  plot.series = {Series{"rate", {0.5}, {0.8}, {}, 2.0, false}};
+  plot.y_range = std::make_pair(0.0, 1.05);
+  WriteLinePlot(plot, png);
+  const cv::Mat image = cv::imread(png.string());
+  ASSERT_FALSE(image.empty());
+  const int dot = CountNear(image, kBlue);
+  EXPECT_GT(dot, 5);
+  EXPECT_LT(dot, 300);  // a dot, not a line across the plot
+  EXPECT_EQ(CountNear(image.rowRange(image.rows / 2, image.rows), kBlue), 0);  // at 0.8
+}
+
 TEST(PlotGrid, LaysSixParametersOutTwoByThree) {
   const auto png = test::ScratchDir("plots_grid") / "cost_curves.png";
   std::vector<LinePlot> plots;
