@@ -12,7 +12,6 @@
 
 #include "experiments/workbench/experiments.h"
 #include "experiments/workbench/run_table.h"
-#include "report/plots/line_plot.h"
 
 namespace roadcalib::experiments {
 namespace {
@@ -84,25 +83,7 @@ ExperimentOutput RunBasin(const ExperimentInput& input) {
   const SuccessCriterion success;
   output.csv = WriteRunCsvs(groups, success, input.out, "basin");
 
-  plots::LinePlot rate;
-  rate.title = "Basin of convergence";
-  rate.x_label = fmt::format("initial offset [m] (and {:g} deg per m)", config.deg_per_m);
-  rate.y_label = "success rate";
-  plots::Series series;
-  series.markers = true;
-  for (std::size_t s = 0; s < groups.size(); ++s) {
-    int successes = 0;
-    for (const RunRecord& run : groups[s].runs) successes += success.Accepts(run.error) ? 1 : 0;
-    series.x.push_back(sizes[s]);
-    series.y.push_back(static_cast<double>(successes) / static_cast<double>(groups[s].runs.size()));
-  }
-  // A rate reads against the whole of 0..1, with a margin so that a rate of 0 or 1 is not drawn
-  // on the frame.
-  rate.y_range = std::make_pair(-0.05, 1.05);
-  rate.show_legend = false;
-  rate.series = {series};
-  output.png = {input.out / "basin_success.png"};
-  plots::WriteLinePlot(rate, output.png[0]);
+  output.png = {WriteSuccessRatePlot(groups, sizes, success, input.out, "basin")};
   for (const auto& png : WriteErrorBoxPlots(groups, "initial offset", "Basin", input.out,
                                             "basin")) {
     output.png.push_back(png);
@@ -117,15 +98,8 @@ ExperimentOutput RunBasin(const ExperimentInput& input) {
                   input.drive->name, config.runs, config.deg_per_m, reference.source,
                   ToString(input.size), ChosenVariantsNote(chosen, config.sizes.size())));
   NoteTunedOptions(input, &page);
-  page.Section("Success rate");
-  page.Paragraph(fmt::format("Success: within {:g} m and {:g} deg of the reference.",
-                             success.translation_m, success.rotation_rad * kRadToDeg));
-  page.Figure(output.png[0].filename().string(), "Success rate against the initial offset");
-  page.Section("Errors");
-  page.Figure(output.png[1].filename().string(), "Translation error per offset size");
-  page.Figure(output.png[2].filename().string(), "Rotation error per offset size");
-  AddSummaryTable(groups, success, &page);
-  page.DataFiles(output.csv);
+  AddSuccessRateSection(output.png[0], &page);
+  AddRunSections(groups, success, {output.png[1], output.png[2]}, "offset size", output.csv, &page);
   output.html = input.out / "basin.html";
   page.Write(output.html);
   for (const auto& row : SummaryRows(groups, success)) {

@@ -115,8 +115,8 @@ ExperimentOutput MergeRuns(const std::vector<std::filesystem::path>& folders,
   output.png = WriteErrorBoxPlots(groups, "group", title, out, prefix);
   ExperimentPage page(title,
                       "The groups of these experiment output folders, in this order, from the "
-                      "same seeded offsets (the basin's sizes: scaled); each part's page says "
-                      "its drive, reference and size.");
+                      "same seeded offsets (the basin's sizes: the same seeded directions); each "
+                      "part's page says its drive, reference and size.");
   std::vector<std::pair<std::string, std::string>> links;
   const std::filesystem::path absolute_out = std::filesystem::absolute(out);
   for (const Part& part : parts) {
@@ -129,7 +129,13 @@ ExperimentOutput MergeRuns(const std::vector<std::filesystem::path>& folders,
         std::filesystem::absolute(page_file).lexically_relative(absolute_out).string());
   }
   page.Links(links);
-  AddRunSections(groups, success, output.png, "group", output.csv, &page);
+  // Groups that differ by their offsets' size (the basin's) also get the basin's curve.
+  const std::vector<std::filesystem::path> box_pngs = output.png;
+  if (const auto sizes = GroupOffsetSizes(groups)) {
+    output.png.push_back(WriteSuccessRatePlot(groups, *sizes, success, out, prefix));
+    AddSuccessRateSection(output.png.back(), &page);
+  }
+  AddRunSections(groups, success, box_pngs, "group", output.csv, &page);
   output.html = out / (prefix + ".html");
   page.Write(output.html);
   for (const auto& row : SummaryRows(groups, success)) {

@@ -12,7 +12,8 @@ namespace roadcalib::experiments {
 
 // Reads the one PREFIX_runs.csv of each folder (an experiment's output folder) and writes
 // PREFIX_runs.csv, PREFIX_summary.csv, the box plots and PREFIX.html into `out` (PREFIX is the
-// folders' own when they share it, else "merged"); the groups keep the folders' order. Parts
+// folders' own when they share it, else "merged"), and PREFIX_success.png when the groups differ
+// by the size of their offsets (GroupOffsetSizes); the groups keep the folders' order. Parts
 // compare run by run only when they started from the same offsets, or (the basin's sizes) each
 // group from those offsets scaled by one factor, so a run whose seed another part started from a
 // different offset, not so scaled, is refused, as is a group label in two parts. Every

@@ -3,10 +3,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
+#include <utility>
 
 #include "calib/io/input_error.h"
 #include "report/plots/box_plot.h"
+#include "report/plots/line_plot.h"
 
 namespace roadcalib::experiments {
 namespace {
@@ -235,6 +238,60 @@ std::vector<std::filesystem::path> WriteErrorBoxPlots(const std::vector<RunGroup
   plots::WriteBoxPlot(translation, t_png);
   plots::WriteBoxPlot(rotation, r_png);
   return {t_png, r_png};
+}
+
+std::optional<std::vector<double>> GroupOffsetSizes(const std::vector<RunGroup>& groups) {
+  // The CSV's 9 significant digits of one size read back within 1e-8 of it.
+  constexpr double kSame = 1e-7;
+  std::vector<double> sizes;
+  for (const RunGroup& group : groups) {
+    if (group.runs.empty()) return std::nullopt;
+    const double size = group.runs.front().offset.head<3>().norm();
+    for (const RunRecord& run : group.runs) {
+      if (std::abs(run.offset.head<3>().norm() - size) > kSame) return std::nullopt;
+    }
+    for (double other : sizes) {
+      if (std::abs(other - size) <= kSame) return std::nullopt;
+    }
+    sizes.push_back(size);
+  }
+  if (sizes.empty()) return std::nullopt;
+  return sizes;
+}
+
+std::filesystem::path WriteSuccessRatePlot(const std::vector<RunGroup>& groups,
+                                           const std::vector<double>& sizes,
+                                           const SuccessCriterion& success,
+                                           const std::filesystem::path& folder,
+                                           const std::string& prefix) {
+  plots::LinePlot rate;
+  rate.title = "Basin of convergence";
+  // The rotation grows with the translation (OffsetsOfSize): its ratio, from the first run.
+  const Vector6d& first = groups.at(0).runs.at(0).offset;
+  rate.x_label = fmt::format("initial offset [m] (and {:.3g} deg per m)",
+                             first.tail<3>().norm() * kRadToDeg / first.head<3>().norm());
+  rate.y_label = "success rate";
+  plots::Series series;
+  series.markers = true;
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    int successes = 0;
+    for (const RunRecord& run : groups[g].runs) successes += success.Accepts(run.error) ? 1 : 0;
+    series.x.push_back(sizes.at(g));
+    series.y.push_back(static_cast<double>(successes) / static_cast<double>(groups[g].runs.size()));
+  }
+  // A rate reads against the whole of 0..1, with a margin so that a rate of 0 or 1 is not drawn
+  // on the frame.
+  rate.y_range = std::make_pair(-0.05, 1.05);
+  rate.show_legend = false;
+  rate.series = {series};
+  const std::filesystem::path png = folder / (prefix + "_success.png");
+  plots::WriteLinePlot(rate, png);
+  return png;
+}
+
+void AddSuccessRateSection(const std::filesystem::path& png, ExperimentPage* page) {
+  page->Section("Success rate");
+  page->Figure(png.filename().string(), "Success rate against the initial offset");
 }
 
 std::vector<std::filesystem::path> WriteRunCsvs(const std::vector<RunGroup>& groups,

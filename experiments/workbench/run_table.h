@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,19 @@ std::vector<std::filesystem::path> WriteErrorBoxPlots(const std::vector<RunGroup
                                                       const std::string& title,
                                                       const std::filesystem::path& folder,
                                                       const std::string& prefix);
+
+// The size of each group's initial offsets (the norm of their translation) when every group's
+// runs share one and no two groups share theirs, as the basin's sizes do; otherwise nullopt.
+std::optional<std::vector<double>> GroupOffsetSizes(const std::vector<RunGroup>& groups);
+// The success rate of each group against its offset size (`sizes`, from GroupOffsetSizes), the
+// basin's curve: writes PREFIX_success.png into `folder` and returns it.
+std::filesystem::path WriteSuccessRatePlot(const std::vector<RunGroup>& groups,
+                                           const std::vector<double>& sizes,
+                                           const SuccessCriterion& success,
+                                           const std::filesystem::path& folder,
+                                           const std::string& prefix);
+// The page's "Success rate" section with that plot.
+void AddSuccessRateSection(const std::filesystem::path& png, ExperimentPage* page);
 
 // Writes PREFIX_runs.csv and PREFIX_summary.csv into `folder` (created if missing); returns them
 // in that order.

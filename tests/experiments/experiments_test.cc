@@ -249,6 +249,9 @@ TEST(Experiments, TheBasinRunsInPartsThatMerge) {
   ASSERT_EQ(all.rows.size(), 2u);
   EXPECT_EQ(all.rows[0][all.Column("group")], "0.1 m 1 deg");
   EXPECT_EQ(all.rows[1][all.Column("group")], "0.5 m 5 deg");
+  // The merged page has the basin's success-rate curve, as the whole run's has.
+  EXPECT_EQ(merged.png.size(), 3u);
+  EXPECT_TRUE(std::filesystem::is_regular_file(out / "basin_success.png"));
   EXPECT_TRUE(PageShowsOutputs(merged));
 }
 

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "calib/io/input_error.h"
@@ -50,10 +51,14 @@ std::filesystem::path WritePart(const std::string& name, const std::vector<RunGr
   return folder;
 }
 
-// The basin's groups: the same seeded directions, every offset of a group scaled by `factor`.
-RunGroup ScaledGroup(const std::string& label, double factor) {
+// The basin's groups: the same seeded directions, every offset of a group of one size (`tenths`
+// tenths of a metre and degrees).
+RunGroup ScaledGroup(const std::string& label, double tenths) {
   RunGroup group = SyntheticGroup(label, 0.01);
-  for (RunRecord& run : group.runs) run.offset *= factor;
+  for (RunRecord& run : group.runs) {
+    run.offset.head<3>() = run.offset.head<3>().normalized() * 0.1 * tenths;
+    run.offset.tail<3>() = run.offset.tail<3>().normalized() * tenths * M_PI / 180.0;
+  }
   return group;
 }
 
@@ -143,6 +148,7 @@ TEST(MergeRuns, WritesThePartsGroupsInOrderAsOnePage) {
   const ExperimentOutput output = MergeRuns({a, b}, out);
   EXPECT_EQ(output.html, out / "ablation_costs.html");
   EXPECT_TRUE(PageShowsOutputs(output));
+  EXPECT_FALSE(std::filesystem::exists(out / "ablation_costs_success.png"));  // one offset set
   const std::vector<RunGroup> merged = ReadRunsCsv(out / "ablation_costs_runs.csv");
   ASSERT_EQ(merged.size(), 3u);
   ExpectSameRuns(first[0], merged[0]);
@@ -184,6 +190,9 @@ TEST(MergeRuns, GroupsFromTheSameOffsetsScaledByOneFactorEachMerge) {
   const std::vector<RunGroup> merged = ReadRunsCsv(out / "basin_runs.csv");
   ASSERT_EQ(merged.size(), 3u);
   EXPECT_EQ(merged[2].label, "1.0 m 10 deg");
+  EXPECT_TRUE(std::filesystem::is_regular_file(out / "basin_success.png"));
+  EXPECT_NE(ReadText(out / "basin.html").find("Success rate against the initial offset"),
+            std::string::npos);
 
   RunGroup uneven = ScaledGroup("0.6 m 6 deg", 6.0);
   uneven.runs[2].offset *= 1.01;  // seed 3 a little farther out than the group's other runs
