@@ -5,11 +5,10 @@
 
 #include "calib/io/input_error.h"
 #include "calib/optim/extrinsic_perturbation.h"
+#include "render/common/angles.h"
 
 namespace roadcalib {
 namespace {
-
-constexpr double kRadToDeg = 180.0 / M_PI;
 
 nlohmann::json TransformJson(const Eigen::Isometry3d& T) {
   nlohmann::json matrix = nlohmann::json::array();

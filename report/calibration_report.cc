@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "calib/io/input_error.h"
+#include "render/common/angles.h"
 #include "report/html.h"
 #include "report/result_plots.h"
 #include "report/transform_table.h"
@@ -15,7 +16,6 @@ namespace roadcalib {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kRadToDeg = 180.0 / M_PI;
 const char* const kAxisNames[6] = {"x", "y", "z", "roll", "pitch", "yaw"};
 
 constexpr const char* kUtilityPlot = "utility.png";

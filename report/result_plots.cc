@@ -5,12 +5,12 @@
 #include <set>
 #include <string>
 
+#include "render/common/angles.h"
 #include "report/plots/line_plot.h"
 
 namespace roadcalib {
 namespace {
 
-constexpr double kRadToDeg = 180.0 / M_PI;
 const char* const kAxisNames[6] = {"x", "y", "z", "roll", "pitch", "yaw"};
 
 // 0 at the lowest value, 1 at the highest; a constant curve stays at 0.

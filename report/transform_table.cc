@@ -2,12 +2,11 @@
 
 #include <cstdio>
 
+#include "render/common/angles.h"
 #include "report/html.h"
 
 namespace roadcalib {
 namespace {
-
-constexpr double kRadToDeg = 180.0 / M_PI;
 
 std::string Number(double value, int decimals) {
   char text[64];

@@ -4,11 +4,11 @@
 #include <cstdio>
 
 #include "calib/calibration_json.h"
+#include "render/common/angles.h"
 
 namespace roadcalib {
 namespace {
 
-constexpr double kRadToDeg = 180.0 / M_PI;
 const char* const kAxisNames[6] = {"x", "y", "z", "roll", "pitch", "yaw"};
 
 std::string Format(const char* format, double a, double b = 0.0, double c = 0.0, double d = 0.0) {

@@ -14,13 +14,12 @@
 #include "calib/io/extrinsic_file.h"
 #include "calib/io/input_error.h"
 #include "calib/optim/extrinsic_perturbation.h"
+#include "render/common/angles.h"
 #include "report/calibration_report.h"
 #include "roadcalib_version.h"
 
 namespace roadcalib::app {
 namespace {
-
-constexpr double kRadToDeg = 180.0 / M_PI;
 
 struct CalibrateArguments {
   DriveArguments drive;

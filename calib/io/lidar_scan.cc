@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "render/common/angles.h"
+
 namespace roadcalib {
 namespace {
 
@@ -71,7 +73,6 @@ std::string AzimuthRange::ToString() const {
 }
 
 void CropAzimuth(const AzimuthRange& range, LidarScan* scan) {
-  constexpr double kRadToDeg = 180.0 / M_PI;
   std::vector<bool> keep(scan->size());
   for (std::size_t i = 0; i < scan->size(); ++i) {
     const Eigen::Vector3f& p = scan->points_lidar[i];

@@ -11,6 +11,7 @@
 #include "calib/io/input_error.h"
 #include "calib/io/kitti_common.h"
 #include "calib/io/yaml_field.h"
+#include "render/common/angles.h"
 #include "render/geometry/rigid_transform.h"
 
 namespace roadcalib {
@@ -18,7 +19,6 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr int kFormatVersion = 1;
-constexpr double kRadToDeg = 180.0 / M_PI;
 
 std::string FormatDouble(double value) {
   char text[64];

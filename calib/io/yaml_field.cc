@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "calib/io/input_error.h"
+#include "render/common/angles.h"
 #include "render/geometry/rigid_transform.h"
 
 namespace roadcalib {
@@ -101,7 +102,6 @@ Eigen::Isometry3d YamlField::Transform() const {
     return T;
   }
   if (Has("xyz_m") && Has("rpy_deg")) {
-    constexpr double kDegToRad = M_PI / 180.0;
     const std::vector<double> xyz = (*this)["xyz_m"].Numbers(3);
     const std::vector<double> rpy = (*this)["rpy_deg"].Numbers(3);
     Vector6d v;

@@ -5,11 +5,9 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
-namespace roadcalib {
+#include "render/common/angles.h"
 
-namespace {
-constexpr double kRadToDeg = 180.0 / M_PI;
-}
+namespace roadcalib {
 
 bool SegmentOptions::Check() const {
   return min_length_px >= 0.0 && min_mask_fraction >= 0.0 && min_mask_fraction <= 1.0 &&

@@ -13,6 +13,7 @@
 #include "calib/calibration_problem.h"
 #include "calib/calibrator.h"
 #include "experiments/workbench/experiment.h"
+#include "render/common/angles.h"
 #include "render/sim/simulate.h"
 
 namespace roadcalib::experiments {
@@ -99,8 +100,5 @@ std::vector<Vector6d> OffsetsOfSize(int count, double translation_m, double rota
 // Progress after a run: "STAGE: I/N, error 0.012 m 0.08 deg" (nothing without a callback).
 void ReportRun(const ProgressCallback& progress, const std::string& stage, int done, int total,
                const RunRecord& run);
-
-constexpr double kRadToDeg = 180.0 / M_PI;
-constexpr double kDegToRad = M_PI / 180.0;
 
 }  // namespace roadcalib::experiments

@@ -6,12 +6,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "render/common/angles.h"
 #include "render/sim/sim_random.h"
 
 namespace roadcalib::sim {
 namespace {
-
-constexpr double kDegToRad = M_PI / 180.0;
 
 // Slab test: whether the ray from `origin` along `direction` enters the box.
 bool RayHitsBox(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,

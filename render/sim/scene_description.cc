@@ -8,12 +8,12 @@
 #include <sstream>
 
 #include "calib/io/input_error.h"
+#include "render/common/angles.h"
 
 namespace roadcalib::sim {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kDegToRad = M_PI / 180.0;
 
 std::string Shown(double value) {
   std::ostringstream text;

@@ -1,11 +1,10 @@
 #include "render/sim/sim_rig.h"
 
+#include "render/common/angles.h"
 #include "render/geometry/rigid_transform.h"
 
 namespace roadcalib::sim {
 namespace {
-
-constexpr double kDegToRad = M_PI / 180.0;
 
 Eigen::Isometry3d Pose(double x, double y, double z, double roll_deg, double pitch_deg,
                        double yaw_deg) {

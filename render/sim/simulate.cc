@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "calib/io/native_drive.h"
+#include "render/common/angles.h"
 #include "render/geometry/rigid_transform.h"
 #include "render/sim/lidar_model.h"
 #include "render/sim/sim_random.h"
@@ -16,7 +17,6 @@
 namespace roadcalib::sim {
 namespace {
 
-constexpr double kDegToRad = M_PI / 180.0;
 // Poses run this long past the last image so that every scan point and frame is covered.
 constexpr double kPoseMarginS = 0.2;
 

@@ -10,12 +10,11 @@
 
 #include "calib/calibration_json.h"
 #include "calib/optim/extrinsic_perturbation.h"
+#include "render/common/angles.h"
 #include "tests/render/sim/sim_test_drive.h"
 
 namespace roadcalib {
 namespace {
-
-constexpr double kRadToDeg = 180.0 / M_PI;
 
 CalibrationOptions FastOptions() {
   CalibrationOptions options;

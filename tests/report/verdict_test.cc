@@ -3,12 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include "render/common/angles.h"
 #include "render/geometry/rigid_transform.h"
 
 namespace roadcalib {
 namespace {
-
-constexpr double kDegToRad = M_PI / 180.0;
 
 // A converged result whose cost rises on every axis within the sweep.
 CalibrationResult Converged() {

@@ -6,14 +6,13 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "calib/io/key_value_file.h"
+#include "render/common/angles.h"
 #include "render/geometry/rigid_transform.h"
 #include "report/overlay.h"
 #include "tests/test_support.h"
 
 namespace roadcalib {
 namespace {
-
-constexpr double kDegToRad = M_PI / 180.0;
 
 // T_cam0rect_velo as the KITTI devkit composes it: R_rect_00 * [R|T]_velo_to_cam.
 Eigen::Isometry3d DevkitRectifiedCam0FromVelo() {

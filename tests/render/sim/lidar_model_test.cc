@@ -7,12 +7,11 @@
 #include <cmath>
 #include <set>
 
+#include "render/common/angles.h"
 #include "render/sim/sim_rig.h"
 
 namespace roadcalib::sim {
 namespace {
-
-constexpr double kRadToDeg = 180.0 / M_PI;
 
 TEST(LidarModel, Vlp16BeamPattern) {
   const LidarSpec spec;
