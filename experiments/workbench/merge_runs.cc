@@ -113,10 +113,12 @@ ExperimentOutput MergeRuns(const std::vector<std::filesystem::path>& folders,
       prefix == "merged" ? fmt::format("Runs merged from {} parts", parts.size())
                          : fmt::format("{}: runs merged from {} parts", prefix, parts.size());
   output.png = WriteErrorBoxPlots(groups, "group", title, out, prefix);
-  ExperimentPage page(title,
-                      "The groups of these experiment output folders, in this order, from the "
-                      "same seeded offsets (the basin's sizes: the same seeded directions); each "
-                      "part's page says its drive, reference and size.");
+  // Groups that differ by their offsets' size (the basin's) also get the basin's curve.
+  const auto sizes = GroupOffsetSizes(groups);
+  ExperimentPage page(
+      title, fmt::format("The groups of these experiment output folders, in this order, from the "
+                         "same seeded {}; each part's page says its drive, reference and size.",
+                         sizes ? "directions, each group at its size" : "offsets"));
   std::vector<std::pair<std::string, std::string>> links;
   const std::filesystem::path absolute_out = std::filesystem::absolute(out);
   for (const Part& part : parts) {
@@ -129,9 +131,8 @@ ExperimentOutput MergeRuns(const std::vector<std::filesystem::path>& folders,
         std::filesystem::absolute(page_file).lexically_relative(absolute_out).string());
   }
   page.Links(links);
-  // Groups that differ by their offsets' size (the basin's) also get the basin's curve.
   const std::vector<std::filesystem::path> box_pngs = output.png;
-  if (const auto sizes = GroupOffsetSizes(groups)) {
+  if (sizes) {
     output.png.push_back(WriteSuccessRatePlot(groups, *sizes, success, out, prefix));
     AddSuccessRateSection(output.png.back(), &page);
   }

@@ -163,6 +163,7 @@ TEST(MergeRuns, WritesThePartsGroupsInOrderAsOnePage) {
   EXPECT_NEAR(std::stod(summary[2][3]), 0.4, 1e-9);
   const std::string page = ReadText(output.html);
   EXPECT_NE(page.find("merged from 2 parts"), std::string::npos);
+  EXPECT_NE(page.find("from the same seeded offsets;"), std::string::npos);
   EXPECT_NE(page.find("(edge, NID)"), std::string::npos);  // each part's groups, linked
   EXPECT_NE(page.find("merge_part_b/ablation_costs_runs.csv"), std::string::npos);
   EXPECT_NE(page.find("<td>edge</td><td>0/3</td>"), std::string::npos);
@@ -191,7 +192,9 @@ TEST(MergeRuns, GroupsFromTheSameOffsetsScaledByOneFactorEachMerge) {
   ASSERT_EQ(merged.size(), 3u);
   EXPECT_EQ(merged[2].label, "1.0 m 10 deg");
   EXPECT_TRUE(std::filesystem::is_regular_file(out / "basin_success.png"));
-  EXPECT_NE(ReadText(out / "basin.html").find("Success rate against the initial offset"),
+  const std::string page = ReadText(out / "basin.html");
+  EXPECT_NE(page.find("Success rate against the initial offset"), std::string::npos);
+  EXPECT_NE(page.find("from the same seeded directions, each group at its size"),
             std::string::npos);
 
   RunGroup uneven = ScaledGroup("0.6 m 6 deg", 6.0);
