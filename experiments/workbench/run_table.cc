@@ -266,10 +266,15 @@ std::filesystem::path WriteSuccessRatePlot(const std::vector<RunGroup>& groups,
                                            const std::string& prefix) {
   plots::LinePlot rate;
   rate.title = "Basin of convergence";
-  // The rotation grows with the translation (OffsetsOfSize): its ratio, from the first run.
-  const Vector6d& first = groups.at(0).runs.at(0).offset;
-  rate.x_label = fmt::format("initial offset [m] (and {:.3g} deg per m)",
-                             first.tail<3>().norm() * kRadToDeg / first.head<3>().norm());
+  // The rotation grows with the translation (OffsetsOfSize): its ratio, from the largest size.
+  const std::size_t largest =
+      static_cast<std::size_t>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
+  const Vector6d& offset = groups.at(largest).runs.at(0).offset;
+  rate.x_label = "initial offset [m]";
+  if (sizes[largest] > 0.0) {
+    rate.x_label += fmt::format(" (and {:.3g} deg per m)",
+                                offset.tail<3>().norm() * kRadToDeg / sizes[largest]);
+  }
   rate.y_label = "success rate";
   plots::Series series;
   series.markers = true;
