@@ -105,27 +105,39 @@ nlohmann::json OptionsJson(const CalibrationOptions& o, const std::string& confi
           {"random_selection", o.selection.choice.random},
           {"min_spacing_s", o.selection.choice.min_spacing_s},
           {"min_spacing_m", o.selection.choice.min_spacing_m},
-          {"costs", {{"use_edge", o.costs.use_edge}, {"use_nid", o.costs.use_nid},
-                     {"use_plane", o.costs.use_plane}, {"k_edge", o.costs.k_edge},
-                     {"k_nid", o.costs.k_nid}, {"k_plane", o.costs.k_plane},
-                     {"edge_border_px", o.costs.edge.border_px}}},
+          {"costs",
+           {{"use_edge", o.costs.use_edge},
+            {"use_nid", o.costs.use_nid},
+            {"use_plane", o.costs.use_plane},
+            {"k_edge", o.costs.k_edge},
+            {"k_nid", o.costs.k_nid},
+            {"k_plane", o.costs.k_plane},
+            {"edge_border_px", o.costs.edge.border_px},
+            {"edges", ToString(o.costs.edge.edges)},
+            {"edge_normalise", o.costs.edge.normalise},
+            {"plane_form", ToString(o.costs.plane.form)}}},
           {"render", {{"ray_cast", o.ray_cast}, {"blend", o.splat.blend}}},
-          {"optimizer", {{"algorithm", o.minimizer.algorithm},
-                         {"lower", VectorJson(o.minimizer.lower)},
-                         {"upper", VectorJson(o.minimizer.upper)},
-                         {"max_restarts", o.max_restarts},
-                         {"along_road_probe", o.along_road_probe}}},
+          {"optimizer",
+           {{"algorithm", o.minimizer.algorithm},
+            {"lower", VectorJson(o.minimizer.lower)},
+            {"upper", VectorJson(o.minimizer.upper)},
+            {"max_restarts", o.max_restarts},
+            {"along_road_probe", o.along_road_probe}}},
           {"schedule", schedule},
-          {"map", {{"window_behind_m", o.map.window_behind_m},
-                   {"window_ahead_m", o.map.window_ahead_m},
-                   {"min_range_m", o.map.min_range_m},
-                   {"max_range_m", o.map.max_range_m},
-                   {"voxel_m", o.map.voxel_m},
-                   {"keep_marking_relief", o.map.discs.keep_marking_relief}}},
-          {"sweep", {{"enabled", o.sweep.enabled}, {"range_m", o.sweep.range_m},
-                     {"range_rad", o.sweep.range_rad}, {"steps_per_side", o.sweep.steps_per_side},
-                     {"rise", o.sweep.rise},
-                     {"max_reoptimisations", o.sweep.max_reoptimisations}}}};
+          {"map",
+           {{"window_behind_m", o.map.window_behind_m},
+            {"window_ahead_m", o.map.window_ahead_m},
+            {"min_range_m", o.map.min_range_m},
+            {"max_range_m", o.map.max_range_m},
+            {"voxel_m", o.map.voxel_m},
+            {"keep_marking_relief", o.map.discs.keep_marking_relief}}},
+          {"sweep",
+           {{"enabled", o.sweep.enabled},
+            {"range_m", o.sweep.range_m},
+            {"range_rad", o.sweep.range_rad},
+            {"steps_per_side", o.sweep.steps_per_side},
+            {"rise", o.sweep.rise},
+            {"max_reoptimisations", o.sweep.max_reoptimisations}}}};
 }
 
 // Reading back: every access names the field in the InputError.
@@ -220,6 +232,22 @@ CalibrationOptions ReadOptions(const nlohmann::json& c, const Reader& r) {
     o.costs.k_nid = r.GetOr<double>(k, "k_nid", o.costs.k_nid);
     o.costs.k_plane = r.GetOr<double>(k, "k_plane", o.costs.k_plane);
     o.costs.edge.border_px = r.GetOr<int>(k, "edge_border_px", o.costs.edge.border_px);
+    o.costs.edge.normalise = r.GetOr<bool>(k, "edge_normalise", o.costs.edge.normalise);
+    if (k.contains("edges")) {
+      const std::string name = r.Get<std::string>(k, "edges", "configuration.costs.");
+      const auto edges = EdgesFromString(name);
+      if (!edges) r.Fail("configuration.costs.edges", "is '" + name + "', not gradient or canny");
+      o.costs.edge.edges = *edges;
+    }
+    if (k.contains("plane_form")) {
+      const std::string name = r.Get<std::string>(k, "plane_form", "configuration.costs.");
+      const auto form = PlaneFormFromString(name);
+      if (!form) {
+        r.Fail("configuration.costs.plane_form",
+               "is '" + name + "', not huber, absolute or signed_sum");
+      }
+      o.costs.plane.form = *form;
+    }
   }
   if (c.contains("render")) {
     const nlohmann::json& k = c["render"];

@@ -1,5 +1,6 @@
 #include "report/calibration_report.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -299,9 +300,18 @@ void WriteProvenance(const CalibrationResult& result, const CalibrationRecord& r
        << "<tr><th>configuration</th><td>"
        << (record.config_file.empty() ? "defaults" : "<code>" + HtmlEscape(record.config_file) + "</code>")
        << "; " << options.selection.choice.count << " images; costs";
-  if (options.costs.use_edge) html << " edge &times;" << options.costs.k_edge;
+  // The forms too: the paper's raw edge sum and signed plane sum (eq. 8, 10) are options.
+  if (options.costs.use_edge) {
+    html << " edge &times;" << options.costs.k_edge << " ("
+         << (options.costs.edge.normalise ? "mean distance" : "raw sum") << ", "
+         << ToString(options.costs.edge.edges) << " edges)";
+  }
   if (options.costs.use_nid) html << " NID &times;" << options.costs.k_nid;
-  if (options.costs.use_plane) html << " plane &times;" << options.costs.k_plane;
+  if (options.costs.use_plane) {
+    std::string form = ToString(options.costs.plane.form);
+    std::replace(form.begin(), form.end(), '_', ' ');
+    html << " plane &times;" << options.costs.k_plane << " (" << form << ")";
+  }
   html << "; optimiser " << HtmlEscape(options.minimizer.algorithm) << ", levels";
   for (const PyramidLevel& level : options.schedule) {
     html << " (scale " << level.scale << ", blur " << level.blur_sigma_px << " px, "

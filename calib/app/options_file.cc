@@ -48,14 +48,17 @@ std::vector<Setting> CostSettings(CostOptions* costs) {
       {"edge_border_px", [costs](const YamlField& f) { costs->edge.border_px = f.WholeNumber(0); }},
       {"edges",
        [costs](const YamlField& f) {
-         const std::string edges = f.Text();
-         if (edges == "gradient") {
-           costs->edge.edges = EdgeAlignmentOptions::Edges::kGradientRamp;
-         } else if (edges == "canny") {
-           costs->edge.edges = EdgeAlignmentOptions::Edges::kCanny;
-         } else {
-           f.Fail("expected gradient or canny");
-         }
+         const auto edges = EdgesFromString(f.Text());
+         if (!edges) f.Fail("expected gradient or canny");
+         costs->edge.edges = *edges;
+       }},
+      // The paper's raw edge sum (false) against the mean distance per LiDAR edge (eq. 8).
+      {"edge_normalise", [costs](const YamlField& f) { costs->edge.normalise = f.Flag(); }},
+      {"plane_form",
+       [costs](const YamlField& f) {
+         const auto form = PlaneFormFromString(f.Text());
+         if (!form) f.Fail("expected huber, absolute or signed_sum");
+         costs->plane.form = *form;
        }},
   };
 }

@@ -82,4 +82,16 @@ double EdgeAlignmentCost::WorstValue(const CostLevelImage& image) const {
   return options_.normalise ? worst : worst * cv::countNonZero(image.camera_edges);
 }
 
+const char* ToString(EdgeAlignmentOptions::Edges edges) {
+  return edges == EdgeAlignmentOptions::Edges::kCanny ? "canny" : "gradient";
+}
+
+std::optional<EdgeAlignmentOptions::Edges> EdgesFromString(const std::string& name) {
+  for (const auto edges :
+       {EdgeAlignmentOptions::Edges::kGradientRamp, EdgeAlignmentOptions::Edges::kCanny}) {
+    if (name == ToString(edges)) return edges;
+  }
+  return std::nullopt;
+}
+
 }  // namespace roadcalib

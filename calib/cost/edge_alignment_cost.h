@@ -11,6 +11,9 @@
 // ramp changes only the pixels whose gradient changes.
 #pragma once
 
+#include <optional>
+#include <string>
+
 #include "calib/cost/cost_term.h"
 
 namespace roadcalib {
@@ -55,6 +58,10 @@ class EdgeAlignmentCost : public CostTerm {
  private:
   EdgeAlignmentOptions options_;
 };
+
+// The edge choices' names in options files and calibration.json: "gradient", "canny".
+const char* ToString(EdgeAlignmentOptions::Edges edges);
+std::optional<EdgeAlignmentOptions::Edges> EdgesFromString(const std::string& name);
 
 // E_L of a rendered view as weights in 0..1 (CV_32F, level size): the ramp or Canny on its
 // smoothed intensity, kept inside the road mask and away from the render's empty pixels.

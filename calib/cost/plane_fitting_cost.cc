@@ -5,6 +5,26 @@
 
 namespace roadcalib {
 
+const char* ToString(PlaneFittingOptions::Form form) {
+  switch (form) {
+    case PlaneFittingOptions::Form::kHuber:
+      return "huber";
+    case PlaneFittingOptions::Form::kAbsolute:
+      return "absolute";
+    case PlaneFittingOptions::Form::kPaperSignedSum:
+      return "signed_sum";
+  }
+  return "unknown";
+}
+
+std::optional<PlaneFittingOptions::Form> PlaneFormFromString(const std::string& name) {
+  for (const auto form : {PlaneFittingOptions::Form::kHuber, PlaneFittingOptions::Form::kAbsolute,
+                          PlaneFittingOptions::Form::kPaperSignedSum}) {
+    if (name == ToString(form)) return form;
+  }
+  return std::nullopt;
+}
+
 PlaneFittingCost::PlaneFittingCost(const std::vector<Eigen::Vector3f>& road_points_world,
                                    PlaneFittingOptions options)
     : road_points_world_(&road_points_world), options_(options) {

@@ -6,6 +6,8 @@
 // where the stereo plane was measured count.
 #pragma once
 
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "calib/cost/cost_term.h"
@@ -21,6 +23,10 @@ struct PlaneFittingOptions {
   int min_points = 50;
   bool Check() const { return huber_m > 0 && max_depth_m > min_depth_m && min_points > 0; }
 };
+
+// The forms' names in options files and calibration.json: "huber", "absolute", "signed_sum".
+const char* ToString(PlaneFittingOptions::Form form);
+std::optional<PlaneFittingOptions::Form> PlaneFormFromString(const std::string& name);
 
 class PlaneFittingCost : public CostTerm {
  public:

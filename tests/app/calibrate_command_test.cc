@@ -42,7 +42,8 @@ TEST(CalibrateCommand, AConfigurationCanLowerThePathAheadThatTheMapNeeds) {
       << "map: {min_path_ahead_m: 0}\n"
          "optimizer: {max_evaluations_per_level: 5, translation_bound_m: 1.2,\n"
          "            rotation_bound_deg: 9, along_road_probe: false}\n"
-         "render: {ray_cast: true}\n";
+         "render: {ray_cast: true}\n"
+         "costs: {preset: paper, plane_form: absolute}\n";
   const auto result = RunRoadcalib("calibrate " + drive.result.folder.string() + " --out " +
                                    out.string() + " --no-sweep --config " +
                                    (out / "config.yaml").string());
@@ -57,6 +58,12 @@ TEST(CalibrateCommand, AConfigurationCanLowerThePathAheadThatTheMapNeeds) {
   EXPECT_NEAR(optimizer["upper"][5].get<double>(), 9.0 * M_PI / 180.0, 1e-12);
   EXPECT_FALSE(optimizer["along_road_probe"].get<bool>());
   EXPECT_TRUE(json["configuration"]["render"]["ray_cast"].get<bool>());
+  // The preset first, then the single fields that refine it.
+  const nlohmann::json& costs = json["configuration"]["costs"];
+  EXPECT_DOUBLE_EQ(costs["k_nid"].get<double>(), 500.0);
+  EXPECT_EQ(costs["edges"], "canny");
+  EXPECT_FALSE(costs["edge_normalise"].get<bool>());
+  EXPECT_EQ(costs["plane_form"], "absolute");
 }
 
 TEST(CalibrateCommand, CalibratesASimulatedDriveAndWritesTheResult) {
@@ -95,6 +102,8 @@ TEST(CalibrateCommand, BadArgumentsExitWithStatusTwo) {
   };
   expect_config_error("costs: {preset: mine}\n", "field 'costs.preset': expected default or paper");
   expect_config_error("costs: {edges: sobel}\n", "field 'costs.edges': expected gradient or canny");
+  expect_config_error("costs: {plane_form: signed}\n",
+                      "field 'costs.plane_form': expected huber, absolute or signed_sum");
   expect_config_error("optimizer: {restarts_from_cost_curves: -1}\n",
                       "field 'optimizer.restarts_from_cost_curves': expected a whole number, 0 or more");
   expect_config_error("optimizer: {max_evaluations_per_level: 0}\n",

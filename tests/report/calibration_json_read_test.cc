@@ -67,6 +67,9 @@ TEST(CalibrationJsonRead, TheReportsInputsSurviveTheRoundTrip) {
   options.splat.blend = !options.splat.blend;
   options.ray_cast = !options.ray_cast;
   options.costs.edge.border_px = 3;
+  options.costs.edge.normalise = false;
+  options.costs.edge.edges = EdgeAlignmentOptions::Edges::kCanny;
+  options.costs.plane.form = PlaneFittingOptions::Form::kAbsolute;
   record.options = options;
   record.config_file = "cfg.yaml";
   const std::filesystem::path file = test::ScratchDir("json_round_trip") / "calibration.json";
@@ -111,6 +114,9 @@ TEST(CalibrationJsonRead, TheReportsInputsSurviveTheRoundTrip) {
   EXPECT_EQ(back.options.splat.blend, options.splat.blend);
   EXPECT_EQ(back.options.ray_cast, options.ray_cast);
   EXPECT_EQ(back.options.costs.edge.border_px, 3);
+  EXPECT_FALSE(back.options.costs.edge.normalise);
+  EXPECT_EQ(back.options.costs.edge.edges, EdgeAlignmentOptions::Edges::kCanny);
+  EXPECT_EQ(back.options.costs.plane.form, PlaneFittingOptions::Form::kAbsolute);
   EXPECT_DOUBLE_EQ(back.result.marking_relief_m_per_intensity, result.marking_relief_m_per_intensity);
   EXPECT_EQ(back.record.config_file, "cfg.yaml");
 }
@@ -132,6 +138,25 @@ TEST(CalibrationJsonRead, ABrokenFileNamesTheFileAndTheField) {
   } catch (const InputError& error) {
     EXPECT_NE(std::string(error.what()).find("missing.json"), std::string::npos) << error.what();
     EXPECT_NE(std::string(error.what()).find("T_cam_vehicle"), std::string::npos) << error.what();
+  }
+}
+
+TEST(CalibrationJsonRead, AnUnknownCostFormNamesTheFieldAndTheForms) {
+  const std::filesystem::path dir = test::ScratchDir("json_unknown_form");
+  CalibrationRecord record;
+  record.options = CalibrationOptions{};
+  nlohmann::json json = CalibrationToJson(SampleResult(), record);
+  ASSERT_EQ(json["configuration"]["costs"]["plane_form"], "huber");
+  json["configuration"]["costs"]["plane_form"] = "signed";
+  WriteJsonFile(json, dir / "form.json");
+  try {
+    ReadCalibrationJson(dir / "form.json");
+    FAIL() << "no exception";
+  } catch (const InputError& error) {
+    const std::string what = error.what();
+    EXPECT_NE(what.find("form.json"), std::string::npos) << what;
+    EXPECT_NE(what.find("configuration.costs.plane_form"), std::string::npos) << what;
+    EXPECT_NE(what.find("signed_sum"), std::string::npos) << what;
   }
 }
 
