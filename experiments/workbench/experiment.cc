@@ -71,7 +71,7 @@ const std::vector<ExperimentInfo>& Experiments() {
       {"repeatability",
        "calibrations from random offsets within 0.3 m / 3 deg for 1..5 images, error box plots "
        "(Fig. 9)",
-       false, RunRepeatability, nullptr},
+       false, RunRepeatability, RepeatabilityVariants},
       {"stereo",
        "left and right cameras calibrated independently, their difference against the baseline "
        "(Table I)",

@@ -38,9 +38,10 @@ struct ExperimentInput {
   // keeps the defaults. Variants of an ablation change their own field on top of it.
   std::function<void(CalibrationOptions*)> tune_options;
   std::string tune_options_source;  // what tune_options applies (the --config file), for the page
-  // An ablation's variants (the basin's offset sizes) to run, numbered from 1 in the order they
-  // run (`roadcalib experiment --list` shows them); empty: all. Lets a long experiment run in
-  // parts, each from the same offsets (the basin's: the same directions).
+  // An ablation's variants (the basin's offset sizes, repeatability's numbers of images) to run,
+  // numbered from 1 in the order they run (`roadcalib experiment --list` shows them); empty: all.
+  // Lets a long experiment run in parts, each from the same offsets (the basin's: the same
+  // directions).
   std::vector<int> variants;
 };
 
@@ -57,8 +58,8 @@ struct ExperimentInfo {
   std::string description;
   bool needs_partner = false;
   std::function<ExperimentOutput(const ExperimentInput&)> run;
-  // An ablation's variants (the basin's offset sizes) for this input's size and options, in the
-  // order they run; empty (no function) for the other experiments.
+  // An ablation's variants (the basin's offset sizes, ...) for this input's size and options, in
+  // the order they run; empty (no function) for the other experiments.
   std::function<std::vector<std::string>(const ExperimentInput&)> variants;
 };
 

@@ -15,8 +15,9 @@ ExperimentOutput RunRendererAblation(const ExperimentInput& input);    // splat 
 ExperimentOutput RunImagesAblation(const ExperimentInput& input);      // number, spacing, choice
 ExperimentOutput RunBasin(const ExperimentInput& input);               // success vs offset size
 
-// The ablations' variants, and the basin's offset sizes, in the order they run
-// (ExperimentInput::variants numbers them from 1).
+// The ablations' variants, repeatability's numbers of images and the basin's offset sizes, in
+// the order they run (ExperimentInput::variants numbers them from 1).
+std::vector<std::string> RepeatabilityVariants(const ExperimentInput& input);
 std::vector<std::string> CostAblationVariants(const ExperimentInput& input);
 std::vector<std::string> OptimiserAblationVariants(const ExperimentInput& input);
 std::vector<std::string> RendererAblationVariants(const ExperimentInput& input);

@@ -1,10 +1,14 @@
 // Repeatability (the paper's Fig. 9): N calibrations from random initial offsets within 0.3 m
 // and 3 degrees per axis, for 1 to K of the informative images (the first k of the selection,
 // in utility order); box plots of the translation and rotation errors per number of images.
+// Each number of images is a variant (--variants): every k starts from the same offsets, so the
+// rows can run in parts and be merged (MergeRuns).
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <chrono>
 
+#include "calib/io/input_error.h"
 #include "experiments/workbench/experiments.h"
 #include "experiments/workbench/run_table.h"
 
@@ -30,6 +34,14 @@ RepeatabilityConfig ConfigFor(ExperimentSize size) {
 
 }  // namespace
 
+std::vector<std::string> RepeatabilityVariants(const ExperimentInput& input) {
+  std::vector<std::string> labels;
+  for (int k = 1; k <= ConfigFor(input.size).max_images; ++k) {
+    labels.push_back(fmt::format("{} image{}", k, k == 1 ? "" : "s"));
+  }
+  return labels;
+}
+
 ExperimentOutput RunRepeatability(const ExperimentInput& input) {
   const auto start = std::chrono::steady_clock::now();
   const RepeatabilityConfig config = ConfigFor(input.size);
@@ -41,9 +53,22 @@ ExperimentOutput RunRepeatability(const ExperimentInput& input) {
   const std::vector<Vector6d> offsets =
       UniformOffsets(config.runs, config.offset_m, config.offset_rad, config.first_seed);
 
-  std::vector<RunGroup> groups;
+  // A drive may offer fewer informative images than the experiment's most: then the rows stop
+  // there, and a row asked for by number beyond them is refused before any calibration.
   const std::size_t images = all.images().size();
-  for (std::size_t k = 1; k <= images; ++k) {
+  std::vector<std::size_t> chosen =
+      ChosenVariants("repeatability", RepeatabilityVariants(input), input.variants);
+  if (input.variants.empty()) {
+    chosen.resize(std::min(chosen.size(), images));
+  } else if (chosen.back() + 1 > images) {
+    throw InputError(input.drive->source,
+                     fmt::format("repeatability: --variants asks for {} images, the drive offers "
+                                 "{} informative images",
+                                 chosen.back() + 1, images));
+  }
+  std::vector<RunGroup> groups;
+  for (std::size_t v : chosen) {
+    const std::size_t k = v + 1;
     const std::unique_ptr<CalibrationProblem> subset =
         k == images ? nullptr : FirstImages(*input.drive, all, k, options, input.progress);
     const CalibrationProblem& problem = subset ? *subset : all;
@@ -69,9 +94,12 @@ ExperimentOutput RunRepeatability(const ExperimentInput& input) {
       fmt::format("Drive {}: {} calibrations from random initial offsets within {:g} m and "
                   "{:g} deg per axis, for 1 to {} of the informative images (the first k of the "
                   "selection, in utility order). Errors are measured against {}. The box spans "
-                  "the 25th to 75th percentile, the red line is the median. Size: {}.",
+                  "the 25th to 75th percentile, the red line is the median. Size: {}.{}",
                   input.drive->name, config.runs, config.offset_m, config.offset_rad * kRadToDeg,
-                  images, reference.source, ToString(input.size)));
+                  images, reference.source, ToString(input.size),
+                  input.variants.empty()
+                      ? ""
+                      : ChosenVariantsNote(chosen, static_cast<std::size_t>(config.max_images))));
   NoteTunedOptions(input, &page);
   AddRunSections(groups, success, output.png, "number of images", output.csv, &page);
   output.html = input.out / "repeatability.html";

@@ -75,6 +75,12 @@ TEST(ExperimentCommand, VariantsOutOfRangeOrForAnExperimentWithoutThemStopItAtOn
             std::string::npos)
       << result.output;
   result =
+      RunRoadcalib("experiment repeatability --out " + (out / "run").string() + " --variants 1,3");
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("repeatability has 2 variants: 1 1 image, 2 2 images"),
+            std::string::npos)
+      << result.output;
+  result =
       RunRoadcalib("experiment ablation-costs --out " + (out / "run").string() + " --variants 3-1");
   EXPECT_EQ(result.exit_code, 2) << result.output;
   EXPECT_NE(result.output.find("--variants '3-1' is not a list"), std::string::npos)

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <functional>
 
+#include "calib/io/input_error.h"
 #include "calib/io/native_drive.h"
 #include "experiments/workbench/experiment.h"
 #include "experiments/workbench/merge_runs.h"
@@ -140,9 +141,47 @@ TEST(Experiments, AccuracyQuick) {
   EXPECT_TRUE(PageShowsOutputs(output));
 }
 
-TEST(Experiments, RepeatabilityQuick) {
-  // 2 runs for each of 1 and 2 images.
-  ExpectSaneRuns(RunQuick("repeatability", "experiment_repeatability"), 4, 2);
+TEST(Experiments, RepeatabilityRunsInPartsThatMerge) {
+  // 2 runs for each of 1 and 2 images, each number of images a part of its own.
+  const ExperimentOutput two =
+      RunQuick("repeatability", "experiment_repeatability_2", nullptr, {}, "", {2});
+  ExpectSaneRuns(two, 2, 1);
+  EXPECT_NE(ReadText(two.html).find("Only variant 2 of its 2 is run here"), std::string::npos);
+  const ExperimentOutput one =
+      RunQuick("repeatability", "experiment_repeatability_1", nullptr, {}, "", {1});
+  ExpectSaneRuns(one, 2, 1);
+
+  const auto out = roadcalib::test::ScratchDir("experiment_repeatability_merged");
+  const ExperimentOutput merged = MergeRuns({one.html.parent_path(), two.html.parent_path()}, out);
+  const Csv all = ReadCsv(out / "repeatability_runs.csv");
+  ASSERT_EQ(all.rows.size(), 4u);
+  const std::size_t group = all.Column("group");
+  const std::size_t offset_x = all.Column("offset_x_m");
+  EXPECT_EQ(all.rows[0][group], "1");
+  EXPECT_EQ(all.rows[2][group], "2");
+  // Both parts started their seeds from the same offsets.
+  EXPECT_EQ(all.rows[0][offset_x], all.rows[2][offset_x]);
+  EXPECT_EQ(all.rows[1][offset_x], all.rows[3][offset_x]);
+  EXPECT_NE(all.rows[0][offset_x], all.rows[1][offset_x]);
+  EXPECT_TRUE(PageShowsOutputs(merged));
+}
+
+TEST(Experiments, RepeatabilityRefusesMoreImagesThanTheDriveOffers) {
+  const Drive& drive = sim::test::CalibrationTestDrive().drive;
+  const Drive one_frame = WithFrames(drive, {drive.frames[2].frame_index});
+  ExperimentInput input;
+  input.drive = &one_frame;
+  input.out = roadcalib::test::ScratchDir("experiment_repeatability_too_many");
+  input.variants = {2};
+  try {
+    FindExperiment("repeatability")->run(input);
+    FAIL() << "ran 2 images of a drive with one";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("asks for 2 images, the drive offers 1"),
+              std::string::npos)
+        << error.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(input.out / "repeatability_runs.csv"));
 }
 
 TEST(Experiments, SensitivityQuick) {
