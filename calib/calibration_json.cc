@@ -122,7 +122,8 @@ nlohmann::json OptionsJson(const CalibrationOptions& o, const std::string& confi
             {"lower", VectorJson(o.minimizer.lower)},
             {"upper", VectorJson(o.minimizer.upper)},
             {"max_restarts", o.max_restarts},
-            {"along_road_probe", o.along_road_probe}}},
+            {"along_road_probe", o.along_road_probe},
+            {"along_road_probe_drop", o.along_road_probe_drop}}},
           {"schedule", schedule},
           {"map",
            {{"window_behind_m", o.map.window_behind_m},
@@ -261,6 +262,7 @@ CalibrationOptions ReadOptions(const nlohmann::json& c, const Reader& r) {
     if (k.contains("upper")) o.minimizer.upper = r.Vector(k, "upper", "configuration.optimizer.");
     o.max_restarts = r.GetOr<int>(k, "max_restarts", o.max_restarts);
     o.along_road_probe = r.GetOr<bool>(k, "along_road_probe", o.along_road_probe);
+    o.along_road_probe_drop = r.GetOr<double>(k, "along_road_probe_drop", o.along_road_probe_drop);
   }
   if (c.contains("schedule")) {
     o.schedule.clear();

@@ -41,7 +41,7 @@ TEST(CalibrateCommand, AConfigurationCanLowerThePathAheadThatTheMapNeeds) {
   std::ofstream(out / "config.yaml")
       << "map: {min_path_ahead_m: 0}\n"
          "optimizer: {max_evaluations_per_level: 5, translation_bound_m: 1.2,\n"
-         "            rotation_bound_deg: 9, along_road_probe: false}\n"
+         "            rotation_bound_deg: 9, along_road_probe: false, significant_rise: 40}\n"
          "render: {ray_cast: true}\n"
          "costs: {preset: paper, plane_form: absolute}\n";
   const auto result = RunRoadcalib("calibrate " + drive.result.folder.string() + " --out " +
@@ -57,6 +57,8 @@ TEST(CalibrateCommand, AConfigurationCanLowerThePathAheadThatTheMapNeeds) {
   EXPECT_DOUBLE_EQ(optimizer["lower"][2].get<double>(), -1.2);
   EXPECT_NEAR(optimizer["upper"][5].get<double>(), 9.0 * M_PI / 180.0, 1e-12);
   EXPECT_FALSE(optimizer["along_road_probe"].get<bool>());
+  EXPECT_DOUBLE_EQ(optimizer["along_road_probe_drop"].get<double>(), 40.0);
+  EXPECT_DOUBLE_EQ(json["configuration"]["sweep"]["rise"].get<double>(), 40.0);
   EXPECT_TRUE(json["configuration"]["render"]["ray_cast"].get<bool>());
   // The preset first, then the single fields that refine it.
   const nlohmann::json& costs = json["configuration"]["costs"];
@@ -108,6 +110,8 @@ TEST(CalibrateCommand, BadArgumentsExitWithStatusTwo) {
                       "field 'optimizer.restarts_from_cost_curves': expected a whole number, 0 or more");
   expect_config_error("optimizer: {max_evaluations_per_level: 0}\n",
                       "field 'optimizer.max_evaluations_per_level': expected a whole number, 1 or more");
+  expect_config_error("optimizer: {significant_rise: -1}\n",
+                      "field 'optimizer.significant_rise': expected a number above 0");
   expect_config_error("optimizer: {translation_bound_m: 0}\n",
                       "field 'optimizer.translation_bound_m': expected a number above 0");
   expect_config_error("images: 2.5\n", "field 'images': expected a whole number, 1 or more");

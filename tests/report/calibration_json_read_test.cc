@@ -70,6 +70,8 @@ TEST(CalibrationJsonRead, TheReportsInputsSurviveTheRoundTrip) {
   options.costs.edge.normalise = false;
   options.costs.edge.edges = EdgeAlignmentOptions::Edges::kCanny;
   options.costs.plane.form = PlaneFittingOptions::Form::kAbsolute;
+  options.sweep.rise = 7.5;
+  options.along_road_probe_drop = 6.5;
   record.options = options;
   record.config_file = "cfg.yaml";
   const std::filesystem::path file = test::ScratchDir("json_round_trip") / "calibration.json";
@@ -117,6 +119,8 @@ TEST(CalibrationJsonRead, TheReportsInputsSurviveTheRoundTrip) {
   EXPECT_FALSE(back.options.costs.edge.normalise);
   EXPECT_EQ(back.options.costs.edge.edges, EdgeAlignmentOptions::Edges::kCanny);
   EXPECT_EQ(back.options.costs.plane.form, PlaneFittingOptions::Form::kAbsolute);
+  EXPECT_DOUBLE_EQ(back.options.sweep.rise, 7.5);
+  EXPECT_DOUBLE_EQ(back.options.along_road_probe_drop, 6.5);
   EXPECT_DOUBLE_EQ(back.result.marking_relief_m_per_intensity, result.marking_relief_m_per_intensity);
   EXPECT_EQ(back.record.config_file, "cfg.yaml");
 }
