@@ -58,8 +58,8 @@ struct ExperimentInfo {
   std::string description;
   bool needs_partner = false;
   std::function<ExperimentOutput(const ExperimentInput&)> run;
-  // An ablation's variants (the basin's offset sizes, ...) for this input's size and options, in
-  // the order they run; empty (no function) for the other experiments.
+  // An ablation's variants (the basin's offset sizes, repeatability's numbers of images) for this
+  // input's size and options, in the order they run; empty (no function) for the other experiments.
   std::function<std::vector<std::string>(const ExperimentInput&)> variants;
 };
 

@@ -49,10 +49,6 @@ ExperimentOutput RunRepeatability(const ExperimentInput& input) {
   options.selection.choice.count = config.max_images;
   const CalibrationProblem all(*input.drive, options, input.progress);
   RequireUsable(all, *input.drive, "repeatability");
-  const Reference reference = FindReference(*input.drive, all, options, input.progress);
-  const std::vector<Vector6d> offsets =
-      UniformOffsets(config.runs, config.offset_m, config.offset_rad, config.first_seed);
-
   // A drive may offer fewer informative images than the experiment's most: then the rows stop
   // there, and a row asked for by number beyond them is refused before any calibration.
   const std::size_t images = all.images().size();
@@ -66,6 +62,10 @@ ExperimentOutput RunRepeatability(const ExperimentInput& input) {
                                  "{} informative images",
                                  chosen.back() + 1, images));
   }
+  const Reference reference = FindReference(*input.drive, all, options, input.progress);
+  const std::vector<Vector6d> offsets =
+      UniformOffsets(config.runs, config.offset_m, config.offset_rad, config.first_seed);
+
   std::vector<RunGroup> groups;
   for (std::size_t v : chosen) {
     const std::size_t k = v + 1;
