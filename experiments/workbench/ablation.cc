@@ -78,7 +78,8 @@ ExperimentOutput RunStudy(const ExperimentInput& input, const Study& study) {
   ExperimentOutput output;
   const SuccessCriterion success;
   output.csv = WriteRunCsvs(groups, success, input.out, study.name);
-  output.png = WriteErrorBoxPlots(groups, "variant", study.title, input.out, study.name);
+  output.png =
+      WriteErrorBoxPlots(groups, GroupAxisName(study.name), study.title, input.out, study.name);
 
   std::string introduction =
       study.introduction +
@@ -89,7 +90,7 @@ ExperimentOutput RunStudy(const ExperimentInput& input, const Study& study) {
   introduction += ChosenVariantsNote(chosen, study.variants.size());
   ExperimentPage page(study.title, introduction);
   NoteTunedOptions(input, &page);
-  AddRunSections(groups, success, output.png, "variant", output.csv, &page);
+  AddRunSections(groups, success, output.png, GroupAxisName(study.name), output.csv, &page);
   output.html = input.out / (study.name + ".html");
   page.Write(output.html);
   for (const auto& row : SummaryRows(groups, success)) {

@@ -84,8 +84,8 @@ ExperimentOutput RunBasin(const ExperimentInput& input) {
   output.csv = WriteRunCsvs(groups, success, input.out, "basin");
 
   output.png = {WriteSuccessRatePlot(groups, sizes, success, input.out, "basin")};
-  for (const auto& png : WriteErrorBoxPlots(groups, "initial offset", "Basin", input.out,
-                                            "basin")) {
+  for (const auto& png :
+       WriteErrorBoxPlots(groups, GroupAxisName("basin"), "Basin", input.out, "basin")) {
     output.png.push_back(png);
   }
 
@@ -99,7 +99,8 @@ ExperimentOutput RunBasin(const ExperimentInput& input) {
                   ToString(input.size), ChosenVariantsNote(chosen, config.sizes.size())));
   NoteTunedOptions(input, &page);
   AddSuccessRateSection(output.png[0], &page);
-  AddRunSections(groups, success, {output.png[1], output.png[2]}, "offset size", output.csv, &page);
+  AddRunSections(groups, success, {output.png[1], output.png[2]}, GroupAxisName("basin"),
+                 output.csv, &page);
   output.html = input.out / "basin.html";
   page.Write(output.html);
   for (const auto& row : SummaryRows(groups, success)) {

@@ -112,7 +112,7 @@ ExperimentOutput MergeRuns(const std::vector<std::filesystem::path>& folders,
   const std::string title =
       prefix == "merged" ? fmt::format("Runs merged from {} parts", parts.size())
                          : fmt::format("{}: runs merged from {} parts", prefix, parts.size());
-  output.png = WriteErrorBoxPlots(groups, "group", title, out, prefix);
+  output.png = WriteErrorBoxPlots(groups, GroupAxisName(prefix), title, out, prefix);
   // Groups that differ by their offsets' size (the basin's) also get the basin's curve.
   const auto sizes = GroupOffsetSizes(groups);
   ExperimentPage page(
@@ -136,7 +136,7 @@ ExperimentOutput MergeRuns(const std::vector<std::filesystem::path>& folders,
     output.png.push_back(WriteSuccessRatePlot(groups, *sizes, success, out, prefix));
     AddSuccessRateSection(output.png.back(), &page);
   }
-  AddRunSections(groups, success, box_pngs, "group", output.csv, &page);
+  AddRunSections(groups, success, box_pngs, GroupAxisName(prefix), output.csv, &page);
   output.html = out / (prefix + ".html");
   page.Write(output.html);
   for (const auto& row : SummaryRows(groups, success)) {

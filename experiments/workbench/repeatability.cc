@@ -86,22 +86,28 @@ ExperimentOutput RunRepeatability(const ExperimentInput& input) {
   ExperimentOutput output;
   const SuccessCriterion success;
   output.csv = WriteRunCsvs(groups, success, input.out, "repeatability");
-  output.png = WriteErrorBoxPlots(groups, "number of images", "Repeatability", input.out,
-                                  "repeatability");
+  output.png = WriteErrorBoxPlots(groups, GroupAxisName("repeatability"), "Repeatability",
+                                  input.out, "repeatability");
 
+  // The numbers of images this page holds: "1 to 5" for the whole experiment, else its part's.
+  std::string counts = fmt::format("1 to {}", chosen.size());
+  if (chosen.back() + 1 != chosen.size() || chosen.size() == 1) {
+    counts.clear();
+    for (std::size_t v : chosen) counts += (counts.empty() ? "" : ", ") + std::to_string(v + 1);
+  }
   ExperimentPage page(
       "Repeatability against the number of images (Fig. 9)",
       fmt::format("Drive {}: {} calibrations from random initial offsets within {:g} m and "
-                  "{:g} deg per axis, for 1 to {} of the informative images (the first k of the "
-                  "selection, in utility order). Errors are measured against {}. The box spans "
-                  "the 25th to 75th percentile, the red line is the median. Size: {}.{}",
+                  "{:g} deg per axis, for k = {} of the {} informative images (the first k"
+                  " of the selection, in utility order). Errors are measured against {}. The "
+                  "box spans the 25th to 75th percentile, the red line is the median. Size: {}.{}",
                   input.drive->name, config.runs, config.offset_m, config.offset_rad * kRadToDeg,
-                  images, reference.source, ToString(input.size),
+                  counts, images, reference.source, ToString(input.size),
                   input.variants.empty()
                       ? ""
                       : ChosenVariantsNote(chosen, static_cast<std::size_t>(config.max_images))));
   NoteTunedOptions(input, &page);
-  AddRunSections(groups, success, output.png, "number of images", output.csv, &page);
+  AddRunSections(groups, success, output.png, GroupAxisName("repeatability"), output.csv, &page);
   output.html = input.out / "repeatability.html";
   page.Write(output.html);
 

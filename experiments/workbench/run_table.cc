@@ -211,6 +211,13 @@ CsvTable SummaryCsv(const std::vector<RunGroup>& groups, const SuccessCriterion&
   return table;
 }
 
+std::string GroupAxisName(const std::string& prefix) {
+  if (prefix == "basin") return "offset size";
+  if (prefix == "repeatability") return "number of images";
+  if (prefix.rfind("ablation_", 0) == 0) return "variant";
+  return "group";  // parts of different experiments merged
+}
+
 std::vector<std::filesystem::path> WriteErrorBoxPlots(const std::vector<RunGroup>& groups,
                                                       const std::string& x_label,
                                                       const std::string& title,

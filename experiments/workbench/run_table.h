@@ -30,6 +30,10 @@ std::vector<std::vector<std::string>> SummaryRows(const std::vector<RunGroup>& g
                                                   const SuccessCriterion& success);
 std::vector<std::string> SummaryHeader();
 
+// What an experiment's groups differ by, named from the file prefix of its runs (the box plots'
+// axis and the captions' "per ..."), so a page merged from its parts names it as its parts do.
+std::string GroupAxisName(const std::string& prefix);
+
 // Box plots of the translation (m) and rotation (deg) errors, one box per group; returns the two
 // files written into `folder` as PREFIX_translation.png and PREFIX_rotation.png.
 std::vector<std::filesystem::path> WriteErrorBoxPlots(const std::vector<RunGroup>& groups,

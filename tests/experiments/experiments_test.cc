@@ -146,7 +146,9 @@ TEST(Experiments, RepeatabilityRunsInPartsThatMerge) {
   const ExperimentOutput two =
       RunQuick("repeatability", "experiment_repeatability_2", nullptr, {}, "", {2});
   ExpectSaneRuns(two, 2, 1);
-  EXPECT_NE(ReadText(two.html).find("Only variant 2 of its 2 is run here"), std::string::npos);
+  const std::string two_page = ReadText(two.html);
+  EXPECT_NE(two_page.find("for k = 2 of the 2 informative images"), std::string::npos);
+  EXPECT_NE(two_page.find("Only variant 2 of its 2 is run here"), std::string::npos);
   const ExperimentOutput one =
       RunQuick("repeatability", "experiment_repeatability_1", nullptr, {}, "", {1});
   ExpectSaneRuns(one, 2, 1);
@@ -164,6 +166,8 @@ TEST(Experiments, RepeatabilityRunsInPartsThatMerge) {
   EXPECT_EQ(all.rows[1][offset_x], all.rows[3][offset_x]);
   EXPECT_NE(all.rows[0][offset_x], all.rows[1][offset_x]);
   EXPECT_TRUE(PageShowsOutputs(merged));
+  // The merged page names what its groups differ by as the parts' pages do.
+  EXPECT_NE(ReadText(merged.html).find("error per number of images"), std::string::npos);
 }
 
 TEST(Experiments, RepeatabilityRefusesMoreImagesThanTheDriveOffers) {
