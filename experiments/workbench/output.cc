@@ -57,7 +57,8 @@ void CsvTable::Write(const std::filesystem::path& file) const {
   WriteText(text, file);
 }
 
-std::vector<std::vector<std::string>> ReadCsvRows(const std::filesystem::path& file) {
+std::vector<std::vector<std::string>> ReadCsvRows(const std::filesystem::path& file,
+                                                  std::vector<std::size_t>* lines) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file, "cannot be read");
   std::ostringstream whole;
@@ -68,8 +69,19 @@ std::vector<std::vector<std::string>> ReadCsvRows(const std::filesystem::path& f
   std::string cell;
   bool quoted = false;
   bool row_started = false;
+  std::size_t line = 1;      // of the character read
+  std::size_t row_line = 1;  // where the row being read started
+  if (lines) lines->clear();
+  const auto end_row = [&]() {
+    row.push_back(std::move(cell));
+    rows.push_back(std::move(row));
+    if (lines) lines->push_back(row_line);
+  };
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
+    if (!row_started && cell.empty()) row_line = line;
+    // A line ends at "\n", "\r\n" or a lone "\r".
+    if (c == '\n' || (c == '\r' && (i + 1 == text.size() || text[i + 1] != '\n'))) ++line;
     if (quoted) {
       if (c != '"') {
         cell += c;
@@ -85,12 +97,8 @@ std::vector<std::vector<std::string>> ReadCsvRows(const std::filesystem::path& f
       row.push_back(std::move(cell));
       cell.clear();
       row_started = true;
-    } else if (c == '\n' || c == '\r') {
-      if (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
-      if (row_started || !cell.empty()) {
-        row.push_back(std::move(cell));
-        rows.push_back(std::move(row));
-      }
+    } else if (c == '\n' || c == '\r') {  // of "\r\n", the '\n' then ends an empty row
+      if (row_started || !cell.empty()) end_row();
       cell.clear();
       row.clear();
       row_started = false;
@@ -100,10 +108,7 @@ std::vector<std::vector<std::string>> ReadCsvRows(const std::filesystem::path& f
     }
   }
   if (quoted) throw InputError(file, "a quoted cell is not closed before the end of the file");
-  if (row_started || !cell.empty()) {
-    row.push_back(std::move(cell));
-    rows.push_back(std::move(row));
-  }
+  if (row_started || !cell.empty()) end_row();
   return rows;
 }
 

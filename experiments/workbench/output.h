@@ -29,9 +29,12 @@ class CsvTable {
   std::vector<std::vector<std::string>> rows_;
 };
 
-// Reads a CSV file as CsvTable writes it (RFC 4180 quoting): its rows, the header first. Throws
-// roadcalib::InputError naming the file when it is missing or a quoted cell is not closed.
-std::vector<std::vector<std::string>> ReadCsvRows(const std::filesystem::path& file);
+// Reads a CSV file as CsvTable writes it (RFC 4180 quoting): its rows, the header first, blank
+// lines skipped. `lines`, when given, receives the line (from 1) each row starts on, for messages
+// that point into the file (a quoted cell may span lines). Throws roadcalib::InputError naming
+// the file when it is missing or a quoted cell is not closed.
+std::vector<std::vector<std::string>> ReadCsvRows(const std::filesystem::path& file,
+                                                  std::vector<std::size_t>* lines = nullptr);
 
 class ExperimentPage {
  public:

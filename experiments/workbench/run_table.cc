@@ -117,15 +117,18 @@ CsvTable RunsCsv(const std::vector<RunGroup>& groups) {
 }
 
 std::vector<RunGroup> ReadRunsCsv(const std::filesystem::path& file) {
-  const std::vector<std::vector<std::string>> rows = ReadCsvRows(file);
+  std::vector<std::size_t> lines;
+  const std::vector<std::vector<std::string>> rows = ReadCsvRows(file, &lines);
   const std::vector<std::string> header = RunsCsv({}).header();
   if (rows.empty() || rows[0] != header) {
-    throw InputError(file, "line 1: not the header of an experiment's runs (group,run,seed,...)");
+    throw InputError(file, fmt::format("line {}: not the header of an experiment's runs "
+                                       "(group,run,seed,...)",
+                                       rows.empty() ? 1 : lines[0]));
   }
   std::vector<RunGroup> groups;
   for (std::size_t r = 1; r < rows.size(); ++r) {
     const std::vector<std::string>& row = rows[r];
-    const std::string line = fmt::format("line {}", r + 1);
+    const std::string line = fmt::format("line {}", lines[r]);
     if (row.size() != header.size()) {
       throw InputError(file,
                        fmt::format("{}: {} cells for {} columns", line, row.size(), header.size()));

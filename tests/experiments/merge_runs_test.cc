@@ -100,7 +100,15 @@ TEST(CsvRows, ReadsBackWhatCsvTableWroteQuotesAndAll) {
   table.Write(file);
   const std::vector<std::vector<std::string>> expected = {
       {"name", "value"}, {"b,c \"d\"", "1"}, {"two\nlines", ""}};
-  EXPECT_EQ(ReadCsvRows(file), expected);
+  std::vector<std::size_t> lines;
+  EXPECT_EQ(ReadCsvRows(file, &lines), expected);
+  EXPECT_EQ(lines, (std::vector<std::size_t>{1, 2, 3}));
+  // Rows keep the lines they start on past a blank line and a quoted cell of two lines, with
+  // "\r\n" line ends as with "\n".
+  std::ofstream(file, std::ios::binary) << "h\r\n\r\n\"x\r\ny\"\r\nz\r\n";
+  EXPECT_EQ(ReadCsvRows(file, &lines),
+            (std::vector<std::vector<std::string>>{{"h"}, {"x\r\ny"}, {"z"}}));
+  EXPECT_EQ(lines, (std::vector<std::size_t>{1, 3, 5}));
   std::ofstream(file) << "a,\"open\n";
   ExpectInputError([&] { ReadCsvRows(file); }, file.string(), "quoted cell is not closed");
   ExpectInputError([&] { ReadCsvRows(file.parent_path() / "missing.csv"); }, "missing.csv",
@@ -133,6 +141,12 @@ TEST(RunsCsv, AMalformedRowNamesTheFileLineAndCell) {
                    "line 2, column evaluations: '10x1' is not a number");
   std::ofstream(file) << good.substr(0, good.rfind(','));  // the last run loses its time
   ExpectInputError([&] { ReadRunsCsv(file); }, file.string(), "line 4: 22 cells for 23 columns");
+  // After a blank line the run of the second row is on the file's fourth line.
+  std::string spaced = good;
+  spaced.insert(spaced.find('\n') + 1, "\n");
+  spaced.replace(spaced.find("not converged"), std::string("not converged").size(), "stuck");
+  std::ofstream(file) << spaced;
+  ExpectInputError([&] { ReadRunsCsv(file); }, file.string(), "line 4: status 'stuck'");
   std::ofstream(file) << "group,run\nedge,1\n";
   ExpectInputError([&] { ReadRunsCsv(file); }, file.string(), "line 1: not the header");
   std::ofstream(file) << good.substr(0, good.find('\n') + 1);
