@@ -62,7 +62,8 @@ vtkSmartPointer<vtkImageData> RenderChart(const LinePlot& plot) {
     if (auto* points = vtkPlotPoints::SafeDownCast(line)) {
       points->SetMarkerStyle(series.markers || one_point ? vtkPlotPoints::CIRCLE
                                                          : vtkPlotPoints::NONE);
-      points->SetMarkerSize(static_cast<float>(3.0 * series.line_width_px));
+      // A lone point stands for a whole curve, so it is drawn large enough to find at a glance.
+      points->SetMarkerSize(static_cast<float>((one_point ? 7.0 : 4.0) * series.line_width_px));
     }
     for (double y : series.y) {
       y_min = std::min(y_min, y);

@@ -202,7 +202,7 @@ TEST(LinePlot, ASeriesOfOnePointIsDrawnAsItsMarker) {
   const cv::Mat image = cv::imread(png.string());
   ASSERT_FALSE(image.empty());
   const int dot = CountNear(image, kBlue);
-  EXPECT_GT(dot, 5);
+  EXPECT_GT(dot, 80);   // a dot found at a glance (14 px across), not a speck
   EXPECT_LT(dot, 300);  // a dot, not a line across the plot
   EXPECT_EQ(CountNear(image.rowRange(image.rows / 2, image.rows), kBlue), 0);  // at 0.8
 }
