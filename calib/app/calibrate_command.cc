@@ -68,7 +68,9 @@ int RunCalibrate(const CalibrateArguments& arguments) {
     if (!drive.ground_truth_T_cam_vehicle) {
       throw InputError(drive.source, "--init-perturb needs a ground truth, and the drive has none");
     }
-    const Vector6d offset = RandomOffset(t_m, r_deg / kRadToDeg, arguments.seed);
+    // In radians as the experiments convert (UniformOffsets), so seed N starts where their run
+    // of seed N did, to the last bit.
+    const Vector6d offset = RandomOffset(t_m, r_deg * kDegToRad, arguments.seed);
     initial = PerturbExtrinsic(*drive.ground_truth_T_cam_vehicle, offset);
     initial_source = fmt::format("ground truth moved by a seeded offset (seed {}, within {} m and "
                                  "{} deg per axis): {}",

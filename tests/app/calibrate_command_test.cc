@@ -5,6 +5,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "calib/optim/extrinsic_perturbation.h"
+#include "render/common/angles.h"
 #include "tests/app/run_roadcalib.h"
 #include "tests/render/sim/sim_test_drive.h"
 #include "tests/test_support.h"
@@ -72,7 +74,7 @@ TEST(CalibrateCommand, CalibratesASimulatedDriveAndWritesTheResult) {
   const auto& drive = sim::test::CalibrationTestDrive();
   const auto out = test::ScratchDir("calibrate_command_sim");
   const auto result = RunRoadcalib("calibrate " + drive.result.folder.string() + " --out " +
-                                   out.string() + " --init-perturb 0.1,1 --seed 4 --no-sweep");
+                                   out.string() + " --init-perturb 0.1,3 --seed 4 --no-sweep");
   ASSERT_TRUE(result.exit_code == 0 || result.exit_code == 3) << result.output;
   EXPECT_NE(result.output.find("optimising, level 3 of 3"), std::string::npos) << result.output;
   EXPECT_NE(result.output.find("error          "), std::string::npos) << result.output;
@@ -84,6 +86,15 @@ TEST(CalibrateCommand, CalibratesASimulatedDriveAndWritesTheResult) {
   EXPECT_TRUE(json["error"].contains("translation_m"));
   EXPECT_TRUE(json["error"].contains("per_axis"));
   EXPECT_NE(json["initial_guess"]["source"].get<std::string>().find("seed 4"), std::string::npos);
+  // The start the experiments draw for seed 4 within 0.1 m and 3 deg, to the last bit (3 deg is
+  // one of the angles where dividing by 180/pi and multiplying by pi/180 differ), so a run of an
+  // experiment repeats as this command.
+  const Eigen::Isometry3d start = PerturbExtrinsic(*drive.drive.ground_truth_T_cam_vehicle,
+                                                   RandomOffset(0.1, 3.0 * kDegToRad, 4));
+  const nlohmann::json& matrix = json["initial_guess"]["T_cam_vehicle"]["matrix"];
+  for (int i = 0; i < 16; ++i) {
+    EXPECT_EQ(matrix[i].get<double>(), start.matrix()(i / 4, i % 4)) << "element " << i;
+  }
   EXPECT_LT(json["costs"]["final"]["total"].get<double>(), json["costs"]["initial"]["total"].get<double>());
 }
 
