@@ -297,6 +297,10 @@ std::filesystem::path WriteSuccessRatePlot(const std::vector<RunGroup>& groups,
   // A rate reads against the whole of 0..1, with a margin so that a rate of 0 or 1 is not drawn
   // on the frame.
   rate.y_range = std::make_pair(-0.05, 1.05);
+  // And the first and last sizes' markers clear of the frame.
+  const auto [smallest, biggest] = std::minmax_element(sizes.begin(), sizes.end());
+  const double margin = 0.05 * (*biggest - *smallest);
+  if (margin > 0.0) rate.x_range = std::make_pair(*smallest - margin, *biggest + margin);
   rate.show_legend = false;
   rate.series = {series};
   const std::filesystem::path png = folder / (prefix + "_success.png");

@@ -113,6 +113,11 @@ vtkSmartPointer<vtkImageData> RenderChart(const LinePlot& plot) {
     left->SetUnscaledRange(plot.y_range->first, plot.y_range->second);
     left->SetBehavior(vtkAxis::FIXED);
   }
+  if (plot.x_range) {
+    vtkAxis* bottom_axis = chart->GetAxis(vtkAxis::BOTTOM);
+    bottom_axis->SetUnscaledRange(plot.x_range->first, plot.x_range->second);
+    bottom_axis->SetBehavior(vtkAxis::FIXED);
+  }
   return internal::RenderChartCanvas(canvas, plot.log_y);
 }
 
@@ -139,6 +144,10 @@ std::string LinePlot::Problem() const {
                    y_range->first < y_range->second && (!log_y || y_range->first > 0.0))) {
     return "y_range must be finite with low < high (and low > 0 with log_y)";
   }
+  if (x_range && !(std::isfinite(x_range->first) && std::isfinite(x_range->second) &&
+                   x_range->first < x_range->second)) {
+    return "x_range must be finite with low < high";
+  }
   for (size_t i = 0; i < series.size(); ++i) {
     const Series& s = series[i];
     const std::string where = "series[" + std::to_string(i) + "] (" + s.name + "): ";
@@ -155,6 +164,11 @@ std::string LinePlot::Problem() const {
           return v < y_range->first || v > y_range->second;
         })) {
       return where + "y lies outside y_range";
+    }
+    if (x_range && std::any_of(s.x.begin(), s.x.end(), [this](double v) {
+          return v < x_range->first || v > x_range->second;
+        })) {
+      return where + "x lies outside x_range";
     }
     if (!(s.line_width_px > 0.0)) return where + "line_width_px must be > 0";
     if (s.color_rgb && (s.color_rgb->minCoeff() < 0.0 || s.color_rgb->maxCoeff() > 1.0)) {

@@ -40,6 +40,9 @@ struct LinePlot {
   // A fixed y axis [low, high] instead of one fitted to the data: a rate reads against 0..1
   // whatever its values. Every y must lie inside it.
   std::optional<std::pair<double, double>> y_range;
+  // Likewise a fixed x axis, e.g. with a margin so that the first and last points' markers are
+  // not cut by the frame. Every x must lie inside it.
+  std::optional<std::pair<double, double>> x_range;
   int width_px = 640;  // image size, 64 to 8192
   int height_px = 420;
 

@@ -189,6 +189,36 @@ TEST(LinePlot, AFixedYRangeHoldsTheAxisWhateverTheData) {
   EXPECT_THROW(WriteLinePlot(reversed, png), std::invalid_argument);
 }
 
+TEST(LinePlot, AFixedXRangeLeavesAMarginBesideTheLastPoint) {
+  // The basin's success rate from 0.1 to 1 m: fitted, the last marker sits on the right frame;
+  // on a 0..1.1 axis the plot's right columns are empty.
+  const auto png = test::ScratchDir("plots_x_range") / "rate.png";
+  LinePlot plot;
+  plot.x_label = "initial offset [m]";
+  plot.y_label = "rate";
+  plot.show_legend = false;
+  plot.series = {Series{"rate", {0.1, 0.5, 1.0}, {1.0, 0.95, 0.9}, {}, 2.0, true}};
+  plot.y_range = std::make_pair(0.0, 1.05);
+  WriteLinePlot(plot, png);
+  const cv::Mat fitted = cv::imread(png.string());
+  ASSERT_FALSE(fitted.empty());
+  EXPECT_GT(CountNear(fitted.colRange(fitted.cols - 40, fitted.cols), kBlue), 0);
+  plot.x_range = std::make_pair(0.0, 1.1);
+  WriteLinePlot(plot, png);
+  const cv::Mat margin = cv::imread(png.string());
+  ASSERT_FALSE(margin.empty());
+  EXPECT_EQ(CountNear(margin.colRange(margin.cols - 40, margin.cols), kBlue), 0);
+  EXPECT_GT(CountNear(margin, kBlue), 300);
+
+  LinePlot outside = plot;
+  outside.series[0].x[2] = 1.2;
+  EXPECT_NE(outside.Problem().find("outside x_range"), std::string::npos) << outside.Problem();
+  LinePlot reversed = plot;
+  reversed.x_range = std::make_pair(1.0, 0.0);
+  EXPECT_NE(reversed.Problem().find("x_range must be finite with low < high"), std::string::npos)
+      << reversed.Problem();
+}
+
 // The basin run for one offset size: its success-rate curve has one point, drawn as a dot.
 TEST(LinePlot, ASeriesOfOnePointIsDrawnAsItsMarker) {
   const auto png = test::ScratchDir("plots_one_point") / "rate.png";
