@@ -162,10 +162,8 @@ TEST(LinePlot, ConvergencePlotWithLogAxisAndMarkers) {
   EXPECT_GT(CountNear(image.rowRange(0, third), kBlue), 20);
 }
 
-TEST(LinePlot, AFixedYRangeHoldsTheAxisWhateverTheData) {
-  // A success rate between 0.9 and 1: fitted, the curve would span the plot's whole height; on a
-  // fixed 0..1.05 axis it stays in the top part and the lower half is empty.
-  const auto png = test::ScratchDir("plots_y_range") / "rate.png";
+// A basin's success rate, falling from 1 to 0.9 over 0.1 to 1 m, on a fixed 0..1.05 axis.
+LinePlot SuccessRate() {
   LinePlot plot;
   plot.title = "Success rate";
   plot.x_label = "initial offset [m]";
@@ -173,6 +171,14 @@ TEST(LinePlot, AFixedYRangeHoldsTheAxisWhateverTheData) {
   plot.show_legend = false;
   plot.series = {Series{"rate", {0.1, 0.5, 1.0}, {1.0, 0.95, 0.9}, {}, 2.0, true}};
   plot.y_range = std::make_pair(0.0, 1.05);
+  return plot;
+}
+
+TEST(LinePlot, AFixedYRangeHoldsTheAxisWhateverTheData) {
+  // A success rate between 0.9 and 1: fitted, the curve would span the plot's whole height; on a
+  // fixed 0..1.05 axis it stays in the top part and the lower half is empty.
+  const auto png = test::ScratchDir("plots_y_range") / "rate.png";
+  const LinePlot plot = SuccessRate();
   WriteLinePlot(plot, png);
   const cv::Mat image = cv::imread(png.string());
   ASSERT_FALSE(image.empty());
@@ -193,12 +199,7 @@ TEST(LinePlot, AFixedXRangeLeavesAMarginBesideTheLastPoint) {
   // The basin's success rate from 0.1 to 1 m: fitted, the last marker sits on the right frame;
   // on a 0..1.1 axis the plot's right columns are empty.
   const auto png = test::ScratchDir("plots_x_range") / "rate.png";
-  LinePlot plot;
-  plot.x_label = "initial offset [m]";
-  plot.y_label = "rate";
-  plot.show_legend = false;
-  plot.series = {Series{"rate", {0.1, 0.5, 1.0}, {1.0, 0.95, 0.9}, {}, 2.0, true}};
-  plot.y_range = std::make_pair(0.0, 1.05);
+  LinePlot plot = SuccessRate();
   WriteLinePlot(plot, png);
   const cv::Mat fitted = cv::imread(png.string());
   ASSERT_FALSE(fitted.empty());
