@@ -334,12 +334,12 @@ void AddRunSections(const std::vector<RunGroup>& groups, const SuccessCriterion&
   page->Section("Summary");
   page->Paragraph(fmt::format("Success: within {:g} m and {:g} deg of the reference.",
                               success.translation_m, success.rotation_rad * kRadToDeg));
-  AddSummaryTable(groups, success, page);
+  AddSummaryTable(groups, success, per, page);
   page->DataFiles(csv);
 }
 
 void AddSummaryTable(const std::vector<RunGroup>& groups, const SuccessCriterion& success,
-                     ExperimentPage* page) {
+                     const std::string& per, ExperimentPage* page) {
   std::vector<std::vector<std::string>> rows;
   for (const RunGroup& group : groups) {
     if (group.runs.empty()) continue;
@@ -350,7 +350,7 @@ void AddSummaryTable(const std::vector<RunGroup>& groups, const SuccessCriterion
                     ErrorPair(s.translation_max, s.rotation_max),
                     fmt::format("{:.0f} s", s.mean_seconds)});
   }
-  page->Table({"group", "success", "median error", "75th percentile", "worst error", "mean time"},
+  page->Table({per, "success", "median error", "75th percentile", "worst error", "mean time"},
               rows);
 }
 

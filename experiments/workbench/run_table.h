@@ -62,10 +62,11 @@ std::vector<std::filesystem::path> WriteRunCsvs(const std::vector<RunGroup>& gro
                                                 const std::filesystem::path& folder,
                                                 const std::string& prefix);
 
-// The summary as a page table people read: successes of runs, the median, 75th percentile and
-// worst of both errors (cm, deg; the worst translation and rotation may be two runs'), mean time.
+// The summary as a page table people read, a row per group (its first column headed `per`, what
+// the groups differ by): successes of runs, the median, 75th percentile and worst of both errors
+// (cm, deg; the worst translation and rotation may be two runs'), mean time.
 void AddSummaryTable(const std::vector<RunGroup>& groups, const SuccessCriterion& success,
-                     ExperimentPage* page);
+                     const std::string& per, ExperimentPage* page);
 
 // The page of grouped runs: "Errors" with the two box plots (box_pngs from WriteErrorBoxPlots,
 // captioned "... error per PER"), then "Summary" with the success criterion, the per-group

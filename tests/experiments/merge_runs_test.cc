@@ -210,6 +210,8 @@ TEST(MergeRuns, GroupsFromTheSameOffsetsScaledByOneFactorEachMerge) {
   EXPECT_NE(page.find("Success rate against the initial offset"), std::string::npos);
   EXPECT_NE(page.find("from the same seeded directions, each group at its size"),
             std::string::npos);
+  // Its summary names what the groups differ by, as the basin's own page does.
+  EXPECT_NE(page.find("<th>offset size</th><th>success</th>"), std::string::npos);
 
   RunGroup uneven = ScaledGroup("0.6 m 6 deg", 6.0);
   uneven.runs[2].offset *= 1.01;  // seed 3 a little farther out than the group's other runs
