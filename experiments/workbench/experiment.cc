@@ -135,12 +135,16 @@ std::vector<std::size_t> ChosenVariants(const std::string& experiment,
   return chosen;
 }
 
-std::string ChosenVariantsNote(const std::vector<std::size_t>& chosen, std::size_t count) {
-  if (chosen.size() == count) return "";
+std::string VariantNumbers(const std::vector<std::size_t>& chosen) {
   std::string numbers;
   for (std::size_t v : chosen) numbers += (numbers.empty() ? "" : ", ") + std::to_string(v + 1);
+  return numbers;
+}
+
+std::string ChosenVariantsNote(const std::vector<std::size_t>& chosen, std::size_t count) {
+  if (chosen.size() == count) return "";
   const bool one = chosen.size() == 1;
-  return " Only variant" + std::string(one ? "" : "s") + " " + numbers + " of its " +
+  return " Only variant" + std::string(one ? "" : "s") + " " + VariantNumbers(chosen) + " of its " +
          std::to_string(count) + (one ? " is" : " are") + " run here (the command's --variants).";
 }
 

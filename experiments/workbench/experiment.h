@@ -80,6 +80,8 @@ void CheckVariants(const ExperimentInfo& info, const ExperimentInput& input);
 std::vector<std::size_t> ChosenVariants(const std::string& experiment,
                                         const std::vector<std::string>& names,
                                         const std::vector<int>& numbers);
+// The chosen variants' numbers (from 1) as a page writes them: "2, 3".
+std::string VariantNumbers(const std::vector<std::size_t>& chosen);
 // For the page, when only some of `count` variants ran: " Only variants 2, 3 of its 3 are run
 // here (the command's --variants)."; empty when all ran.
 std::string ChosenVariantsNote(const std::vector<std::size_t>& chosen, std::size_t count);

@@ -89,12 +89,11 @@ ExperimentOutput RunRepeatability(const ExperimentInput& input) {
   output.png = WriteErrorBoxPlots(groups, GroupAxisName("repeatability"), "Repeatability",
                                   input.out, "repeatability");
 
-  // The numbers of images this page holds: "1 to 5" for the whole experiment, else its part's.
-  std::string counts = fmt::format("1 to {}", chosen.size());
-  if (chosen.back() + 1 != chosen.size() || chosen.size() == 1) {
-    counts.clear();
-    for (std::size_t v : chosen) counts += (counts.empty() ? "" : ", ") + std::to_string(v + 1);
-  }
+  // The numbers of images this page holds (variant v is v images): "1 to 5" for the whole
+  // experiment, else its part's.
+  const bool from_one = chosen.size() > 1 && chosen.back() + 1 == chosen.size();
+  const std::string counts =
+      from_one ? fmt::format("1 to {}", chosen.size()) : VariantNumbers(chosen);
   ExperimentPage page(
       "Repeatability against the number of images (Fig. 9)",
       fmt::format("Drive {}: {} calibrations from random initial offsets within {:g} m and "
