@@ -20,7 +20,8 @@ class DiscRaycaster : public MapRenderer {
   ~DiscRaycaster() override;
 
   // One ray through each pixel centre of the scaled camera (inside the region, if any); the
-  // nearest disc hit within [min_depth, max_depth] fills the pixel. Parallel over rows.
+  // nearest disc hit within [min_depth, max_depth] fills the pixel. Parallel over rows, the rays
+  // of a row cast in packets of eight.
   RenderedView Render(const PinholeCamera& camera, const Eigen::Isometry3d& T_cam_world,
                       const RenderOptions& options) const override;
 

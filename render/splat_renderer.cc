@@ -5,7 +5,6 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -17,6 +16,7 @@ namespace roadcalib {
 namespace {
 
 constexpr std::uint64_t kEmpty = std::numeric_limits<std::uint64_t>::max();
+constexpr int kBandRows = 16;  // rows of a band of the depth test
 
 // Depth and disc number in one word whose order is (depth, number): positive floats order like
 // their bit patterns.
@@ -24,12 +24,6 @@ std::uint64_t PackDepthIndex(float depth, std::uint32_t number) {
   std::uint32_t bits = 0;
   std::memcpy(&bits, &depth, sizeof(bits));
   return (static_cast<std::uint64_t>(bits) << 32) | number;
-}
-
-void AtomicMin(std::atomic<std::uint64_t>& cell, std::uint64_t key) {
-  std::uint64_t current = cell.load(std::memory_order_relaxed);
-  while (key < current && !cell.compare_exchange_weak(current, key, std::memory_order_relaxed)) {
-  }
 }
 
 // Where the ray (ray_x, ray_y, 1) meets the plane of a disc with camera-frame normal n_cam,
@@ -51,11 +45,13 @@ void PlaneBasis(const Eigen::Vector3f& n, Eigen::Vector3f* a, Eigen::Vector3f* b
 }
 
 // One drawn disc on the image: the pixels x with (x - c)^T Q (x - c) <= 1 inside the bounds,
-// and the disc's plane in the camera frame for the depth test.
+// and the disc's plane in the camera frame for the depth test. Its members have no initial
+// values: a render allocates one per drawn disc and fills each (filling them twice took a fifth
+// of a half-scale render), a disc out of the depth range with empty bounds only.
 struct Footprint {
   Eigen::Vector3f centre;  // camera frame
   Eigen::Vector3f normal;  // camera frame
-  float n_dot_base = 0.0F; // n . x of the surface beneath the disc (its relief taken off)
+  float n_dot_base;        // n . x of the surface beneath the disc (its relief taken off)
   // How far from the centre's depth a covered pixel's depth may lie (DiscDepth). The footprint's
   // blur reaches pixels whose rays meet the plane off the disc, far off along a grazing ray (a
   // pixel row is 8 cm of road at 10 m), and there the plane's depth is still the surface's. Held
@@ -64,23 +60,28 @@ struct Footprint {
   // the farther discs it overlaps, lengthening a marking at its far end; a blended render would
   // then take the fringe's depth for the surface's and leave out the discs that belong there, so
   // it allows a tenth of the depth.
-  float reach = 0.0F;
-  float u0 = 0.0F, v0 = 0.0F;
+  float reach;
+  float u0, v0;
   Eigen::Matrix2f Q;
-  int u_begin = 0, u_end = -1, v_begin = 0, v_end = -1;  // empty unless in view
+  int u_begin, u_end, v_begin, v_end;  // pixel bounds, inclusive; empty unless in view
 };
 
 struct ImageFrame {
   float fx, fy, cx, cy;
   const cv::Mat* region;
+  // (u - cx) / fx of each column u, the x of its ray at unit depth: computed once per render
+  // rather than for every pixel of every disc over it (a division each), to the same bits.
+  const std::vector<float>* ray_x;
 };
 
-// Calls visit(u, v, q, depth, ray_x, ray_y) for each pixel of the footprint inside the region,
-// q its place in the ellipse (0 centre, 1 rim) and depth where its ray meets the surface
-// beneath the disc.
+// Calls visit(u, v, q, depth, ray_x, ray_y) for each pixel of the footprint inside the region
+// and in rows [row_begin, row_end), q its place in the ellipse (0 centre, 1 rim) and depth where
+// its ray meets the surface beneath the disc.
 template <typename Visit>
-void ForEachCoveredPixel(const Footprint& f, const ImageFrame& frame, Visit&& visit) {
-  for (int v = f.v_begin; v <= f.v_end; ++v) {
+void ForEachCoveredPixel(const Footprint& f, const ImageFrame& frame, Visit&& visit,
+                         int row_begin = 0, int row_end = std::numeric_limits<int>::max()) {
+  const int v_last = std::min(f.v_end, row_end - 1);
+  for (int v = std::max(f.v_begin, row_begin); v <= v_last; ++v) {
     const std::uint8_t* mask_row =
         frame.region->empty() ? nullptr : frame.region->ptr<std::uint8_t>(v);
     const float dv = static_cast<float>(v) - f.v0;
@@ -90,64 +91,54 @@ void ForEachCoveredPixel(const Footprint& f, const ImageFrame& frame, Visit&& vi
       const float du = static_cast<float>(u) - f.u0;
       const float q = f.Q(0, 0) * du * du + 2.0F * f.Q(0, 1) * du * dv + f.Q(1, 1) * dv * dv;
       if (q > 1.0F) continue;
-      const float ray_x = (static_cast<float>(u) - frame.cx) / frame.fx;
+      const float ray_x = (*frame.ray_x)[static_cast<std::size_t>(u)];
       visit(u, v, q, DiscDepth(f.normal, f.n_dot_base, ray_x, ray_y, f.centre.z(), f.reach),
             ray_x, ray_y);
     }
   }
 }
 
-// The blend pass (SplatOptions::blend): each pixel's intensity becomes the mean of the discs of
-// the winner's surface over it, weighted (1 - q)^2 so that a disc's share fades to nothing at
-// its rim and the image changes continuously with the pose. The sums are kept in fixed point so
-// that they, like the z-buffer, do not depend on the thread schedule.
-void BlendIntensities(const std::vector<Footprint>& footprints,
-                      const std::vector<std::uint32_t>& drawn, const PointMap& map,
-                      const ImageFrame& frame, float tolerance,
-                      const std::vector<float>& surface_depth, RenderedView* view) {
+// The blend pass (SplatOptions::blend) over one band of rows [row_begin, row_end): each pixel's
+// intensity becomes the mean of the discs of the winner's surface over it, weighted (1 - q)^2 so
+// that a disc's share fades to nothing at its rim and the image changes continuously with the
+// pose. The sums are kept in fixed point so that they, like the z-buffer, do not depend on the
+// order of the discs. surface_depth: the band's rows, the depth of the winner's surface.
+void BlendBand(const Footprint* footprints, const std::vector<std::uint32_t>& discs,
+               const std::vector<std::uint32_t>& drawn, const PointMap& map,
+               const ImageFrame& frame, float tolerance, int row_begin, int row_end,
+               const std::vector<float>& surface_depth, RenderedView* view) {
   constexpr double kOne = 4294967296.0;  // fixed-point unit of a weight: 2^32
   // The winner's own share: where every covering disc has the pixel at its rim, the sums are
   // nearly 0 and their quotient would be rounding; this keeps the winner's intensity there and
   // changes nothing measurable elsewhere.
   constexpr double kWinnerWeight = 1e-3;
   const int width = view->valid.cols;
-  const std::size_t pixels = surface_depth.size();
-  std::unique_ptr<std::atomic<std::uint64_t>[]> weight(new std::atomic<std::uint64_t>[pixels]);
-  std::unique_ptr<std::atomic<std::uint64_t>[]> weighted(new std::atomic<std::uint64_t>[pixels]);
-  for (std::size_t i = 0; i < pixels; ++i) {
-    weight[i].store(0, std::memory_order_relaxed);
-    weighted[i].store(0, std::memory_order_relaxed);
+  std::vector<std::uint64_t> weight(surface_depth.size(), 0);
+  std::vector<std::uint64_t> weighted(surface_depth.size(), 0);
+  for (const std::uint32_t k : discs) {
+    const double intensity = std::max(0.0F, map.intensity[drawn[k]]);
+    ForEachCoveredPixel(
+        footprints[k], frame,
+        [&](int u, int v, float q, float depth, float, float) {
+          const std::size_t pixel = static_cast<std::size_t>(v - row_begin) * width + u;
+          if (view->valid.at<std::uint8_t>(v, u) == 0) return;
+          if (std::abs(depth - surface_depth[pixel]) > tolerance) return;
+          const double w = (1.0 - q) * (1.0 - q);
+          weight[pixel] += static_cast<std::uint64_t>(std::llround(w * kOne));
+          weighted[pixel] += static_cast<std::uint64_t>(std::llround(w * intensity * kOne));
+        },
+        row_begin, row_end);
   }
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, footprints.size(), 4096),
-                    [&](const tbb::blocked_range<std::size_t>& range) {
-    for (std::size_t k = range.begin(); k < range.end(); ++k) {
-      const double intensity = std::max(0.0F, map.intensity[drawn[k]]);
-      ForEachCoveredPixel(footprints[k], frame, [&](int u, int v, float q, float depth, float,
-                                                   float) {
-        const std::size_t pixel = static_cast<std::size_t>(v) * width + u;
-        if (view->valid.at<std::uint8_t>(v, u) == 0) return;
-        if (std::abs(depth - surface_depth[pixel]) > tolerance) return;
-        const double w = (1.0 - q) * (1.0 - q);
-        weight[pixel].fetch_add(static_cast<std::uint64_t>(std::llround(w * kOne)),
-                                std::memory_order_relaxed);
-        weighted[pixel].fetch_add(static_cast<std::uint64_t>(std::llround(w * intensity * kOne)),
-                                  std::memory_order_relaxed);
-      });
+  for (int v = row_begin; v < row_end; ++v) {
+    float* intensity = view->intensity.ptr<float>(v);
+    for (int u = 0; u < width; ++u) {
+      const std::size_t pixel = static_cast<std::size_t>(v - row_begin) * width + u;
+      const double w = static_cast<double>(weight[pixel]);
+      const double wi = static_cast<double>(weighted[pixel]);
+      intensity[u] = static_cast<float>((wi / kOne + kWinnerWeight * intensity[u]) /
+                                        (w / kOne + kWinnerWeight));
     }
-  });
-  tbb::parallel_for(tbb::blocked_range<int>(0, view->valid.rows),
-                    [&](const tbb::blocked_range<int>& rows) {
-    for (int v = rows.begin(); v < rows.end(); ++v) {
-      float* intensity = view->intensity.ptr<float>(v);
-      for (int u = 0; u < width; ++u) {
-        const std::size_t pixel = static_cast<std::size_t>(v) * width + u;
-        const double w = static_cast<double>(weight[pixel].load(std::memory_order_relaxed));
-        const double wi = static_cast<double>(weighted[pixel].load(std::memory_order_relaxed));
-        intensity[u] = static_cast<float>((wi / kOne + kWinnerWeight * intensity[u]) /
-                                          (w / kOne + kWinnerWeight));
-      }
-    }
-  });
+  }
 }
 
 }  // namespace
@@ -187,14 +178,17 @@ RenderedView SplatRenderer::Render(const PinholeCamera& camera, const Eigen::Iso
   const int width = scaled.width;
   const int height = scaled.height;
   const cv::Mat region = ScaledRegion(options, scaled);
-  const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-  std::unique_ptr<std::atomic<std::uint64_t>[]> zbuffer(new std::atomic<std::uint64_t>[pixels]);
-  for (std::size_t i = 0; i < pixels; ++i) zbuffer[i].store(kEmpty, std::memory_order_relaxed);
 
   const Eigen::Matrix3f R = T_cam_world.rotation().cast<float>();
   const Eigen::Vector3f t = T_cam_world.translation().cast<float>();
-  const ImageFrame frame{static_cast<float>(scaled.fx), static_cast<float>(scaled.fy),
-                         static_cast<float>(scaled.cx), static_cast<float>(scaled.cy), &region};
+  const float fx = static_cast<float>(scaled.fx);
+  const float cx = static_cast<float>(scaled.cx);
+  std::vector<float> column_ray_x(static_cast<std::size_t>(width));
+  for (int u = 0; u < width; ++u) {
+    column_ray_x[static_cast<std::size_t>(u)] = (static_cast<float>(u) - cx) / fx;
+  }
+  const ImageFrame frame{
+      fx, static_cast<float>(scaled.fy), cx, static_cast<float>(scaled.cy), &region, &column_ray_x};
   const float min_depth = static_cast<float>(options.min_depth_m);
   const float max_depth = static_cast<float>(options.max_depth_m);
   const float max_half = static_cast<float>(options_.max_half_extent_px * options.scale);
@@ -206,10 +200,10 @@ RenderedView SplatRenderer::Render(const PinholeCamera& camera, const Eigen::Iso
   const float blur2 = static_cast<float>(blur * blur);
   const PointMap& map = *map_;
   const std::size_t count = drawn_.size();
-  // Each drawn disc's footprint, kept for the resolve and blend passes; the z-buffer keys carry
-  // the disc's position k in drawn_ (ascending map indices, so ties still go to the lower map
-  // index).
-  std::vector<Footprint> footprints(count);
+  // Each drawn disc's footprint, for the depth test, the resolve and the blend pass; the
+  // z-buffer keys carry the disc's position k in drawn_ (ascending map indices, so ties still go
+  // to the lower map index).
+  const std::unique_ptr<Footprint[]> footprints(new Footprint[count]);
 
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 4096),
                     [&](const tbb::blocked_range<std::size_t>& range) {
@@ -217,8 +211,12 @@ RenderedView SplatRenderer::Render(const PinholeCamera& camera, const Eigen::Iso
       const std::uint32_t index = drawn_[k];
       const Eigen::Vector3f p = R * map.points_world[index] + t;
       const float z = p.z();
-      if (!(z >= min_depth && z <= max_depth)) continue;
       Footprint& f = footprints[k];
+      if (!(z >= min_depth && z <= max_depth)) {
+        f.u_begin = 0;
+        f.u_end = -1;
+        continue;
+      }
       f.centre = p;
       const float inv_z = 1.0F / z;
       f.u0 = frame.fx * p.x() * inv_z + frame.cx;
@@ -253,52 +251,77 @@ RenderedView SplatRenderer::Render(const PinholeCamera& camera, const Eigen::Iso
       // the pixels of every asphalt disc it overlaps, widening the paint by a disc radius.
       const float n_dot_p = f.normal.dot(p);
       f.n_dot_base = map.relief_m.empty() ? n_dot_p : n_dot_p - map.relief_m[index];
-      ForEachCoveredPixel(f, frame, [&](int u, int v, float, float depth, float ray_x,
-                                        float ray_y) {
-        const Eigen::Vector3f from_centre(depth * ray_x - p.x(), depth * ray_y - p.y(),
-                                          depth - p.z());
-        const float key_depth = depth + centre_preference * from_centre.squaredNorm();
-        AtomicMin(zbuffer[static_cast<std::size_t>(v) * width + u],
-                  PackDepthIndex(key_depth, static_cast<std::uint32_t>(k)));
-      });
     }
   });
 
+  // The depth test by bands of rows, each band's z-buffer held by one task: a key is the
+  // minimum over the discs, whatever their order, so the render is that of any other schedule,
+  // and no pixel needs an atomic update (with them a render took a third longer). The discs of each
+  // band are listed in drawn_ order first.
+  const int bands = (height + kBandRows - 1) / kBandRows;
+  std::vector<std::vector<std::uint32_t>> band_discs(static_cast<std::size_t>(bands));
+  for (std::size_t k = 0; k < count; ++k) {
+    const Footprint& f = footprints[k];
+    if (f.u_begin > f.u_end || f.v_begin > f.v_end) continue;
+    for (int band = f.v_begin / kBandRows; band <= f.v_end / kBandRows; ++band) {
+      band_discs[static_cast<std::size_t>(band)].push_back(static_cast<std::uint32_t>(k));
+    }
+  }
   RenderedView view = MakeEmptyView(width, height);
-  // The depth of the winner's surface at each pixel, for the blend's surface test.
-  std::vector<float> surface_depth(options_.blend ? pixels : 0);
-  tbb::parallel_for(tbb::blocked_range<int>(0, height), [&](const tbb::blocked_range<int>& rows) {
-    for (int v = rows.begin(); v < rows.end(); ++v) {
+  tbb::parallel_for(0, bands, [&](int band) {
+    const int row_begin = band * kBandRows;
+    const int row_end = std::min(height, row_begin + kBandRows);
+    const std::size_t band_pixels = static_cast<std::size_t>(row_end - row_begin) * width;
+    std::vector<std::uint64_t> zbuffer(band_pixels, kEmpty);
+    // The depth of the winner's surface at each pixel, for the blend's surface test.
+    std::vector<float> surface_depth(options_.blend ? band_pixels : 0);
+    const std::vector<std::uint32_t>& discs = band_discs[static_cast<std::size_t>(band)];
+    for (const std::uint32_t k : discs) {
+      const Footprint& f = footprints[k];
+      const Eigen::Vector3f& p = f.centre;
+      ForEachCoveredPixel(
+          f, frame,
+          [&](int u, int v, float, float depth, float ray_x, float ray_y) {
+            const Eigen::Vector3f from_centre(depth * ray_x - p.x(), depth * ray_y - p.y(),
+                                              depth - p.z());
+            const float key_depth = depth + centre_preference * from_centre.squaredNorm();
+            std::uint64_t& cell = zbuffer[static_cast<std::size_t>(v - row_begin) * width + u];
+            cell = std::min(cell, PackDepthIndex(key_depth, k));
+          },
+          row_begin, row_end);
+    }
+    for (int v = row_begin; v < row_end; ++v) {
       float* intensity = view.intensity.ptr<float>(v);
       float* depth = view.depth_m.ptr<float>(v);
       std::uint8_t* valid = view.valid.ptr<std::uint8_t>(v);
       std::int32_t* index = view.point_index.ptr<std::int32_t>(v);
+      const std::uint64_t* keys = &zbuffer[static_cast<std::size_t>(v - row_begin) * width];
       for (int u = 0; u < width; ++u) {
-        const std::size_t pixel = static_cast<std::size_t>(v) * width + u;
-        const std::uint64_t key = zbuffer[pixel].load(std::memory_order_relaxed);
+        const std::uint64_t key = keys[u];
         if (key == kEmpty) continue;
         const std::size_t k = key & 0xffffffffU;
         const std::uint32_t point = drawn_[k];
         intensity[u] = map.intensity[point];
         // The key's depth carries the centre preference: the winner's own depth at this pixel.
         const Footprint& f = footprints[k];
-        const float ray_x = (static_cast<float>(u) - frame.cx) / frame.fx;
+        const float ray_x = (*frame.ray_x)[static_cast<std::size_t>(u)];
         const float ray_y = (static_cast<float>(v) - frame.cy) / frame.fy;
         depth[u] = DiscDepth(f.normal, f.normal.dot(f.centre), ray_x, ray_y, f.centre.z(),
                              f.reach);
         if (options_.blend) {
-          surface_depth[pixel] =
+          surface_depth[static_cast<std::size_t>(v - row_begin) * width + u] =
               DiscDepth(f.normal, f.n_dot_base, ray_x, ray_y, f.centre.z(), f.reach);
         }
         valid[u] = 255;
         index[u] = static_cast<std::int32_t>(point);
       }
     }
+    if (options_.blend) {
+      BlendBand(footprints.get(), discs, drawn_, map, frame,
+                static_cast<float>(options_.blend_surface_tolerance_m), row_begin, row_end,
+                surface_depth, &view);
+    }
   });
-  if (options_.blend) {
-    BlendIntensities(footprints, drawn_, map, frame,
-                     static_cast<float>(options_.blend_surface_tolerance_m), surface_depth, &view);
-  }
   return view;
 }
 

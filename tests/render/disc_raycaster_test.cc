@@ -134,5 +134,24 @@ TEST(DiscRaycaster, RendersARegionAndReducedScales) {
   EXPECT_GT(c.intensity_ok, 0.99 * c.covered);
 }
 
+// The rays go to Embree in packets along a row; a row whose width is no whole number of packets
+// ends in a partial one, whose pixels must be those of the same rays in a wider image.
+TEST(DiscRaycaster, ARowsLastPartialPacketCastsTheSameRays) {
+  const test::StripedRoad scene;
+  const RaycastScene fixture(scene);
+  const Eigen::Isometry3d T_cam_world = test::RoadCameraPose_T_cam_world(12.0);
+  const RenderedView full = fixture.raycaster.Render(fixture.camera, T_cam_world, RenderOptions{});
+  for (const int width : {fixture.camera.width - 3, fixture.camera.width - 9, 5}) {
+    PinholeCamera narrow = fixture.camera;
+    narrow.width = width;
+    const RenderedView part = fixture.raycaster.Render(narrow, T_cam_world, RenderOptions{});
+    const cv::Rect columns(0, 0, width, fixture.camera.height);
+    ASSERT_GT(cv::countNonZero(part.valid), 0) << width;
+    EXPECT_EQ(cv::norm(part.valid, full.valid(columns), cv::NORM_INF), 0.0) << width;
+    EXPECT_EQ(cv::norm(part.point_index, full.point_index(columns), cv::NORM_INF), 0.0) << width;
+    EXPECT_EQ(cv::norm(part.depth_m, full.depth_m(columns), cv::NORM_INF), 0.0) << width;
+  }
+}
+
 }  // namespace
 }  // namespace roadcalib
