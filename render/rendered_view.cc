@@ -9,15 +9,24 @@ namespace roadcalib {
 int RenderedView::ValidCount() const { return valid.empty() ? 0 : cv::countNonZero(valid); }
 
 std::vector<std::uint32_t> RenderedView::VisiblePoints() const {
-  std::vector<std::uint32_t> points;
+  // A mark per map index up to the largest shown, read in order: the points come out ascending
+  // and once each without sorting one index per pixel (a visibility refresh sorted 200k).
+  std::int32_t largest = -1;
+  for (int r = 0; r < point_index.rows; ++r) {
+    const std::int32_t* row = point_index.ptr<std::int32_t>(r);
+    for (int c = 0; c < point_index.cols; ++c) largest = std::max(largest, row[c]);
+  }
+  std::vector<std::uint8_t> shown(static_cast<std::size_t>(largest + 1), 0);
   for (int r = 0; r < point_index.rows; ++r) {
     const std::int32_t* row = point_index.ptr<std::int32_t>(r);
     for (int c = 0; c < point_index.cols; ++c) {
-      if (row[c] >= 0) points.push_back(static_cast<std::uint32_t>(row[c]));
+      if (row[c] >= 0) shown[static_cast<std::size_t>(row[c])] = 1;
     }
   }
-  std::sort(points.begin(), points.end());
-  points.erase(std::unique(points.begin(), points.end()), points.end());
+  std::vector<std::uint32_t> points;
+  for (std::size_t i = 0; i < shown.size(); ++i) {
+    if (shown[i] != 0) points.push_back(static_cast<std::uint32_t>(i));
+  }
   return points;
 }
 

@@ -52,6 +52,9 @@ struct Footprint {
   Eigen::Vector3f centre;  // camera frame
   Eigen::Vector3f normal;  // camera frame
   float n_dot_base;        // n . x of the surface beneath the disc (its relief taken off)
+  // The disc's intensity, read with the rest of its point in drawn_ order: looked up in the map
+  // per pixel, in no order, it kept the depth test waiting for memory (a calibration 2 % longer).
+  float intensity;
   // How far from the centre's depth a covered pixel's depth may lie (DiscDepth). The footprint's
   // blur reaches pixels whose rays meet the plane off the disc, far off along a grazing ray (a
   // pixel row is 8 cm of road at 10 m), and there the plane's depth is still the surface's. Held
@@ -251,6 +254,7 @@ RenderedView SplatRenderer::Render(const PinholeCamera& camera, const Eigen::Iso
       // the pixels of every asphalt disc it overlaps, widening the paint by a disc radius.
       const float n_dot_p = f.normal.dot(p);
       f.n_dot_base = map.relief_m.empty() ? n_dot_p : n_dot_p - map.relief_m[index];
+      f.intensity = map.intensity[index];
     }
   });
 
@@ -300,10 +304,9 @@ RenderedView SplatRenderer::Render(const PinholeCamera& camera, const Eigen::Iso
         const std::uint64_t key = keys[u];
         if (key == kEmpty) continue;
         const std::size_t k = key & 0xffffffffU;
-        const std::uint32_t point = drawn_[k];
-        intensity[u] = map.intensity[point];
-        // The key's depth carries the centre preference: the winner's own depth at this pixel.
         const Footprint& f = footprints[k];
+        intensity[u] = f.intensity;
+        // The key's depth carries the centre preference: the winner's own depth at this pixel.
         const float ray_x = (*frame.ray_x)[static_cast<std::size_t>(u)];
         const float ray_y = (static_cast<float>(v) - frame.cy) / frame.fy;
         depth[u] = DiscDepth(f.normal, f.normal.dot(f.centre), ray_x, ray_y, f.centre.z(),
@@ -313,7 +316,7 @@ RenderedView SplatRenderer::Render(const PinholeCamera& camera, const Eigen::Iso
               DiscDepth(f.normal, f.n_dot_base, ray_x, ray_y, f.centre.z(), f.reach);
         }
         valid[u] = 255;
-        index[u] = static_cast<std::int32_t>(point);
+        index[u] = static_cast<std::int32_t>(drawn_[k]);
       }
     }
     if (options_.blend) {
