@@ -29,6 +29,7 @@ roadcalib_add_test_program(render_tests
     render/pinhole_camera_test.cc
     render/disc_raycaster_test.cc
     render/splat_renderer_test.cc
+    render/rendered_view_test.cc
   LIBRARIES roadcalib_render roadcalib_synthetic_map opencv_core)
 
 roadcalib_add_test_program(calib_io_tests
