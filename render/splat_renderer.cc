@@ -107,7 +107,6 @@ void ForEachCoveredPixel(const Footprint& f, const ImageFrame& frame, Visit&& vi
 // pose. The sums are kept in fixed point so that they, like the z-buffer, do not depend on the
 // order of the discs. surface_depth: the band's rows, the depth of the winner's surface.
 void BlendBand(const Footprint* footprints, const std::vector<std::uint32_t>& discs,
-               const std::vector<std::uint32_t>& drawn, const PointMap& map,
                const ImageFrame& frame, float tolerance, int row_begin, int row_end,
                const std::vector<float>& surface_depth, RenderedView* view) {
   constexpr double kOne = 4294967296.0;  // fixed-point unit of a weight: 2^32
@@ -119,7 +118,7 @@ void BlendBand(const Footprint* footprints, const std::vector<std::uint32_t>& di
   std::vector<std::uint64_t> weight(surface_depth.size(), 0);
   std::vector<std::uint64_t> weighted(surface_depth.size(), 0);
   for (const std::uint32_t k : discs) {
-    const double intensity = std::max(0.0F, map.intensity[drawn[k]]);
+    const double intensity = std::max(0.0F, footprints[k].intensity);
     ForEachCoveredPixel(
         footprints[k], frame,
         [&](int u, int v, float q, float depth, float, float) {
@@ -320,7 +319,7 @@ RenderedView SplatRenderer::Render(const PinholeCamera& camera, const Eigen::Iso
       }
     }
     if (options_.blend) {
-      BlendBand(footprints.get(), discs, drawn_, map, frame,
+      BlendBand(footprints.get(), discs, frame,
                 static_cast<float>(options_.blend_surface_tolerance_m), row_begin, row_end,
                 surface_depth, &view);
     }
