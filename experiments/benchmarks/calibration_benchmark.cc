@@ -1,12 +1,16 @@
 // A whole calibration on the default simulated drive (issue 6's budget: under a minute on 2
 // cores): selection, map, road points, plane and lateral stages, three pyramid levels, sweeps.
-// The drive is simulated once into the build tree. Run: build/experiments/benchmarks/calibration_benchmark
+// And one f_sum evaluation of its five chosen images at each pyramid level, the visible set held
+// (ARCHITECTURE.md's budget: about 10 ms). The drive is simulated once into the build tree.
+// Run: build/experiments/benchmarks/calibration_benchmark
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
 
+#include "calib/calibration_problem.h"
 #include "calib/calibrator.h"
 #include "calib/io/native_drive.h"
+#include "calib/optim/extrinsic_perturbation.h"
 #include "render/sim/simulate.h"
 
 namespace {
@@ -42,6 +46,33 @@ void BM_CalibrateDefaultSimulatedDrive(benchmark::State& state) {
 }
 BENCHMARK(BM_CalibrateDefaultSimulatedDrive)->Arg(0)->Arg(1)->ArgName("sweeps")
     ->Unit(benchmark::kSecond)->Iterations(1);
+
+// f_sum at the level's scale, alternating between the simulator's truth, where the search ends,
+// and a pose 1 cm and 0.05 deg off it per axis, within the visible set found at the truth.
+void BM_EvaluateFsumOfFiveImages(benchmark::State& state) {
+  const Drive& drive = DefaultDrive();
+  static const CalibrationOptions options;
+  static const CalibrationProblem problem(drive, options);
+  const PyramidLevel& level = options.schedule[static_cast<std::size_t>(state.range(0))];
+  CalibrationObjective objective(problem, options.costs, level, options);
+  const Eigen::Isometry3d truth = *drive.ground_truth_T_cam_vehicle;
+  objective.HoldVisibilityAt(truth);
+  Vector6d offset;
+  offset << 0.01, 0.01, 0.01, 8.7e-4, 8.7e-4, 8.7e-4;
+  const Eigen::Isometry3d poses[2] = {truth, PerturbExtrinsic(truth, offset)};
+  int i = 0;
+  double total = 0.0;
+  for (auto _ : state) {
+    total = objective.Evaluate(poses[i++ % 2]).total;
+    benchmark::DoNotOptimize(total);
+  }
+  state.counters["scale"] = level.scale;
+  state.counters["images"] = static_cast<double>(problem.images().size());
+}
+BENCHMARK(BM_EvaluateFsumOfFiveImages)
+    ->DenseRange(0, 2)
+    ->ArgName("level")
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
