@@ -29,6 +29,42 @@ std::string Fixed(double value, int decimals) {
   return text;
 }
 
+// How far each weighted term and f_sum rise over each sweep, in f_sum's units: the curves are
+// each scaled to 0..1, so a term that hardly changes (the plane term along x, y and yaw, whose
+// moves keep the road points in the plane) is drawn as steep as one that decides the axis.
+void WriteSweepRises(const CalibrationResult& result, std::ostream& html) {
+  if (result.sweeps.empty()) return;
+  const std::vector<std::string>& names = result.sweeps.front().names;
+  html << "<table class=\"numbers\"><tr><th>swept</th>";
+  for (const std::string& name : names) html << "<th>" << HtmlEscape(name) << "</th>";
+  html << "<th>f_sum</th></tr>\n";
+  const auto rise = [](const std::vector<double>& values) {
+    const auto [lowest, highest] = std::minmax_element(values.begin(), values.end());
+    return values.empty() ? 0.0 : *highest - *lowest;
+  };
+  for (const CostSweep& sweep : result.sweeps) {
+    html << "<tr><td>" << kAxisNames[sweep.axis] << "</td>";
+    for (std::size_t t = 0; t < sweep.terms.size(); ++t) {
+      const auto term =
+          std::find_if(result.final_costs.terms.begin(), result.final_costs.terms.end(),
+                       [&](const TermValue& value) {
+                         return t < sweep.names.size() && value.name == sweep.names[t];
+                       });
+      html << "<td>"
+           << (term == result.final_costs.terms.end()
+                   ? ""
+                   : Fixed(term->weight * rise(sweep.terms[t]), 3))
+           << "</td>";
+    }
+    html << "<td>" << Fixed(rise(sweep.total), 3) << "</td></tr>\n";
+  }
+  html << "</table>\n<p>How far each curve rises over its sweep before the scaling, each term "
+          "times its "
+          "weight, in f_sum's units: a term that rises little there hardly moves f_sum, however "
+          "steep "
+          "its scaled curve.</p>\n";
+}
+
 // The report's own styles, on top of HtmlHead's: the verdict banner, figure grids, tables.
 constexpr const char* kStyle = R"(<style>
 .verdict { padding: 0.8em 1.2em; border-radius: 6px; margin: 1em 0; color: #fff; }
@@ -429,9 +465,11 @@ CalibrationReportSummary WriteReport(const Drive* drive, const CalibrationResult
   page.Figure(kCostCurves, "cost curves of the six parameters",
               "Each parameter swept around the optimum with the others fixed (the paper's Fig. 8): "
               "every cost term and f_sum, each scaled to 0 at its lowest and 1 at its highest value "
-              "over the sweep (their units differ). A clear minimum at 0 means the axis is constrained; "
-              "a flat or still-falling curve, that it is not.",
+              "over the sweep (their units differ; the table below gives how far each rose before the "
+              "scaling). A clear minimum at 0 means the axis is constrained; a flat or still-falling "
+              "curve, that it is not.",
               result.sweeps.empty() ? "no cost curves were computed" : "not drawn");
+  WriteSweepRises(result, html);
   html << "<h2 id=\"convergence\">Convergence</h2>\n";
   page.Figure(kConvergence, "convergence of the optimiser",
               "f_sum at every cost evaluation of the optimiser, one colour per pyramid level (levels "

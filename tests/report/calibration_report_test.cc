@@ -3,6 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <vector>
+
 #include "tests/report/report_test_fixture.h"
 #include "tests/test_support.h"
 
@@ -43,6 +48,29 @@ TEST(CalibrationReport, ShowsEverySectionAndFigureOfACalibration) {
                            "evaluations", "writing this report",
                            "markings' relief kept"}) {
     EXPECT_NE(html.find(part), std::string::npos) << part;
+  }
+  // Under the cost curves, how far each weighted term and f_sum rise over each sweep.
+  ASSERT_FALSE(c.result.sweeps.empty());
+  const char* const axes[6] = {"x", "y", "z", "roll", "pitch", "yaw"};
+  const auto rise = [](const std::vector<double>& values) {
+    return *std::max_element(values.begin(), values.end()) -
+           *std::min_element(values.begin(), values.end());
+  };
+  const auto fixed3 = [](double value) {
+    char text[32];
+    std::snprintf(text, sizeof(text), "%.3f", value);
+    return std::string(text);
+  };
+  for (const CostSweep& sweep : c.result.sweeps) {
+    std::string row = std::string("<tr><td>") + axes[sweep.axis] + "</td>";
+    for (std::size_t t = 0; t < sweep.terms.size(); ++t) {
+      ASSERT_EQ(c.result.final_costs.terms[t].name, sweep.names[t]);
+      row += "<td>" + fixed3(c.result.final_costs.terms[t].weight * rise(sweep.terms[t])) + "</td>";
+    }
+    row += "<td>" + fixed3(rise(sweep.total)) + "</td></tr>";
+    const std::size_t at = html.find(row);
+    ASSERT_NE(at, std::string::npos) << row;
+    EXPECT_GT(at, html.find("id=\"curves\"")) << row;
   }
   // The overlays differ between the initial and the final extrinsic where the estimate moved.
   const ChosenImageFigures names = ChosenImageFigureNames(c.result.frames.front());
