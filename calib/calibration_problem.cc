@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 #include <stdexcept>
+#include <utility>
 
 #include "calib/map/local_map.h"
 #include "calib/map/road_points.h"
@@ -118,10 +120,10 @@ CalibrationObjective::CalibrationObjective(const CalibrationProblem& problem,
       throw std::out_of_range("CalibrationObjective: no image " + std::to_string(i));
     }
     levels_.push_back(PrepareCostLevel(problem.images()[i], problem.camera(), level_options));
-    if (renders_ && !options.ray_cast) {
-      splats_.push_back(std::make_unique<SplatRenderer>(problem.road_map(), options.splat));
-    }
   }
+  // The splats are made when their first visible set is found (FindVisibility), before any
+  // render: made here they would draw, and prepare, the whole road map first.
+  if (renders_ && !options.ray_cast) splats_.resize(levels_.size());
 }
 
 CostBreakdown CalibrationObjective::Evaluate(const Eigen::Isometry3d& T_cam_vehicle) {
@@ -164,9 +166,15 @@ void CalibrationObjective::FindVisibility(const Eigen::Isometry3d& T_cam_vehicle
   visibility.scale = levels_.front().options.scale;
   visibility.margin_px = options_->visibility_margin_px;
   for (std::size_t i = 0; i < levels_.size(); ++i) {
-    splats_[i]->SetVisiblePoints(FindVisiblePoints(problem_->raycaster(), problem_->camera(),
-                                                   T_cam_vehicle * levels_[i].source->T_vehicle_world,
-                                                   visibility));
+    VisibleSet visible = FindVisiblePoints(problem_->raycaster(), problem_->camera(),
+                                           T_cam_vehicle * levels_[i].source->T_vehicle_world,
+                                           visibility);
+    if (splats_[i]) {
+      splats_[i]->SetVisiblePoints(std::move(visible));
+    } else {
+      splats_[i] = std::make_unique<SplatRenderer>(problem_->road_map(), options_->splat,
+                                                   std::move(visible));
+    }
   }
   visibility_pose_ = T_cam_vehicle;
 }

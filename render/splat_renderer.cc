@@ -10,6 +10,7 @@
 #include <limits>
 #include <memory>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace roadcalib {
@@ -151,6 +152,12 @@ SplatRenderer::SplatRenderer(const PointMap& map, SplatOptions options)
   std::vector<std::uint32_t> all(map.size());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<std::uint32_t>(i);
   SetDrawn(std::move(all));
+}
+
+SplatRenderer::SplatRenderer(const PointMap& map, SplatOptions options, VisibleSet visible)
+    : map_(&map), options_(options) {
+  if (!options_.Check()) throw std::invalid_argument("SplatRenderer: invalid options");
+  SetVisiblePoints(std::move(visible));
 }
 
 void SplatRenderer::SetVisiblePoints(VisibleSet visible) {

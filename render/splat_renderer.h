@@ -52,6 +52,9 @@ class SplatRenderer : public MapRenderer {
  public:
   // The map must outlive the renderer. It draws every point until SetVisiblePoints is called.
   explicit SplatRenderer(const PointMap& map, SplatOptions options = {});
+  // Draws only `visible` from the start: no work for the whole map, whose every disc's axes the
+  // first constructor finds (a million on the default drive).
+  SplatRenderer(const PointMap& map, SplatOptions options, VisibleSet visible);
 
   // Draws only these map points from now on (FindVisiblePoints near the current pose); refresh
   // when the pose has moved far.

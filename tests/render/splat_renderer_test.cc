@@ -98,6 +98,26 @@ TEST_F(SplatAgainstRaycast, VisibleSetFromTheRaycasterServesNearbyPoses) {
   }
 }
 
+TEST_F(SplatAgainstRaycast, ASplatMadeWithItsVisibleSetRendersAsOneGivenItLater) {
+  const Eigen::Isometry3d T_cam_world = test::RoadCameraPose_T_cam_world(8.0);
+  VisibilityOptions visibility;
+  visibility.scale = 0.5;
+  const VisibleSet visible = FindVisiblePoints(*raycaster_, camera_, T_cam_world, visibility);
+  ASSERT_LT(visible.points.size(), map_.size());
+  SplatRenderer later(map_);
+  later.SetVisiblePoints(visible);
+  const SplatRenderer made_with(map_, SplatOptions{}, visible);
+  EXPECT_EQ(made_with.VisibleCount(), visible.points.size());
+  RenderOptions options;
+  options.scale = 0.5;
+  const RenderedView a = later.Render(camera_, T_cam_world, options);
+  const RenderedView b = made_with.Render(camera_, T_cam_world, options);
+  ASSERT_GT(a.ValidCount(), 0);
+  EXPECT_EQ(cv::norm(a.point_index, b.point_index, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(a.intensity, b.intensity, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(a.depth_m, b.depth_m, cv::NORM_INF), 0.0);
+}
+
 TEST_F(SplatAgainstRaycast, WallOccludesTheRoadInTheSplatToo) {
   const Eigen::Isometry3d T_cam_world = test::RoadCameraPose_T_cam_world(5.0);
   const RenderedView splat = SplatRenderer(map_).Render(camera_, T_cam_world, RenderOptions{});
