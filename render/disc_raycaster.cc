@@ -97,7 +97,6 @@ RenderedView DiscRaycaster::Render(const PinholeCamera& camera, const Eigen::Iso
         for (int lane = 0; lane < kPacket; ++lane) {
           const int u = u_first + lane;
           lane_valid[lane] = u < scaled.width && !(mask_row && mask_row[u] == 0) ? -1 : 0;
-          packet.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
           if (lane_valid[lane] == 0) continue;
           any = true;
           // Direction with unit z in the camera, so the hit distance t is the depth z.

@@ -102,6 +102,55 @@ void ForEachCoveredPixel(const Footprint& f, const ImageFrame& frame, Visit&& vi
   }
 }
 
+// The depth test over one band of rows [row_begin, row_end), in a z-buffer of the band's own:
+// each pixel goes to the least key (PackDepthIndex) of the discs over it, whatever their order;
+// the winner's intensity, depth and map index then fill the view. surface_depth (the band's
+// rows), when given, receives the depth of the winner's surface for the blend pass.
+void DepthTestBand(const Footprint* footprints, const std::vector<std::uint32_t>& discs,
+                   const std::vector<std::uint32_t>& drawn, const ImageFrame& frame,
+                   float centre_preference, int row_begin, int row_end,
+                   std::vector<float>* surface_depth, RenderedView* view) {
+  const int width = view->valid.cols;
+  std::vector<std::uint64_t> zbuffer(static_cast<std::size_t>(row_end - row_begin) * width, kEmpty);
+  for (const std::uint32_t k : discs) {
+    const Eigen::Vector3f& p = footprints[k].centre;
+    ForEachCoveredPixel(
+        footprints[k], frame,
+        [&](int u, int v, float, float depth, float ray_x, float ray_y) {
+          const Eigen::Vector3f from_centre(depth * ray_x - p.x(), depth * ray_y - p.y(),
+                                            depth - p.z());
+          const float key_depth = depth + centre_preference * from_centre.squaredNorm();
+          std::uint64_t& cell = zbuffer[static_cast<std::size_t>(v - row_begin) * width + u];
+          cell = std::min(cell, PackDepthIndex(key_depth, k));
+        },
+        row_begin, row_end);
+  }
+  for (int v = row_begin; v < row_end; ++v) {
+    const std::size_t row = static_cast<std::size_t>(v - row_begin) * width;
+    float* intensity = view->intensity.ptr<float>(v);
+    float* depth = view->depth_m.ptr<float>(v);
+    std::uint8_t* valid = view->valid.ptr<std::uint8_t>(v);
+    std::int32_t* index = view->point_index.ptr<std::int32_t>(v);
+    const float ray_y = (static_cast<float>(v) - frame.cy) / frame.fy;
+    for (int u = 0; u < width; ++u) {
+      const std::uint64_t key = zbuffer[row + u];
+      if (key == kEmpty) continue;
+      const std::size_t k = key & 0xffffffffU;
+      const Footprint& f = footprints[k];
+      intensity[u] = f.intensity;
+      // The key's depth carries the centre preference: the winner's own depth at this pixel.
+      const float ray_x = (*frame.ray_x)[static_cast<std::size_t>(u)];
+      depth[u] = DiscDepth(f.normal, f.normal.dot(f.centre), ray_x, ray_y, f.centre.z(), f.reach);
+      if (surface_depth) {
+        (*surface_depth)[row + u] =
+            DiscDepth(f.normal, f.n_dot_base, ray_x, ray_y, f.centre.z(), f.reach);
+      }
+      valid[u] = 255;
+      index[u] = static_cast<std::int32_t>(drawn[k]);
+    }
+  }
+}
+
 // The blend pass (SplatOptions::blend) over one band of rows [row_begin, row_end): each pixel's
 // intensity becomes the mean of the discs of the winner's surface over it, weighted (1 - q)^2 so
 // that a disc's share fades to nothing at its rim and the image changes continuously with the
@@ -281,50 +330,11 @@ RenderedView SplatRenderer::Render(const PinholeCamera& camera, const Eigen::Iso
   tbb::parallel_for(0, bands, [&](int band) {
     const int row_begin = band * kBandRows;
     const int row_end = std::min(height, row_begin + kBandRows);
-    const std::size_t band_pixels = static_cast<std::size_t>(row_end - row_begin) * width;
-    std::vector<std::uint64_t> zbuffer(band_pixels, kEmpty);
-    // The depth of the winner's surface at each pixel, for the blend's surface test.
-    std::vector<float> surface_depth(options_.blend ? band_pixels : 0);
     const std::vector<std::uint32_t>& discs = band_discs[static_cast<std::size_t>(band)];
-    for (const std::uint32_t k : discs) {
-      const Footprint& f = footprints[k];
-      const Eigen::Vector3f& p = f.centre;
-      ForEachCoveredPixel(
-          f, frame,
-          [&](int u, int v, float, float depth, float ray_x, float ray_y) {
-            const Eigen::Vector3f from_centre(depth * ray_x - p.x(), depth * ray_y - p.y(),
-                                              depth - p.z());
-            const float key_depth = depth + centre_preference * from_centre.squaredNorm();
-            std::uint64_t& cell = zbuffer[static_cast<std::size_t>(v - row_begin) * width + u];
-            cell = std::min(cell, PackDepthIndex(key_depth, k));
-          },
-          row_begin, row_end);
-    }
-    for (int v = row_begin; v < row_end; ++v) {
-      float* intensity = view.intensity.ptr<float>(v);
-      float* depth = view.depth_m.ptr<float>(v);
-      std::uint8_t* valid = view.valid.ptr<std::uint8_t>(v);
-      std::int32_t* index = view.point_index.ptr<std::int32_t>(v);
-      const std::uint64_t* keys = &zbuffer[static_cast<std::size_t>(v - row_begin) * width];
-      for (int u = 0; u < width; ++u) {
-        const std::uint64_t key = keys[u];
-        if (key == kEmpty) continue;
-        const std::size_t k = key & 0xffffffffU;
-        const Footprint& f = footprints[k];
-        intensity[u] = f.intensity;
-        // The key's depth carries the centre preference: the winner's own depth at this pixel.
-        const float ray_x = (*frame.ray_x)[static_cast<std::size_t>(u)];
-        const float ray_y = (static_cast<float>(v) - frame.cy) / frame.fy;
-        depth[u] = DiscDepth(f.normal, f.normal.dot(f.centre), ray_x, ray_y, f.centre.z(),
-                             f.reach);
-        if (options_.blend) {
-          surface_depth[static_cast<std::size_t>(v - row_begin) * width + u] =
-              DiscDepth(f.normal, f.n_dot_base, ray_x, ray_y, f.centre.z(), f.reach);
-        }
-        valid[u] = 255;
-        index[u] = static_cast<std::int32_t>(drawn_[k]);
-      }
-    }
+    std::vector<float> surface_depth(
+        options_.blend ? static_cast<std::size_t>(row_end - row_begin) * width : 0);
+    DepthTestBand(footprints.get(), discs, drawn_, frame, centre_preference, row_begin, row_end,
+                  options_.blend ? &surface_depth : nullptr, &view);
     if (options_.blend) {
       BlendBand(footprints.get(), discs, frame,
                 static_cast<float>(options_.blend_surface_tolerance_m), row_begin, row_end,

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -42,19 +43,19 @@ void WriteSweepRises(const CalibrationResult& result, std::ostream& html) {
     const auto [lowest, highest] = std::minmax_element(values.begin(), values.end());
     return values.empty() ? 0.0 : *highest - *lowest;
   };
+  // Each term's weight, by its name among the final costs (none found: the cell stays empty).
+  std::vector<std::optional<double>> weights;
+  for (const std::string& name : names) {
+    const auto term = std::find_if(result.final_costs.terms.begin(), result.final_costs.terms.end(),
+                                   [&](const TermValue& value) { return value.name == name; });
+    weights.push_back(term == result.final_costs.terms.end() ? std::nullopt
+                                                             : std::optional<double>(term->weight));
+  }
   for (const CostSweep& sweep : result.sweeps) {
     html << "<tr><td>" << kAxisNames[sweep.axis] << "</td>";
     for (std::size_t t = 0; t < sweep.terms.size(); ++t) {
-      const auto term =
-          std::find_if(result.final_costs.terms.begin(), result.final_costs.terms.end(),
-                       [&](const TermValue& value) {
-                         return t < sweep.names.size() && value.name == sweep.names[t];
-                       });
-      html << "<td>"
-           << (term == result.final_costs.terms.end()
-                   ? ""
-                   : Fixed(term->weight * rise(sweep.terms[t]), 3))
-           << "</td>";
+      const bool known = t < weights.size() && weights[t];
+      html << "<td>" << (known ? Fixed(*weights[t] * rise(sweep.terms[t]), 3) : "") << "</td>";
     }
     html << "<td>" << Fixed(rise(sweep.total), 3) << "</td></tr>\n";
   }
