@@ -30,6 +30,7 @@ roadcalib_add_library(roadcalib_calib SOURCES
   map/surface_discs.cc
   optim/extrinsic_perturbation.cc
   optim/minimizer.cc
+  optim/parabola_fit.cc
   stereo/disparity.cc
   stereo/image_selection.cc
   stereo/road_plane.cc

@@ -123,7 +123,11 @@ nlohmann::json OptionsJson(const CalibrationOptions& o, const std::string& confi
             {"upper", VectorJson(o.minimizer.upper)},
             {"max_restarts", o.max_restarts},
             {"along_road_probe", o.along_road_probe},
-            {"along_road_probe_drop", o.along_road_probe_drop}}},
+            {"along_road_probe_drop", o.along_road_probe_drop},
+            {"along_road_fit", o.along_road_fit},
+            {"along_road_fit_range_m", o.along_road_fit_range_m},
+            {"along_road_fit_steps_per_side", o.along_road_fit_steps_per_side},
+            {"along_road_fit_windows", o.along_road_fit_windows}}},
           {"schedule", schedule},
           {"map",
            {{"window_behind_m", o.map.window_behind_m},
@@ -263,6 +267,12 @@ CalibrationOptions ReadOptions(const nlohmann::json& c, const Reader& r) {
     o.max_restarts = r.GetOr<int>(k, "max_restarts", o.max_restarts);
     o.along_road_probe = r.GetOr<bool>(k, "along_road_probe", o.along_road_probe);
     o.along_road_probe_drop = r.GetOr<double>(k, "along_road_probe_drop", o.along_road_probe_drop);
+    o.along_road_fit = r.GetOr<bool>(k, "along_road_fit", o.along_road_fit);
+    o.along_road_fit_range_m =
+        r.GetOr<double>(k, "along_road_fit_range_m", o.along_road_fit_range_m);
+    o.along_road_fit_steps_per_side =
+        r.GetOr<int>(k, "along_road_fit_steps_per_side", o.along_road_fit_steps_per_side);
+    o.along_road_fit_windows = r.GetOr<int>(k, "along_road_fit_windows", o.along_road_fit_windows);
   }
   if (c.contains("schedule")) {
     o.schedule.clear();
@@ -328,6 +338,12 @@ nlohmann::json CalibrationToJson(const CalibrationResult& result, const Calibrat
   json["change_from_initial"] = AxesJson(result.delta);
   json["costs"] = {{"initial", CostsJson(result.initial_costs)}, {"final", CostsJson(result.final_costs)}};
   json["optimisation"] = {{"evaluations", result.evaluations}, {"termination", result.termination}};
+  if (result.along_road_fit.done) {
+    const AlongRoadFit& fit = result.along_road_fit;
+    json["optimisation"]["along_road_fit"] = {
+        {"moved", fit.moved}, {"windows", fit.windows}, {"curvature_per_m2", fit.curvature},
+        {"rise", fit.rise},   {"shift_m", fit.shift_m}, {"optimum_total", fit.optimum_total}};
+  }
   json["uncertainty"] = AxesJson(result.uncertainty);
   nlohmann::json images = nlohmann::json::array();
   for (std::size_t k : result.selection.selected) {
@@ -434,6 +450,18 @@ CalibrationFile ReadCalibrationJson(const std::filesystem::path& file) {
   const nlohmann::json& optimisation = r.At(json, "optimisation", "");
   result.evaluations = r.Get<int>(optimisation, "evaluations", "optimisation.");
   result.termination = r.GetOr<std::string>(optimisation, "termination", "");
+  if (optimisation.contains("along_road_fit")) {
+    const nlohmann::json& f = optimisation["along_road_fit"];
+    const std::string where = "optimisation.along_road_fit.";
+    AlongRoadFit& fit = result.along_road_fit;
+    fit.done = true;
+    fit.moved = r.Get<bool>(f, "moved", where);
+    fit.windows = r.Get<int>(f, "windows", where);
+    fit.curvature = r.Get<double>(f, "curvature_per_m2", where);
+    fit.rise = r.Get<double>(f, "rise", where);
+    fit.shift_m = r.Get<double>(f, "shift_m", where);
+    fit.optimum_total = r.Get<double>(f, "optimum_total", where);
+  }
   result.delta = optimisation.contains("delta") ? r.Vector(optimisation, "delta", "optimisation.")
                                                 : r.Axes(r.At(json, "change_from_initial", ""),
                                                          "change_from_initial");

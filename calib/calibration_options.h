@@ -68,6 +68,22 @@ struct CalibrationOptions {
   double along_road_probe_step_m = 0.05;
   double along_road_probe_drop = 0.5;
   PyramidLevel along_road_probe_level = {0.5, 0.0, 1};
+  // After the final level, f_sum along the road over +-along_road_fit_range_m of the optimum
+  // (along_road_fit_steps_per_side samples a side, the visible set held there, the other
+  // parameters at the optimum), and a least-squares parabola through it. Where the parabola rises
+  // by less than the significant rise (SweepOptions::rise) over that range, the position along the
+  // road is poorly fixed, and x moves to the parabola's vertex: on a road whose only transverse
+  // markings are dash ends, f_sum along x is a bowl 0.2 deep over +-0.2 m whose bottom has bumps
+  // of 0.05-0.08, and Nelder-Mead stops in whichever bump holds it (20 seeds of the dashes drive:
+  // up to 4.7 cm off, median 1.6 cm; with the fit 1.6 cm and 0.8 cm, README). Where the curve
+  // rises steeply (2.6 or more over the range on the default drive) Nelder-Mead's optimum stands:
+  // there the vertex of the V-shaped curve lies a centimetre ahead of its tip (its 20 runs would
+  // end up to 1.5 cm off along x, median 0.8 cm, against 1.2 and 0.3 cm).
+  // A vertex outside the window's central half centres another window on it (FitAlongRoad).
+  bool along_road_fit = true;
+  double along_road_fit_range_m = 0.2;
+  int along_road_fit_steps_per_side = 20;
+  int along_road_fit_windows = 3;
   // Coarse to fine: blurred quarter-scale renders first, then half and full scale. The full
   // scale level halves the rotation error of a half-scale finish (0.05 against 0.1 degree on the
   // simulated drive): paint edges are a pixel or two wide at half scale.

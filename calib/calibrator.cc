@@ -8,13 +8,17 @@
 #include <limits>
 #include <memory>
 #include <stdexcept>
+#include <vector>
 
 #include "calib/optim/extrinsic_perturbation.h"
+#include "calib/optim/parabola_fit.h"
 
 namespace roadcalib {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+// Takes one evaluation of a stage outside the minimiser's (the probe, the fit) into the trace.
+using SampleRecord = std::function<void(const Vector6d&, const CostBreakdown&)>;
 
 double Seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
@@ -154,8 +158,7 @@ std::string NotKeptNote(const std::string& stage, double gain, double min_gain) 
 // by options.along_road_probe_drop, and sets *lowest to the lowest (delta when none is).
 bool ProbeAlongRoad(const CalibrationProblem& problem,
                     const Eigen::Isometry3d& initial_T_cam_vehicle, const Vector6d& delta,
-                    const CalibrationOptions& options,
-                    const std::function<void(const Vector6d&, const CostBreakdown&)>& record,
+                    const CalibrationOptions& options, const SampleRecord& record,
                     Vector6d* lowest) {
   CalibrationObjective objective(problem, options.costs, options.along_road_probe_level, options);
   const CostBreakdown centre = objective.Evaluate(PerturbExtrinsic(initial_T_cam_vehicle, delta));
@@ -184,6 +187,82 @@ bool ProbeAlongRoad(const CalibrationProblem& problem,
   return lowest_total < centre.total - options.along_road_probe_drop;
 }
 
+// The parabola through f_sum at the final level along x over +-along_road_fit_range_m of
+// `middle`, in units of the range, each sample to record.
+Parabola ParabolaAlongRoad(const CalibrationProblem& problem,
+                           const Eigen::Isometry3d& initial_T_cam_vehicle, const Vector6d& middle,
+                           const CalibrationOptions& options, const SampleRecord& record) {
+  CalibrationObjective objective(problem, options.costs, options.schedule.back(), options);
+  const double range = options.along_road_fit_range_m;
+  if (range <= options.visibility_hold_m) {
+    objective.HoldVisibilityAt(PerturbExtrinsic(initial_T_cam_vehicle, middle));
+  }
+  const int n = options.along_road_fit_steps_per_side;
+  std::vector<double> offsets;
+  std::vector<double> totals;
+  for (int k = -n; k <= n; ++k) {
+    Vector6d x = middle;
+    x[0] += range * k / n;
+    const CostBreakdown costs = objective.Evaluate(PerturbExtrinsic(initial_T_cam_vehicle, x));
+    record(x, costs);
+    offsets.push_back(static_cast<double>(k) / n);
+    totals.push_back(costs.total);
+  }
+  return FitParabola(offsets, totals);
+}
+
+// The fit along the road (CalibrationOptions::along_road_fit) from delta. A window that holds one
+// side of the bowl only has the parabola's vertex near its edge, past the bottom (on the dashes
+// drive Nelder-Mead stopped 10 cm off in a side basin, and one window put x 8.8 cm past the
+// truth): the window is centred again on the vertex until the vertex lies in its central half,
+// along_road_fit_windows at most. When it moves x, x is delta[0] + shift_m.
+AlongRoadFit FitAlongRoad(const CalibrationProblem& problem,
+                          const Eigen::Isometry3d& initial_T_cam_vehicle, const Vector6d& delta,
+                          const CalibrationOptions& options, const SampleRecord& record) {
+  AlongRoadFit fit;
+  fit.done = true;
+  const double range = options.along_road_fit_range_m;
+  Vector6d middle = delta;
+  for (int window = 1; window <= options.along_road_fit_windows; ++window) {
+    const Parabola parabola =
+        ParabolaAlongRoad(problem, initial_T_cam_vehicle, middle, options, record);
+    fit.windows = window;
+    fit.curvature = parabola.a / (range * range);
+    fit.rise = parabola.a;
+    if (!parabola.OpensUpwards() || parabola.a >= options.sweep.rise) break;
+    const double vertex = parabola.Vertex();
+    if (std::abs(vertex) <= 0.5) {
+      const double x = middle[0] + vertex * range;
+      if (x >= options.minimizer.lower[0] && x <= options.minimizer.upper[0]) {
+        fit.moved = true;
+        fit.shift_m = x - delta[0];
+      }
+      break;
+    }
+    middle[0] += std::clamp(vertex, -1.0, 1.0) * range;
+  }
+  return fit;
+}
+
+// The lowest f_sum the search reached by the final level's costs: the fit along the road moves x
+// from the simplex's optimum to the vertex of a bowl whose bumps may lie lower (started at the
+// truth of the test suite's short drive, 0.07 higher), and the search lowered f_sum when its
+// optimum did.
+double SearchedTotal(const CalibrationResult& result) {
+  const double total = result.final_costs.total;
+  return result.along_road_fit.moved ? std::min(total, result.along_road_fit.optimum_total) : total;
+}
+
+// The termination's note of a fit along the road that moved x.
+std::string AlongRoadFitNote(const AlongRoadFit& fit) {
+  char note[160];
+  std::snprintf(note, sizeof(note),
+                "x moved %+.1f cm to the vertex of f_sum along the road, which rises %.2f over "
+                "the fit's range",
+                100.0 * fit.shift_m, fit.rise);
+  return note;
+}
+
 }  // namespace
 
 std::string TraceStageName(int level) {
@@ -194,6 +273,8 @@ std::string TraceStageName(int level) {
       return "lateral grid";
     case kAlongRoadProbeLevel:
       return "probe along the road";
+    case kAlongRoadFitLevel:
+      return "fit along the road";
     default:
       return "level " + std::to_string(level + 1);
   }
@@ -288,8 +369,12 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
     }
     delta = best;
   }
-  // The levels from first_level on, from `from`; the last level's result.
-  const auto pyramid = [&](Vector6d from, std::size_t first_level) {
+  // The levels from first_level on, from `from`; the last level's result, its x moved by the fit
+  // along the road (*fit) when that is on.
+  const auto record_fit = [&](const Vector6d& x, const CostBreakdown& costs) {
+    record(kAlongRoadFitLevel, x, costs);
+  };
+  const auto pyramid = [&](Vector6d from, std::size_t first_level, AlongRoadFit* fit) {
     MinimizerResult level_result;
     for (std::size_t level_index = first_level; level_index < options.schedule.size();
          ++level_index) {
@@ -303,6 +388,17 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
                                options.schedule[level_index].max_evaluations, options);
       from = level_result.x;
     }
+    *fit = AlongRoadFit{};
+    if (options.along_road_fit) {
+      ReportProgress(callbacks.progress, "fitting f_sum along the road", 0, 1);
+      *fit = FitAlongRoad(problem, initial_T_cam_vehicle, level_result.x, options, record_fit);
+      if (fit->moved) {
+        fit->optimum_total = CostsAt(problem, options, initial_T_cam_vehicle, level_result.x).total;
+        level_result.x[0] += fit->shift_m;
+        level_result.termination += "; " + AlongRoadFitNote(*fit);
+      }
+      ReportProgress(callbacks.progress, "fitting f_sum along the road", 1, 1);
+    }
     return level_result;
   };
   // The search again from `from` (the levels from first_level on): kept, with its termination
@@ -315,7 +411,8 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
   const auto search_again = [&](const Vector6d& from, std::size_t first_level, double min_gain,
                                 const std::string& stage, const std::string& why) {
     ReportProgress(callbacks.progress, stage, 0, 1);
-    MinimizerResult again = pyramid(from, first_level);
+    AlongRoadFit fit;
+    MinimizerResult again = pyramid(from, first_level, &fit);
     ReportProgress(callbacks.progress, stage, 1, 1);
     const CostBreakdown after = CostsAt(problem, options, initial_T_cam_vehicle, again.x);
     if (!(after.total < current.total - min_gain)) {
@@ -324,12 +421,13 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
     }
     last = std::move(again);
     last.termination += "; " + why;
+    result.along_road_fit = fit;
     delta = last.x;
     current = after;
     return true;
   };
   result.initial_costs = CostsAt(problem, options, initial_T_cam_vehicle, Vector6d::Zero());
-  last = pyramid(delta, 0);
+  last = pyramid(delta, 0, &result.along_road_fit);
   delta = last.x;
   current = CostsAt(problem, options, initial_T_cam_vehicle, delta);
   if (options.along_road_probe) {
@@ -391,7 +489,7 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
   } else if (margin.minCoeff() < 1e-3) {
     result.status = CalibrationResult::Status::kNotConverged;
     result.message = "the optimum lies on the search bounds: the initial guess may be too far off";
-  } else if (!(result.final_costs.total < result.initial_costs.total)) {
+  } else if (!(SearchedTotal(result) < result.initial_costs.total)) {
     result.status = CalibrationResult::Status::kNotConverged;
     result.message = "the cost did not decrease from the initial guess";
   } else {

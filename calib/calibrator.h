@@ -6,6 +6,8 @@
 //   3. for each level of the coarse-to-fine schedule: prepare the images, find the road points
 //      visible near the estimate, and minimise f_sum (eq. 11, 12) over a 6-D perturbation with
 //      NLopt, rendering the road map by splat for every evaluation
+//      (after the final level, x at the vertex of a parabola through f_sum along the road where
+//      the curve is too flat for the simplex)
 //   4. sweep every parameter around the optimum: the cost curves and the uncertainty
 // Problems with the input throw; a drive where calibration cannot work (no road, no usable image)
 // or an optimisation that did not converge is a result that says so.
@@ -28,12 +30,14 @@ namespace roadcalib {
 constexpr int kLateralGridLevel = -1;
 constexpr int kAlongRoadProbeLevel = -2;
 constexpr int kPlaneFirstLevel = -3;  // its total is f_plane alone (eq. 10), not f_sum
+constexpr int kAlongRoadFitLevel = -4;
 
-// "plane first", "lateral grid", "probe along the road" or "level N" (1-based).
+// "plane first", "lateral grid", "probe along the road", "fit along the road" or "level N"
+// (1-based).
 std::string TraceStageName(int level);
 
 struct TraceEntry {
-  int level = 0;  // index into the schedule, or one of the two above
+  int level = 0;       // index into the schedule, or one of the levels above
   int evaluation = 0;  // 1-based over the whole calibration
   Vector6d delta = Vector6d::Zero();
   double total = 0.0;
@@ -45,6 +49,20 @@ struct CostSweep {
   std::vector<double> total;        // f_sum
   std::vector<std::string> names;   // of the terms
   std::vector<std::vector<double>> terms;  // [term][offset], unweighted
+};
+
+// The parabola through f_sum along the road after the final level (CalibrationOptions::
+// along_road_fit), f = a s^2 + b s + c over the offset s from the optimum along x.
+struct AlongRoadFit {
+  bool done = false;   // the option was on and the search reached the final level
+  bool moved = false;  // x moved to the vertex: the parabola opens upwards, rises by less than the
+                       // significant rise over the range, and its vertex lies in the window's
+                       // central half
+  int windows = 0;     // windows sampled, each centred on the previous one's vertex
+  double curvature = 0.0;      // a of the last window's parabola, f_sum per m^2
+  double rise = 0.0;           // a range^2: how far it rises over the range
+  double shift_m = 0.0;        // the vertex's offset from Nelder-Mead's optimum (0 when none)
+  double optimum_total = 0.0;  // where it moved x: f_sum at Nelder-Mead's optimum, final level
 };
 
 struct CalibrationResult {
@@ -67,6 +85,7 @@ struct CalibrationResult {
   int evaluations = 0;
   std::string termination;
   std::vector<TraceEntry> trace;
+  AlongRoadFit along_road_fit;  // of the search the result keeps
   std::vector<StageTiming> timings;
   // Per axis: the distance from the optimum at which f_sum has risen by SweepOptions::rise (the
   // mean of both sides; the sweep's range when it never does: the axis is poorly constrained).

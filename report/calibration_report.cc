@@ -140,6 +140,23 @@ std::string MarkingReliefText(const CalibrationResult& result, const Calibration
          " mm per unit of intensity";
 }
 
+// What the fit along the road did (CalibrationOptions::along_road_fit).
+std::string AlongRoadFitText(const AlongRoadFit& fit, const CalibrationOptions& options) {
+  const std::string over = "over &plusmn;" + Fixed(options.along_road_fit_range_m, 2) +
+                           " m (significant: " + Fixed(options.sweep.rise, 2) + ")";
+  if (fit.moved) {
+    return "x moved by " + std::string(fit.shift_m >= 0.0 ? "+" : "") +
+           Fixed(100.0 * fit.shift_m, 1) + " cm from the simplex's optimum (f_sum " +
+           Fixed(fit.optimum_total, 5) +
+           " there) to the vertex of the parabola through f_sum along x, "
+           "which rises only " +
+           Fixed(fit.rise, 2) + " " + over +
+           ": the markings fix the position along the road poorly";
+  }
+  return "x kept at the simplex's optimum: the parabola through f_sum along x rises " +
+         Fixed(fit.rise, 2) + " " + over;
+}
+
 void WriteResultSection(const CalibrationResult& result, const CalibrationRecord& record,
                         const CalibrationOptions& options, std::ostringstream& html) {
   const bool failed = result.status == CalibrationResult::Status::kFailed;
@@ -155,8 +172,13 @@ void WriteResultSection(const CalibrationResult& result, const CalibrationRecord
                      Fixed(result.final_costs.total, 5) + " at the estimate")
        << "</td></tr>\n"
        << "<tr><th>evaluations</th><td>" << result.evaluations << " ("
-       << HtmlEscape(result.termination.empty() ? "no optimisation" : result.termination) << ")</td></tr>\n"
-       << "<tr><th>time</th><td>" << Fixed(total_s, 1) << " s</td></tr>\n"
+       << HtmlEscape(result.termination.empty() ? "no optimisation" : result.termination)
+       << ")</td></tr>\n";
+  if (result.along_road_fit.done) {
+    html << "<tr><th>fit along the road</th><td>"
+         << AlongRoadFitText(result.along_road_fit, options) << "</td></tr>\n";
+  }
+  html << "<tr><th>time</th><td>" << Fixed(total_s, 1) << " s</td></tr>\n"
        << "<tr><th>map</th><td>" << result.map_points << " points, " << result.road_points
        << " on the road; " << MarkingReliefText(result, options) << "</td></tr>\n</table>\n";
   if (failed) {

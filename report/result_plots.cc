@@ -24,6 +24,7 @@ std::vector<double> Normalised(const std::vector<double>& values) {
 Eigen::Vector3d StageColour(int level) {
   if (level == kLateralGridLevel) return {0.85, 0.37, 0.01};
   if (level == kAlongRoadProbeLevel) return {0.0, 0.45, 0.95};
+  if (level == kAlongRoadFitLevel) return {0.5, 0.5, 0.0};
   static const Eigen::Vector3d kLevels[] = {{0.20, 0.63, 0.17}, {0.46, 0.44, 0.70},
                                             {0.91, 0.16, 0.54}, {0.65, 0.46, 0.11}};
   return kLevels[level % 4];

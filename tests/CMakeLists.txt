@@ -74,6 +74,7 @@ roadcalib_add_test_program(calibrator_tests
 
 roadcalib_add_test_program(calib_optim_tests
   SOURCES calib/optim/minimizer_test.cc calib/optim/extrinsic_perturbation_test.cc
+          calib/optim/parabola_fit_test.cc
   LIBRARIES roadcalib_calib)
 
 roadcalib_add_test_program(app_tests

@@ -88,8 +88,10 @@ std::vector<Setting> OptimizerSettings(CalibrationOptions* options) {
       {"restarts_from_cost_curves",
        [options](const YamlField& f) { options->sweep.max_reoptimisations = f.WholeNumber(0); }},
       {"along_road_probe", [options](const YamlField& f) { options->along_road_probe = f.Flag(); }},
-      // The rise of f_sum that counts as a misalignment: the uncertainty's threshold and the
-      // probe's drop (SweepOptions::rise, along_road_probe_drop), both 0.5 in the default
+      {"along_road_fit", [options](const YamlField& f) { options->along_road_fit = f.Flag(); }},
+      // The rise of f_sum that counts as a misalignment: the uncertainty's threshold, the
+      // probe's drop and the fit along the road's flatness (SweepOptions::rise, which the fit
+      // reads too, and along_road_probe_drop), both 0.5 in the default
       // weights' scale. Other weights or the paper's raw forms rescale f_sum (the paper
       // preset's is thousands of times larger, where 0.5 makes every uncertainty 0), and this
       // rescales the two with it.

@@ -43,7 +43,8 @@ TEST(CalibrateCommand, AConfigurationCanLowerThePathAheadThatTheMapNeeds) {
   std::ofstream(out / "config.yaml")
       << "map: {min_path_ahead_m: 0}\n"
          "optimizer: {max_evaluations_per_level: 5, translation_bound_m: 1.2,\n"
-         "            rotation_bound_deg: 9, along_road_probe: false, significant_rise: 40}\n"
+         "            rotation_bound_deg: 9, along_road_probe: false, significant_rise: 40,\n"
+         "            along_road_fit: false}\n"
          "render: {ray_cast: true}\n"
          "costs: {preset: paper, plane_form: absolute}\n";
   const auto result = RunRoadcalib("calibrate " + drive.result.folder.string() + " --out " +
@@ -59,6 +60,8 @@ TEST(CalibrateCommand, AConfigurationCanLowerThePathAheadThatTheMapNeeds) {
   EXPECT_DOUBLE_EQ(optimizer["lower"][2].get<double>(), -1.2);
   EXPECT_NEAR(optimizer["upper"][5].get<double>(), 9.0 * M_PI / 180.0, 1e-12);
   EXPECT_FALSE(optimizer["along_road_probe"].get<bool>());
+  EXPECT_FALSE(optimizer["along_road_fit"].get<bool>());
+  EXPECT_FALSE(json["optimisation"].contains("along_road_fit"));  // no fit ran
   EXPECT_DOUBLE_EQ(optimizer["along_road_probe_drop"].get<double>(), 40.0);
   EXPECT_DOUBLE_EQ(json["configuration"]["sweep"]["rise"].get<double>(), 40.0);
   EXPECT_TRUE(json["configuration"]["render"]["ray_cast"].get<bool>());

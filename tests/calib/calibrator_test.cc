@@ -10,6 +10,7 @@
 
 #include "calib/calibration_json.h"
 #include "calib/optim/extrinsic_perturbation.h"
+#include "calib/optim/parabola_fit.h"
 #include "render/common/angles.h"
 #include "tests/render/sim/sim_test_drive.h"
 
@@ -23,11 +24,13 @@ CalibrationOptions FastOptions() {
 }
 
 // A search that stays where it starts: one evaluation per level, no restarts, no plane or
-// lateral stage; only the probe along the road and the cost curves can move it.
+// lateral stage, no fit along the road; only the probe along the road and the cost curves can
+// move it.
 CalibrationOptions StalledSearchOptions() {
   CalibrationOptions options = FastOptions();
   options.plane_first = false;
   options.lateral_grid = false;
+  options.along_road_fit = false;
   options.max_restarts = 0;
   for (PyramidLevel& level : options.schedule) level.max_evaluations = 1;
   return options;
@@ -41,6 +44,17 @@ CalibrationOptions StalledProbeOptions() {
   return options;
 }
 
+// The stalled search with no cost curves and no probe, and a fit along the road for which every
+// curve is flat: its significant rise is larger than any.
+CalibrationOptions StalledFitOptions() {
+  CalibrationOptions options = StalledSearchOptions();
+  options.sweep.enabled = false;
+  options.along_road_probe = false;
+  options.along_road_fit = true;
+  options.sweep.rise = 1e6;
+  return options;
+}
+
 // The truth moved x_m along the vehicle's x.
 Eigen::Isometry3d AlongRoadFromTheTruth(const Drive& drive, double x_m) {
   return PerturbExtrinsic(*drive.ground_truth_T_cam_vehicle,
@@ -48,6 +62,7 @@ Eigen::Isometry3d AlongRoadFromTheTruth(const Drive& drive, double x_m) {
 }
 
 bool IsProbeSample(const TraceEntry& entry) { return entry.level == kAlongRoadProbeLevel; }
+bool IsFitSample(const TraceEntry& entry) { return entry.level == kAlongRoadFitLevel; }
 
 // The probe's entries of a result's trace, in order: f_sum at the optimum, then the samples.
 std::vector<TraceEntry> ProbeSamples(const CalibrationResult& result) {
@@ -76,7 +91,13 @@ TEST(Calibrator, StartedAtTheTruthItStaysNearIt) {
   EXPECT_LT(error.rotation_rad * kRadToDeg, 1.0);
   EXPECT_EQ(result.frames.size(), 5u);
   EXPECT_GT(result.road_points, 10000u);
-  EXPECT_LE(result.final_costs.total, result.initial_costs.total);
+  // The search lowered f_sum, at the simplex's optimum where the fit along the road then moved x
+  // to a vertex above it (this drive's curve along x rises 0.35 over the fit's range).
+  const double searched =
+      result.along_road_fit.moved
+          ? std::min(result.final_costs.total, result.along_road_fit.optimum_total)
+          : result.final_costs.total;
+  EXPECT_LE(searched, result.initial_costs.total);
   // The cost curves: one per axis, lowest near the optimum, except along the road (x), which
   // only dash ends, stop lines and the crosswalk's edges constrain: on this short drive its
   // curve can fall far from the optimum (0.3 m ahead with the simulator's earlier floating
@@ -113,14 +134,94 @@ TEST(Calibrator, FromASeededOffsetItLowersTheCostAndTheRotationError) {
   EXPECT_LT(after.rotation_rad, before.rotation_rad);
   EXPECT_LT(after.translation_m, 0.5);
   // Every evaluation went through the callback and into the trace: the pyramid down to the
-  // finest level, and the probe along the road after it (or before a search again from it).
+  // finest level, the fit along the road after it, and the probe along the road (or before a
+  // search again from it).
   EXPECT_EQ(seen.size(), result.trace.size());
   EXPECT_EQ(static_cast<int>(seen.size()), result.evaluations);
   EXPECT_TRUE(std::any_of(result.trace.begin(), result.trace.end(), IsProbeSample));
-  const auto last_search =
-      std::find_if_not(result.trace.rbegin(), result.trace.rend(), IsProbeSample);
+  EXPECT_EQ(std::count_if(result.trace.begin(), result.trace.end(), IsFitSample) %
+                (2 * options.along_road_fit_steps_per_side + 1),
+            0);
+  EXPECT_TRUE(result.along_road_fit.done);
+  const auto last_search = std::find_if(result.trace.rbegin(), result.trace.rend(),
+                                        [](const TraceEntry& e) { return e.level >= 0; });
   ASSERT_NE(last_search, result.trace.rend());
   EXPECT_EQ(last_search->level, static_cast<int>(options.schedule.size()) - 1);
+  // The fit follows the final level.
+  const auto first_fit = std::find_if(result.trace.begin(), result.trace.end(), IsFitSample);
+  ASSERT_NE(first_fit, result.trace.begin());
+  EXPECT_EQ(std::prev(first_fit)->level, static_cast<int>(options.schedule.size()) - 1);
+}
+
+TEST(Calibrator, TheFitAlongTheRoadMovesXToTheVertexOfItsParabola) {
+  // Nelder-Mead given one evaluation per level stays at a start 8 cm ahead along the road. The
+  // fit samples f_sum along x over +-0.2 m around it, and where the parabola through the samples
+  // rises by less than the significant rise (made larger than any here) x moves to the
+  // parabola's vertex: nearer the truth.
+  const Drive& drive = sim::test::CalibrationTestDrive().drive;
+  CalibrationOptions options = StalledFitOptions();
+  const CalibrationProblem problem(drive, options);
+  const Eigen::Isometry3d start = AlongRoadFromTheTruth(drive, 0.08);
+
+  const CalibrationResult fitted = Calibrate(problem, start, options);
+  ASSERT_NE(fitted.status, CalibrationResult::Status::kFailed) << fitted.message;
+  ASSERT_TRUE(fitted.along_road_fit.moved) << fitted.termination;
+  // The last window's samples: 2n + 1 of them, every 1/n of the range from its middle.
+  std::vector<TraceEntry> samples;
+  std::copy_if(fitted.trace.begin(), fitted.trace.end(), std::back_inserter(samples), IsFitSample);
+  const int n = options.along_road_fit_steps_per_side;
+  const double range = options.along_road_fit_range_m;
+  ASSERT_EQ(samples.size(), static_cast<std::size_t>((2 * n + 1) * fitted.along_road_fit.windows));
+  const std::vector<TraceEntry> last(samples.end() - (2 * n + 1), samples.end());
+  const double middle = last[static_cast<std::size_t>(n)].delta[0];
+  std::vector<double> offsets, totals;
+  for (const TraceEntry& entry : last) {
+    offsets.push_back((entry.delta[0] - middle) / range);
+    totals.push_back(entry.total);
+  }
+  EXPECT_NEAR(offsets.front(), -1.0, 1e-9);
+  EXPECT_NEAR(offsets.back(), 1.0, 1e-9);
+  const Parabola parabola = FitParabola(offsets, totals);
+  EXPECT_LE(std::abs(parabola.Vertex()), 0.5);  // within the window's central half
+  EXPECT_NEAR(fitted.delta[0], middle + parabola.Vertex() * range, 1e-9);
+  EXPECT_DOUBLE_EQ(fitted.along_road_fit.shift_m, fitted.delta[0]);
+  EXPECT_NEAR(fitted.along_road_fit.rise, parabola.a, 1e-9);
+  EXPECT_EQ(fitted.delta.tail<5>(), Vector6d::Zero().tail<5>());  // only x moves
+  EXPECT_NE(fitted.termination.find("to the vertex of f_sum along the road"), std::string::npos)
+      << fitted.termination;
+  EXPECT_LT(std::abs(fitted.delta[0] + 0.08), 0.04);  // the truth is 8 cm behind the start
+
+  // Where the parabola rises by more than the significant rise (here, where it rises at all),
+  // the simplex's optimum stays.
+  options.sweep.rise = 1e-6;
+  const CalibrationResult kept = Calibrate(problem, start, options);
+  EXPECT_TRUE(kept.along_road_fit.done);
+  EXPECT_FALSE(kept.along_road_fit.moved);
+  EXPECT_EQ(kept.along_road_fit.windows, 1);
+  EXPECT_EQ(kept.delta, Vector6d::Zero());
+  EXPECT_EQ(kept.termination.find("vertex"), std::string::npos) << kept.termination;
+}
+
+TEST(Calibrator, AFitWindowWithOneSideOfTheBowlIsCentredAgainOnItsVertex) {
+  // Stalled 0.15 m ahead, the first window (-0.05 to +0.35 m from the truth) holds little of the
+  // bowl beyond its bottom, and its vertex lies beyond the window's central half: the next window
+  // is centred on it, and so on until a vertex lies in the central half.
+  const Drive& drive = sim::test::CalibrationTestDrive().drive;
+  CalibrationOptions options = StalledFitOptions();
+  const CalibrationProblem problem(drive, options);
+  const CalibrationResult fitted = Calibrate(problem, AlongRoadFromTheTruth(drive, 0.15), options);
+  ASSERT_NE(fitted.status, CalibrationResult::Status::kFailed) << fitted.message;
+  EXPECT_TRUE(fitted.along_road_fit.moved) << fitted.termination;
+  EXPECT_GE(fitted.along_road_fit.windows, 2);
+  const double error = std::abs(fitted.delta[0] + 0.15);
+  EXPECT_LT(error, 0.05);
+
+  // With one window, a vertex beyond its central half moves nothing.
+  options.along_road_fit_windows = 1;
+  const CalibrationResult one = Calibrate(problem, AlongRoadFromTheTruth(drive, 0.15), options);
+  EXPECT_TRUE(one.along_road_fit.done);
+  EXPECT_FALSE(one.along_road_fit.moved);
+  EXPECT_EQ(one.delta, Vector6d::Zero());
 }
 
 TEST(Calibrator, ACostCurveSampleBelowTheOptimumRestartsTheSearchFromIt) {

@@ -39,6 +39,7 @@ CalibrationResult SampleResult() {
   result.trace = {{0, 1, Vector6d::Zero(), 3.0}, {0, 2, Vector6d::Constant(0.01), 2.5},
                   {1, 3, result.delta, 2.0}};
   result.timings = {{"image selection", 1.5}, {"optimisation", 4.0}};
+  result.along_road_fit = {true, true, 2, 8.0, 0.32, -0.012, 1.9};
   result.uncertainty << 0.1, 0.05, 0.02, 0.01, 0.008, 0.009;
   CostSweep sweep;
   sweep.axis = 4;
@@ -72,6 +73,10 @@ TEST(CalibrationJsonRead, TheReportsInputsSurviveTheRoundTrip) {
   options.costs.plane.form = PlaneFittingOptions::Form::kAbsolute;
   options.sweep.rise = 7.5;
   options.along_road_probe_drop = 6.5;
+  options.along_road_fit = !options.along_road_fit;
+  options.along_road_fit_range_m = 0.15;
+  options.along_road_fit_steps_per_side = 5;
+  options.along_road_fit_windows = 4;
   record.options = options;
   record.config_file = "cfg.yaml";
   const std::filesystem::path file = test::ScratchDir("json_round_trip") / "calibration.json";
@@ -121,6 +126,17 @@ TEST(CalibrationJsonRead, TheReportsInputsSurviveTheRoundTrip) {
   EXPECT_EQ(back.options.costs.plane.form, PlaneFittingOptions::Form::kAbsolute);
   EXPECT_DOUBLE_EQ(back.options.sweep.rise, 7.5);
   EXPECT_DOUBLE_EQ(back.options.along_road_probe_drop, 6.5);
+  EXPECT_EQ(back.options.along_road_fit, options.along_road_fit);
+  EXPECT_DOUBLE_EQ(back.options.along_road_fit_range_m, 0.15);
+  EXPECT_EQ(back.options.along_road_fit_steps_per_side, 5);
+  EXPECT_EQ(back.options.along_road_fit_windows, 4);
+  EXPECT_EQ(back.result.along_road_fit.windows, 2);
+  EXPECT_TRUE(back.result.along_road_fit.done);
+  EXPECT_TRUE(back.result.along_road_fit.moved);
+  EXPECT_DOUBLE_EQ(back.result.along_road_fit.curvature, 8.0);
+  EXPECT_DOUBLE_EQ(back.result.along_road_fit.rise, 0.32);
+  EXPECT_DOUBLE_EQ(back.result.along_road_fit.shift_m, -0.012);
+  EXPECT_DOUBLE_EQ(back.result.along_road_fit.optimum_total, 1.9);
   EXPECT_DOUBLE_EQ(back.result.marking_relief_m_per_intensity, result.marking_relief_m_per_intensity);
   EXPECT_EQ(back.record.config_file, "cfg.yaml");
 }

@@ -49,6 +49,17 @@ TEST(CalibrationReport, ShowsEverySectionAndFigureOfACalibration) {
                            "markings' relief kept"}) {
     EXPECT_NE(html.find(part), std::string::npos) << part;
   }
+  // What the fit along the road did, and how far its parabola rises.
+  const AlongRoadFit& fit = c.result.along_road_fit;
+  ASSERT_TRUE(fit.done);
+  char fit_rise[32];
+  std::snprintf(fit_rise, sizeof(fit_rise), "%.2f", fit.rise);
+  const std::size_t fit_row = html.find("<tr><th>fit along the road</th><td>");
+  ASSERT_NE(fit_row, std::string::npos);
+  EXPECT_EQ(html.find(fit.moved ? "x moved by" : "x kept", fit_row),
+            html.find("</th><td>", fit_row) + 9);
+  EXPECT_NE(html.find(std::string("rises ") + (fit.moved ? "only " : "") + fit_rise, fit_row),
+            std::string::npos);
   // Under the cost curves, how far each weighted term and f_sum rise over each sweep.
   ASSERT_FALSE(c.result.sweeps.empty());
   const char* const axes[6] = {"x", "y", "z", "roll", "pitch", "yaw"};
