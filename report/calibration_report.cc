@@ -10,6 +10,7 @@
 
 #include "calib/io/input_error.h"
 #include "render/common/angles.h"
+#include "render/geometry/rigid_transform.h"
 #include "report/html.h"
 #include "report/result_plots.h"
 #include "report/transform_table.h"
@@ -18,7 +19,6 @@ namespace roadcalib {
 namespace {
 
 namespace fs = std::filesystem;
-const char* const kAxisNames[6] = {"x", "y", "z", "roll", "pitch", "yaw"};
 
 constexpr const char* kUtilityPlot = "utility.png";
 constexpr const char* kCostCurves = "cost_curves.png";
@@ -52,7 +52,7 @@ void WriteSweepRises(const CalibrationResult& result, std::ostream& html) {
                                                              : std::optional<double>(term->weight));
   }
   for (const CostSweep& sweep : result.sweeps) {
-    html << "<tr><td>" << kAxisNames[sweep.axis] << "</td>";
+    html << "<tr><td>" << kXyzRpyNames[sweep.axis] << "</td>";
     for (std::size_t t = 0; t < sweep.terms.size(); ++t) {
       const bool known = t < weights.size() && weights[t];
       html << "<td>" << (known ? Fixed(*weights[t] * rise(sweep.terms[t]), 3) : "") << "</td>";
@@ -224,8 +224,9 @@ void WriteResultSection(const CalibrationResult& result, const CalibrationRecord
     const std::string unit = rotation ? " deg" : " m";
     const int decimals = rotation ? 3 : 4;
     const double range = rotation ? options.sweep.range_rad : options.sweep.range_m;
-    html << "<tr><td>" << kAxisNames[axis] << "</td><td>"
-         << (result.sweeps.empty() ? "unknown" : Fixed(result.uncertainty[axis] * scale, decimals) + unit)
+    html << "<tr><td>" << kXyzRpyNames[axis] << "</td><td>"
+         << (result.sweeps.empty() ? "unknown"
+                                   : Fixed(result.uncertainty[axis] * scale, decimals) + unit)
          << "</td><td>" << Fixed(range * scale, decimals) << unit << "</td>";
     if (error) {
       html << "<td>" << Fixed(error->per_axis[axis] * scale, decimals) << unit << "</td><td>"

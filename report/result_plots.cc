@@ -6,12 +6,11 @@
 #include <string>
 
 #include "render/common/angles.h"
+#include "render/geometry/rigid_transform.h"
 #include "report/plots/line_plot.h"
 
 namespace roadcalib {
 namespace {
-
-const char* const kAxisNames[6] = {"x", "y", "z", "roll", "pitch", "yaw"};
 
 // 0 at the lowest value, 1 at the highest; a constant curve stays at 0.
 std::vector<double> Normalised(const std::vector<double>& values) {
@@ -75,8 +74,9 @@ bool WriteCostCurves(const std::vector<CostSweep>& sweeps, const std::filesystem
     std::vector<double> x;
     for (const double offset : sweep.offsets) x.push_back(offset * scale);
     plots::LinePlot plot;
-    plot.title = std::string("sweep of ") + kAxisNames[sweep.axis];
-    plot.x_label = std::string("offset of ") + kAxisNames[sweep.axis] + (rotation ? " [deg]" : " [m]");
+    plot.title = std::string("sweep of ") + kXyzRpyNames[sweep.axis];
+    plot.x_label =
+        std::string("offset of ") + kXyzRpyNames[sweep.axis] + (rotation ? " [deg]" : " [m]");
     plot.y_label = "cost, scaled to 0..1";
     plot.width_px = 520;
     plot.height_px = 360;

@@ -5,11 +5,10 @@
 
 #include "calib/calibration_json.h"
 #include "render/common/angles.h"
+#include "render/geometry/rigid_transform.h"
 
 namespace roadcalib {
 namespace {
-
-const char* const kAxisNames[6] = {"x", "y", "z", "roll", "pitch", "yaw"};
 
 std::string Format(const char* format, double a, double b = 0.0, double c = 0.0, double d = 0.0) {
   char text[256];
@@ -76,12 +75,12 @@ Verdict JudgeCalibration(const CalibrationResult& result,
       const double scale = rotation ? kRadToDeg : 1.0;
       const char* unit = rotation ? "deg" : "m";
       if (range > 0 && u >= 0.999 * range) {
-        doubts.push_back(std::string("the cost is flat along ") + kAxisNames[axis] +
+        doubts.push_back(std::string("the cost is flat along ") + kXyzRpyNames[axis] +
                          Format(": it does not rise within +-%.3g ", range * scale) + unit +
                          " (poorly constrained)");
       } else if (u * scale > (rotation ? verdict_options.max_uncertainty_deg
                                        : verdict_options.max_uncertainty_m)) {
-        doubts.push_back(std::string("a large uncertainty along ") + kAxisNames[axis] +
+        doubts.push_back(std::string("a large uncertainty along ") + kXyzRpyNames[axis] +
                          Format(": %.3g ", u * scale) + unit);
       }
     }
@@ -91,7 +90,8 @@ Verdict JudgeCalibration(const CalibrationResult& result,
         (options->minimizer.upper - result.delta).cwiseMin(result.delta - options->minimizer.lower);
     for (int axis = 0; axis < 6; ++axis) {
       if (margin[axis] < verdict_options.bounds_margin) {
-        doubts.push_back(std::string("the estimate lies at the search bounds along ") + kAxisNames[axis]);
+        doubts.push_back(std::string("the estimate lies at the search bounds along ") +
+                         kXyzRpyNames[axis]);
       }
     }
   }

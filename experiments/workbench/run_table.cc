@@ -8,13 +8,12 @@
 #include <utility>
 
 #include "calib/io/input_error.h"
+#include "render/geometry/rigid_transform.h"
 #include "report/plots/box_plot.h"
 #include "report/plots/line_plot.h"
 
 namespace roadcalib::experiments {
 namespace {
-
-const char* const kAxes[6] = {"x", "y", "z", "roll", "pitch", "yaw"};
 
 std::vector<double> TranslationErrors(const RunGroup& group) {
   std::vector<double> values;
@@ -88,12 +87,16 @@ std::string ErrorPair(double translation_m, double rotation_deg) {
 
 CsvTable RunsCsv(const std::vector<RunGroup>& groups) {
   std::vector<std::string> header = {"group", "run", "seed"};
-  for (int a = 0; a < 6; ++a) header.push_back(std::string("offset_") + kAxes[a] + AxisUnit(a));
+  for (int a = 0; a < 6; ++a) {
+    header.push_back(std::string("offset_") + kXyzRpyNames[a] + AxisUnit(a));
+  }
   for (const char* column : {"status", "initial_translation_error_m", "initial_rotation_error_deg",
                              "translation_error_m", "rotation_error_deg"}) {
     header.push_back(column);
   }
-  for (int a = 0; a < 6; ++a) header.push_back(std::string("error_") + kAxes[a] + AxisUnit(a));
+  for (int a = 0; a < 6; ++a) {
+    header.push_back(std::string("error_") + kXyzRpyNames[a] + AxisUnit(a));
+  }
   for (const char* column : {"evaluations", "final_cost", "seconds"}) header.push_back(column);
   CsvTable table(header);
   for (const RunGroup& group : groups) {

@@ -11,12 +11,11 @@
 #include "experiments/workbench/experiments.h"
 #include "experiments/workbench/output.h"
 #include "experiments/workbench/workbench.h"
+#include "render/geometry/rigid_transform.h"
 #include "report/plots/line_plot.h"
 
 namespace roadcalib::experiments {
 namespace {
-
-const char* const kAxisNames[6] = {"x", "y", "z", "roll", "pitch", "yaw"};
 
 struct SensitivityConfig {
   int max_images = 4;  // the paper: 1 to 4
@@ -123,7 +122,7 @@ ExperimentOutput RunSensitivity(const ExperimentInput& input) {
   for (const Curve& curve : curves) {
     for (std::size_t i = 0; i < curve.offsets.size(); ++i) {
       std::vector<std::string> row = {curve.selection, std::to_string(curve.images),
-                                      kAxisNames[curve.axis], Number(curve.offsets[i]),
+                                      kXyzRpyNames[curve.axis], Number(curve.offsets[i]),
                                       curve.axis < 3 ? "m" : "deg"};
       for (const auto& values : curve.values) row.push_back(Number(values[i]));
       table.AddRow(std::move(row));
@@ -151,7 +150,7 @@ ExperimentOutput RunSensitivity(const ExperimentInput& input) {
       for (const Curve& curve : curves) {
         if (curve.selection != selection || curve.images != k) continue;
         plots::LinePlot plot;
-        plot.title = kAxisNames[curve.axis];
+        plot.title = kXyzRpyNames[curve.axis];
         plot.x_label = curve.axis < 3 ? "offset [m]" : "offset [deg]";
         plot.y_label = "cost, scaled";
         plot.legend_position = plots::LegendPosition::kTopCenter;

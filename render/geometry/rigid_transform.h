@@ -12,6 +12,9 @@ namespace roadcalib {
 
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 
+// The 6-vector's parameters by name, in order, as the reports and tables print them.
+inline constexpr const char* kXyzRpyNames[6] = {"x", "y", "z", "roll", "pitch", "yaw"};
+
 // {tx, ty, tz, roll, pitch, yaw} of T (metres, radians). Pitch lies in [-pi/2, pi/2]; at exactly
 // +-pi/2 roll and yaw are not separable and roll is returned as 0.
 Vector6d ToXyzRpy(const Eigen::Isometry3d& T);
