@@ -188,10 +188,12 @@ bool ProbeAlongRoad(const CalibrationProblem& problem,
 }
 
 // The parabola through f_sum at the final level along x over +-along_road_fit_range_m of
-// `middle`, in units of the range, each sample to record.
+// `middle`, in units of the range, each sample to record; *middle_total is f_sum at `middle`, as
+// CostsAt finds it (the visible set is found there).
 Parabola ParabolaAlongRoad(const CalibrationProblem& problem,
                            const Eigen::Isometry3d& initial_T_cam_vehicle, const Vector6d& middle,
-                           const CalibrationOptions& options, const SampleRecord& record) {
+                           const CalibrationOptions& options, const SampleRecord& record,
+                           double* middle_total) {
   CalibrationObjective objective(problem, options.costs, options.schedule.back(), options);
   const double range = options.along_road_fit_range_m;
   if (range <= options.visibility_hold_m) {
@@ -208,6 +210,7 @@ Parabola ParabolaAlongRoad(const CalibrationProblem& problem,
     offsets.push_back(static_cast<double>(k) / n);
     totals.push_back(costs.total);
   }
+  *middle_total = totals[static_cast<std::size_t>(n)];
   return FitParabola(offsets, totals);
 }
 
@@ -223,9 +226,12 @@ AlongRoadFit FitAlongRoad(const CalibrationProblem& problem,
   fit.done = true;
   const double range = options.along_road_fit_range_m;
   Vector6d middle = delta;
+  double optimum_total = 0.0;  // f_sum at delta, the first window's middle
   for (int window = 1; window <= options.along_road_fit_windows; ++window) {
+    double middle_total = 0.0;
     const Parabola parabola =
-        ParabolaAlongRoad(problem, initial_T_cam_vehicle, middle, options, record);
+        ParabolaAlongRoad(problem, initial_T_cam_vehicle, middle, options, record, &middle_total);
+    if (window == 1) optimum_total = middle_total;
     fit.windows = window;
     fit.curvature = parabola.a / (range * range);
     fit.rise = parabola.a;
@@ -236,6 +242,7 @@ AlongRoadFit FitAlongRoad(const CalibrationProblem& problem,
       if (x >= options.minimizer.lower[0] && x <= options.minimizer.upper[0]) {
         fit.moved = true;
         fit.shift_m = x - delta[0];
+        fit.optimum_total = optimum_total;
       }
       break;
     }
@@ -393,7 +400,6 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
       ReportProgress(callbacks.progress, "fitting f_sum along the road", 0, 1);
       *fit = FitAlongRoad(problem, initial_T_cam_vehicle, level_result.x, options, record_fit);
       if (fit->moved) {
-        fit->optimum_total = CostsAt(problem, options, initial_T_cam_vehicle, level_result.x).total;
         level_result.x[0] += fit->shift_m;
         level_result.termination += "; " + AlongRoadFitNote(*fit);
       }
