@@ -116,7 +116,10 @@ nlohmann::json OptionsJson(const CalibrationOptions& o, const std::string& confi
             {"edges", ToString(o.costs.edge.edges)},
             {"edge_normalise", o.costs.edge.normalise},
             {"plane_form", ToString(o.costs.plane.form)}}},
-          {"render", {{"ray_cast", o.ray_cast}, {"blend", o.splat.blend}}},
+          {"render",
+           {{"ray_cast", o.ray_cast},
+            {"blend", o.splat.blend},
+            {"visibility_oversampling", o.visibility_oversampling}}},
           {"optimizer",
            {{"algorithm", o.minimizer.algorithm},
             {"lower", VectorJson(o.minimizer.lower)},
@@ -258,6 +261,8 @@ CalibrationOptions ReadOptions(const nlohmann::json& c, const Reader& r) {
     const nlohmann::json& k = c["render"];
     o.ray_cast = r.GetOr<bool>(k, "ray_cast", o.ray_cast);
     o.splat.blend = r.GetOr<bool>(k, "blend", o.splat.blend);
+    o.visibility_oversampling =
+        r.GetOr<double>(k, "visibility_oversampling", o.visibility_oversampling);
   }
   if (c.contains("optimizer")) {
     const nlohmann::json& k = c["optimizer"];

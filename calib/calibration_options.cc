@@ -24,6 +24,7 @@ bool CalibrationOptions::Check() const {
          along_road_probe_drop >= 0 && plane_first_evaluations > 0 && selection.Check() &&
          map.Check() && road.Check() && costs.Check() && minimizer.Check() &&
          visibility_margin_px >= 0 && visibility_refresh_m > 0 && visibility_refresh_rad > 0 &&
+         visibility_oversampling >= 1.0 && visibility_oversampling <= 2.0 &&
          visibility_hold_m >= 0 && visibility_hold_rad >= 0 && splat.Check() && sweep.Check();
 }
 

@@ -101,6 +101,16 @@ struct CalibrationOptions {
   int visibility_margin_px = 60;
   double visibility_refresh_m = 0.25;
   double visibility_refresh_rad = 0.035;
+  // The visible set's ray cast runs at this many times the level's render scale (1 to 2). The
+  // set holds the discs that rays through pixel centres hit first, so at one ray per render pixel
+  // the pose where it was found is special: there each pixel draws the disc centred on it, a
+  // little away the same discs fall between pixels. f_sum then depends on where the set was
+  // found by more than its bumps: found 0.05 degree away in pitch, the lowest f_sum along pitch
+  // moved by up to 0.04 degree, and the set's own pose stood 0.01-0.04 above its neighbours 0.01
+  // degree away (the dash-ends drive, a throwaway probe at the truth). With 1.5 rays a pixel each
+  // way, the lowest f_sum along roll, pitch and yaw stayed at the truth wherever the set was found
+  // within 0.05 degree of it; 2 brought bumps of 0.1 back (README, "The visible set's ray cast").
+  double visibility_oversampling = 1.5;
   // One parameter moving alone may go this far from where the visible set was found (the cost
   // curves); further, the set is found again as above.
   double visibility_hold_m = 0.3;

@@ -163,7 +163,7 @@ void CalibrationObjective::RefreshVisibilityIfFar(const Eigen::Isometry3d& T_cam
 
 void CalibrationObjective::FindVisibility(const Eigen::Isometry3d& T_cam_vehicle) {
   VisibilityOptions visibility;
-  visibility.scale = levels_.front().options.scale;
+  visibility.scale = levels_.front().options.scale * options_->visibility_oversampling;
   visibility.margin_px = options_->visibility_margin_px;
   for (std::size_t i = 0; i < levels_.size(); ++i) {
     VisibleSet visible = FindVisiblePoints(problem_->raycaster(), problem_->camera(),

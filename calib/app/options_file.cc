@@ -122,7 +122,13 @@ std::vector<Setting> MapSettings(CalibrationOptions* options) {
 
 std::vector<Setting> RenderSettings(CalibrationOptions* options) {
   return {{"blend", [options](const YamlField& f) { options->splat.blend = f.Flag(); }},
-          {"ray_cast", [options](const YamlField& f) { options->ray_cast = f.Flag(); }}};
+          {"ray_cast", [options](const YamlField& f) { options->ray_cast = f.Flag(); }},
+          {"visibility_oversampling", [options](const YamlField& f) {
+             const double oversampling = f.Number();
+             if (!(oversampling >= 1.0 && oversampling <= 2.0))
+               f.Fail("expected a number from 1 to 2");
+             options->visibility_oversampling = oversampling;
+           }}};
 }
 
 }  // namespace

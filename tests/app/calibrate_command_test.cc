@@ -45,7 +45,7 @@ TEST(CalibrateCommand, AConfigurationCanLowerThePathAheadThatTheMapNeeds) {
          "optimizer: {max_evaluations_per_level: 5, translation_bound_m: 1.2,\n"
          "            rotation_bound_deg: 9, along_road_probe: false, significant_rise: 40,\n"
          "            along_road_fit: false}\n"
-         "render: {ray_cast: true}\n"
+         "render: {ray_cast: true, visibility_oversampling: 1.25}\n"
          "costs: {preset: paper, plane_form: absolute}\n";
   const auto result = RunRoadcalib("calibrate " + drive.result.folder.string() + " --out " +
                                    out.string() + " --no-sweep --config " +
@@ -65,6 +65,7 @@ TEST(CalibrateCommand, AConfigurationCanLowerThePathAheadThatTheMapNeeds) {
   EXPECT_DOUBLE_EQ(optimizer["along_road_probe_drop"].get<double>(), 40.0);
   EXPECT_DOUBLE_EQ(json["configuration"]["sweep"]["rise"].get<double>(), 40.0);
   EXPECT_TRUE(json["configuration"]["render"]["ray_cast"].get<bool>());
+  EXPECT_DOUBLE_EQ(json["configuration"]["render"]["visibility_oversampling"].get<double>(), 1.25);
   // The preset first, then the single fields that refine it.
   const nlohmann::json& costs = json["configuration"]["costs"];
   EXPECT_DOUBLE_EQ(costs["k_nid"].get<double>(), 500.0);
@@ -136,9 +137,12 @@ TEST(CalibrateCommand, BadArgumentsExitWithStatusTwo) {
   expect_config_error("costs: {edge_border_px: 1.5}\n",
                       "field 'costs.edge_border_px': expected a whole number, 0 or more");
   expect_config_error("render: {blend: often}\n", "field 'render.blend': expected true or false");
+  expect_config_error("render: {visibility_oversampling: 3}\n",
+                      "field 'render.visibility_oversampling': expected a number from 1 to 2");
   // A misspelt key is an error, not a setting silently left at its default.
   expect_config_error("render: {blnd: true}\n",
-                      "unknown field 'render.blnd' (expected one of: blend, ray_cast)");
+                      "unknown field 'render.blnd' (expected one of: blend, ray_cast, "
+                      "visibility_oversampling)");
   expect_config_error("image: 3\n", "unknown field 'image'");
 }
 

@@ -1,8 +1,12 @@
 // The objective's visible set: found at one pose, it serves moves of one parameter alone up to
-// CalibrationOptions::visibility_hold_m and _rad (the cost curves hold it).
+// CalibrationOptions::visibility_hold_m and _rad (the cost curves hold it), and with its ray cast
+// oversampled f_sum depends little on where it was found.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <opencv2/core.hpp>
+#include <vector>
 
 #include "calib/calibration_problem.h"
 #include "calib/optim/extrinsic_perturbation.h"
@@ -51,6 +55,43 @@ TEST(CalibrationObjective, AHeldVisibleSetServesOneParameterMovedUpToTheHoldDist
   options.visibility_margin_px = 0;
   const std::vector<double> unwidened = HeldOverFoundPixels(options);
   EXPECT_LT(*std::min_element(unwidened.begin(), unwidened.end()), 0.95);
+}
+
+// f_sum at the truth through visible sets found at it and at poses 0.05 degree off it in roll,
+// pitch and yaw either side: the largest minus the least.
+double SpreadOfFsumOverWhereTheSetWasFound(const CalibrationProblem& problem,
+                                           const Eigen::Isometry3d& truth,
+                                           const CalibrationOptions& options) {
+  std::vector<Vector6d> moves = {Vector6d::Zero()};
+  for (int axis = 3; axis < 6; ++axis) {
+    for (double side : {-1.0, 1.0}) {
+      moves.push_back(Vector6d::Zero());
+      moves.back()[axis] = side * 0.05 * M_PI / 180.0;
+    }
+  }
+  std::vector<double> totals;
+  for (const Vector6d& move : moves) {
+    CalibrationObjective objective(problem, options.costs, options.schedule.back(), options);
+    objective.HoldVisibilityAt(PerturbExtrinsic(truth, move));
+    totals.push_back(objective.Evaluate(truth).total);
+  }
+  return *std::max_element(totals.begin(), totals.end()) -
+         *std::min_element(totals.begin(), totals.end());
+}
+
+TEST(CalibrationObjective, WhereTheVisibleSetWasFoundMovesFsumLittleWithTheRayCastOversampled) {
+  // One ray a render pixel makes the set's own pose special (CalibrationOptions::
+  // visibility_oversampling): f_sum at one pose then depends on where the set was found.
+  // Measured on this drive: 0.026 with the default oversampling, 0.13 with one ray a pixel.
+  const Drive& drive = sim::test::CalibrationTestDrive().drive;
+  CalibrationOptions options;
+  const CalibrationProblem problem(drive, options);
+  const Eigen::Isometry3d truth = *drive.ground_truth_T_cam_vehicle;
+  const double oversampled = SpreadOfFsumOverWhereTheSetWasFound(problem, truth, options);
+  options.visibility_oversampling = 1.0;
+  const double one_ray_a_pixel = SpreadOfFsumOverWhereTheSetWasFound(problem, truth, options);
+  EXPECT_LT(oversampled, 0.05);
+  EXPECT_GT(one_ray_a_pixel, 2.0 * oversampled);
 }
 
 }  // namespace

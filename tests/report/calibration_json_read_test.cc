@@ -67,6 +67,7 @@ TEST(CalibrationJsonRead, TheReportsInputsSurviveTheRoundTrip) {
   options.map.discs.keep_marking_relief = !options.map.discs.keep_marking_relief;
   options.splat.blend = !options.splat.blend;
   options.ray_cast = !options.ray_cast;
+  options.visibility_oversampling = 1.75;
   options.costs.edge.border_px = 3;
   options.costs.edge.normalise = false;
   options.costs.edge.edges = EdgeAlignmentOptions::Edges::kCanny;
@@ -120,6 +121,7 @@ TEST(CalibrationJsonRead, TheReportsInputsSurviveTheRoundTrip) {
   EXPECT_EQ(back.options.map.discs.keep_marking_relief, options.map.discs.keep_marking_relief);
   EXPECT_EQ(back.options.splat.blend, options.splat.blend);
   EXPECT_EQ(back.options.ray_cast, options.ray_cast);
+  EXPECT_DOUBLE_EQ(back.options.visibility_oversampling, 1.75);
   EXPECT_EQ(back.options.costs.edge.border_px, 3);
   EXPECT_FALSE(back.options.costs.edge.normalise);
   EXPECT_EQ(back.options.costs.edge.edges, EdgeAlignmentOptions::Edges::kCanny);
