@@ -48,11 +48,13 @@ BENCHMARK(BM_CalibrateDefaultSimulatedDrive)->Arg(0)->Arg(1)->ArgName("sweeps")
     ->Unit(benchmark::kSecond)->Iterations(1);
 
 // f_sum at the level's scale, alternating between the simulator's truth, where the search ends,
-// and a pose 1 cm and 0.05 deg off it per axis, within the visible set found at the truth.
+// and a pose 1 cm and 0.05 deg off it per axis, within the visible set found at the truth, its
+// ray cast at the given tenths of a ray a render pixel each way (the default 1.5, or one ray).
 void BM_EvaluateFsumOfFiveImages(benchmark::State& state) {
   const Drive& drive = DefaultDrive();
-  static const CalibrationOptions options;
-  static const CalibrationProblem problem(drive, options);
+  static const CalibrationProblem problem(drive, CalibrationOptions{});
+  CalibrationOptions options;
+  options.visibility_oversampling = static_cast<double>(state.range(1)) / 10.0;
   const PyramidLevel& level = options.schedule[static_cast<std::size_t>(state.range(0))];
   CalibrationObjective objective(problem, options.costs, level, options);
   const Eigen::Isometry3d truth = *drive.ground_truth_T_cam_vehicle;
@@ -70,8 +72,8 @@ void BM_EvaluateFsumOfFiveImages(benchmark::State& state) {
   state.counters["images"] = static_cast<double>(problem.images().size());
 }
 BENCHMARK(BM_EvaluateFsumOfFiveImages)
-    ->DenseRange(0, 2)
-    ->ArgName("level")
+    ->ArgsProduct({{0, 1, 2}, {15, 10}})
+    ->ArgNames({"level", "oversampling_tenths"})
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace
