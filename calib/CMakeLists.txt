@@ -24,6 +24,9 @@ roadcalib_add_library(roadcalib_calib SOURCES
   io/scan_file.cc
   io/trajectory.cc
   io/yaml_field.cc
+  map/free_space_filter.cc
+  map/intensity_smoothing.cc
+  map/laser_gain.cc
   map/local_map.cc
   map/plane_fit.cc
   map/road_points.cc

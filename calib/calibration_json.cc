@@ -115,6 +115,7 @@ nlohmann::json OptionsJson(const CalibrationOptions& o, const std::string& confi
             {"edge_border_px", o.costs.edge.border_px},
             {"edges", ToString(o.costs.edge.edges)},
             {"edge_normalise", o.costs.edge.normalise},
+            {"camera_marking_edges", o.costs.edge.camera_marking_edges},
             {"plane_form", ToString(o.costs.plane.form)}}},
           {"render",
            {{"ray_cast", o.ray_cast},
@@ -138,7 +139,11 @@ nlohmann::json OptionsJson(const CalibrationOptions& o, const std::string& confi
             {"min_range_m", o.map.min_range_m},
             {"max_range_m", o.map.max_range_m},
             {"voxel_m", o.map.voxel_m},
-            {"keep_marking_relief", o.map.discs.keep_marking_relief}}},
+            {"keep_marking_relief", o.map.discs.keep_marking_relief},
+            {"stretch_road_intensity", o.stretch_road_intensity},
+            {"remove_moving_objects", o.map.free_space.enabled},
+            {"normalise_laser_gains", o.map.laser_gain.enabled},
+            {"intensity_radius_m", o.map.intensity_radius_m}}},
           {"sweep",
            {{"enabled", o.sweep.enabled},
             {"range_m", o.sweep.range_m},
@@ -241,6 +246,8 @@ CalibrationOptions ReadOptions(const nlohmann::json& c, const Reader& r) {
     o.costs.k_plane = r.GetOr<double>(k, "k_plane", o.costs.k_plane);
     o.costs.edge.border_px = r.GetOr<int>(k, "edge_border_px", o.costs.edge.border_px);
     o.costs.edge.normalise = r.GetOr<bool>(k, "edge_normalise", o.costs.edge.normalise);
+    o.costs.edge.camera_marking_edges =
+        r.GetOr<bool>(k, "camera_marking_edges", o.costs.edge.camera_marking_edges);
     if (k.contains("edges")) {
       const std::string name = r.Get<std::string>(k, "edges", "configuration.costs.");
       const auto edges = EdgesFromString(name);
@@ -296,6 +303,10 @@ CalibrationOptions ReadOptions(const nlohmann::json& c, const Reader& r) {
     o.map.voxel_m = r.GetOr<double>(k, "voxel_m", o.map.voxel_m);
     o.map.discs.keep_marking_relief =
         r.GetOr<bool>(k, "keep_marking_relief", o.map.discs.keep_marking_relief);
+    o.stretch_road_intensity = r.GetOr<bool>(k, "stretch_road_intensity", o.stretch_road_intensity);
+    o.map.free_space.enabled = r.GetOr<bool>(k, "remove_moving_objects", o.map.free_space.enabled);
+    o.map.laser_gain.enabled = r.GetOr<bool>(k, "normalise_laser_gains", o.map.laser_gain.enabled);
+    o.map.intensity_radius_m = r.GetOr<double>(k, "intensity_radius_m", o.map.intensity_radius_m);
   }
   if (c.contains("sweep")) {
     const nlohmann::json& k = c["sweep"];

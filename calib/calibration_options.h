@@ -116,6 +116,11 @@ struct CalibrationOptions {
   double visibility_hold_m = 0.3;
   double visibility_hold_rad = 3.0 * M_PI / 180.0;
   SplatOptions splat;
+  // The road map's intensities stretched over the road alone (StretchIntensities, road_points.h):
+  // these quantiles of its intensities become 0 and 1. Off: the map's own normalisation.
+  bool stretch_road_intensity = false;
+  double road_intensity_low = 0.01;
+  double road_intensity_high = 0.995;
   // Ablation: render every evaluation by Embree ray casting (the reference, about 8x slower)
   // instead of the splat.
   bool ray_cast = false;

@@ -97,6 +97,9 @@ CalibrationProblem::CalibrationProblem(const Drive& drive, const CalibrationOpti
     return;
   }
   road_map_ = SubsetOf(map.points, road.map_indices);
+  if (options.stretch_road_intensity) {
+    StretchIntensities(options.road_intensity_low, options.road_intensity_high, &road_map_);
+  }
   road_voxels_world_ = std::move(road.voxels_world);
   device_ = std::make_unique<EmbreeDevice>();
   raycaster_ = std::make_unique<DiscRaycaster>(*device_, road_map_);
@@ -115,6 +118,7 @@ CalibrationObjective::CalibrationObjective(const CalibrationProblem& problem,
   CostLevelOptions level_options;
   level_options.scale = level.scale;
   level_options.blur_sigma_px = level.blur_sigma_px;
+  level_options.marking_edges = costs.edge.camera_marking_edges;
   for (std::size_t i : image_indices) {
     if (i >= problem.images().size()) {
       throw std::out_of_range("CalibrationObjective: no image " + std::to_string(i));

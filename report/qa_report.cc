@@ -95,6 +95,8 @@ QaResult WriteQaReport(const Drive& drive, const Eigen::Isometry3d& T_cam_vehicl
   QaResult result;
   result.map_points = map.points.size();
   result.scans_used = map.scans_used;
+  result.moving_removed = map.free_space;
+  result.laser_gain = map.laser_gain;
   const PinholeCamera& camera = drive.stereo.camera;
   for (std::size_t k = 0; k < chosen.size(); ++k) {
     const StereoFrame& frame = drive.frames[chosen[k]];
@@ -147,7 +149,10 @@ QaResult WriteQaReport(const Drive& drive, const Eigen::Isometry3d& T_cam_vehicl
        << "</td></tr>\n"
        << "<tr><th>local map</th><td>" << result.map_points << " points from " << result.scans_used
        << " scans, " << options.map.window_behind_m << " m behind to " << options.map.window_ahead_m
-       << " m ahead of each frame</td></tr>\n</table>\n"
+       << " m ahead of each frame; " << result.moving_removed.points_removed
+       << " points of moving objects removed (seen through by other sweeps); "
+       << result.laser_gain.normalised << " of " << result.laser_gain.lasers
+       << " lasers' intensities normalised</td></tr>\n</table>\n"
        << "<p>The map is accumulated from every scan in the window with the odometry, so what lands "
           "on an image comes from scans taken before and after it. Well calibrated, the map's lane "
           "markings, curbs, cars and walls fall on the image's.</p>\n";

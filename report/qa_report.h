@@ -35,6 +35,8 @@ struct QaResult {
   std::filesystem::path index_html;
   std::size_t map_points = 0;
   std::size_t scans_used = 0;
+  FreeSpaceStats moving_removed;  // what the static-map filter took out
+  LaserGainStats laser_gain;
 };
 
 // The frames QA renders: at most `count`, evenly spread, always the first and the last.

@@ -54,6 +54,8 @@ std::vector<Setting> CostSettings(CostOptions* costs) {
        }},
       // The paper's raw edge sum (false) against the mean distance per LiDAR edge (eq. 8).
       {"edge_normalise", [costs](const YamlField& f) { costs->edge.normalise = f.Flag(); }},
+      {"camera_marking_edges",
+       [costs](const YamlField& f) { costs->edge.camera_marking_edges = f.Flag(); }},
       {"plane_form",
        [costs](const YamlField& f) {
          const auto form = PlaneFormFromString(f.Text());
@@ -117,6 +119,18 @@ std::vector<Setting> MapSettings(CalibrationOptions* options) {
       {"keep_marking_relief",
        [options](const YamlField& f) { options->map.discs.keep_marking_relief = f.Flag(); }},
       {"min_path_ahead_m", [options](const YamlField& f) { options->min_path_ahead_m = f.Number(); }},
+      {"stretch_road_intensity",
+       [options](const YamlField& f) { options->stretch_road_intensity = f.Flag(); }},
+      {"remove_moving_objects",
+       [options](const YamlField& f) { options->map.free_space.enabled = f.Flag(); }},
+      {"normalise_laser_gains",
+       [options](const YamlField& f) { options->map.laser_gain.enabled = f.Flag(); }},
+      {"intensity_radius_m",
+       [options](const YamlField& f) {
+         const double radius = f.Number();
+         if (!(radius >= 0.0 && radius <= 0.5)) f.Fail("expected a radius from 0 to 0.5 m");
+         options->map.intensity_radius_m = radius;
+       }},
   };
 }
 

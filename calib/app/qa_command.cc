@@ -46,6 +46,10 @@ void RunQa(const QaArguments& arguments) {
   progress.Finish();
   fmt::print("qa: {} frames rendered with the {}, map of {} points from {} scans\n",
              result.frames.size(), label, result.map_points, result.scans_used);
+  fmt::print("qa: {} points of moving objects removed ({} of {} voxels); {} of {} lasers' "
+             "intensities normalised\n",
+             result.moving_removed.points_removed, result.moving_removed.voxels_removed,
+             result.moving_removed.voxels, result.laser_gain.normalised, result.laser_gain.lasers);
   fmt::print("wrote {}\n", result.index_html.string());
 }
 

@@ -30,6 +30,13 @@ struct CostLevelOptions {
   double canny_low = 30.0;       // Canny thresholds on 8-bit images
   double canny_high = 90.0;
   double max_edge_distance_px = 20.0;  // distance-transform values are clipped here (level px)
+  // Camera edges of the road's paint only (MarkingResponse below) instead of Canny of the grey
+  // image: on a real road Canny finds the asphalt's grain and the shadows' borders everywhere,
+  // so that every LiDAR edge lies near a camera edge wherever it falls, and the nearest shadow
+  // pulls the pose.
+  bool marking_edges = false;
+  double marking_contrast = 40.0;  // grey levels a marking stands above the opening
+  int min_marking_px = 6;          // smaller bright specks (the asphalt's grain) are not paint
   bool Check() const {
     return scale > 0 && scale <= 1 && blur_sigma_px >= 0 && canny_high >= canny_low &&
            max_edge_distance_px > 0;
@@ -48,6 +55,18 @@ struct CostLevelImage {
   cv::Mat edge_distance_px;   // CV_32F, G_{S_L}: distance to the nearest camera edge, clipped
   cv::Mat render_region;      // CV_8U at full camera size: the dilated road mask, where to render
 };
+
+// Bright, thin structures across each row (paint on asphalt): the grey image less its opening
+// by a horizontal line wider than a marking at that row. A marking of width W at depth Z is
+// f W / Z pixels wide, and the road at that depth lies f h / Z below the principal point (h the
+// camera's height), so widths grow with v - cy: the line is a quarter of v - cy long (markings up
+// to about 0.4 m wide for a camera 1.6 m up), 5 px at least. Shadows and patches of repair, wider
+// than the line or darker than their surround, leave nothing.
+cv::Mat MarkingResponse(const cv::Mat& grey, double cy);
+
+// Where MarkingResponse exceeds the marking contrast, less the specks of fewer than
+// min_marking_px pixels: 255 on paint, 0 elsewhere.
+cv::Mat MarkingMask(const cv::Mat& grey, double cy, const CostLevelOptions& options);
 
 CostLevelImage PrepareCostLevel(const CostImage& image, const PinholeCamera& camera,
                                 const CostLevelOptions& options);

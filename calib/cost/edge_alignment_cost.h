@@ -21,6 +21,9 @@ namespace roadcalib {
 struct EdgeAlignmentOptions {
   enum class Edges { kGradientRamp, kCanny };
   Edges edges = Edges::kGradientRamp;
+  // The camera's side: Canny of the grey image (false) or the edges of its paint only
+  // (CostLevelOptions::marking_edges, cost_image.h).
+  bool camera_marking_edges = false;
   bool normalise = true;    // false: the paper's raw sum
   int min_edge_pixels = 10; // less LiDAR edge weight than this many pixels: not enough overlap
   // LiDAR edges this close to the render's empty pixels are ignored. The eroded border moves by

@@ -1,6 +1,8 @@
 #include "calib/io/lidar_scan.h"
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <sstream>
 #include <stdexcept>
 
@@ -26,12 +28,105 @@ void KeepWhere(const std::vector<bool>& keep, std::vector<T>* values) {
   values->resize(out);
 }
 
+// Maps an angle in degrees to (-180, 180].
+double Wrap180(double deg) {
+  const double wrapped = Wrap360(deg);
+  return wrapped > 180.0 ? wrapped - 360.0 : wrapped;
+}
+
+constexpr std::size_t kMaxRings = 256;
+constexpr std::size_t kMinPointsPerRing = 20;
+
+bool PlausibleRings(std::size_t rings, std::size_t points) {
+  return rings >= 2 && rings <= kMaxRings && points >= kMinPointsPerRing * rings;
+}
+
+double AzimuthDeg(const Eigen::Vector3f& p) {
+  return std::atan2(static_cast<double>(p.y()), static_cast<double>(p.x())) * kRadToDeg;
+}
+
+double ElevationDeg(const Eigen::Vector3f& p) {
+  return std::atan2(static_cast<double>(p.z()),
+                    std::hypot(static_cast<double>(p.x()), static_cast<double>(p.y()))) *
+         kRadToDeg;
+}
+
+// Rings by file order (see AssignLasers); the number of rings found.
+std::size_t RingsByOrder(const LidarScan& scan, std::vector<std::uint16_t>* ring) {
+  const std::size_t n = scan.size();
+  std::vector<double> step(n - 1);
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    step[i] = Wrap180(AzimuthDeg(scan.points_lidar[i + 1]) - AzimuthDeg(scan.points_lidar[i]));
+  }
+  std::vector<double> sorted = step;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
+  const double direction = sorted[sorted.size() / 2] >= 0.0 ? 1.0 : -1.0;
+  constexpr double kBackwardsDeg = 5.0;  // more than the jitter of neighbouring returns
+  ring->assign(n, 0);
+  std::size_t current = 0;
+  double turned = 0.0;
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const double forward = direction * step[i];
+    if (forward < -kBackwardsDeg || turned + forward >= 360.0) {
+      ++current;
+      turned = 0.0;
+      if (current >= kMaxRings) return current + 1;
+    } else {
+      turned += std::max(forward, 0.0);
+    }
+    (*ring)[i + 1] = static_cast<std::uint16_t>(current);
+  }
+  return current + 1;
+}
+
+// Rings by elevation clusters (see AssignLasers); the number of rings found.
+std::size_t RingsByElevation(const LidarScan& scan, double gap_deg, std::vector<std::uint16_t>* ring) {
+  const std::size_t n = scan.size();
+  std::vector<double> elevation(n);
+  for (std::size_t i = 0; i < n; ++i) elevation[i] = ElevationDeg(scan.points_lidar[i]);
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return elevation[a] < elevation[b]; });
+  ring->assign(n, 0);
+  std::size_t current = 0;
+  for (std::size_t k = 1; k < n; ++k) {
+    if (elevation[order[k]] - elevation[order[k - 1]] > gap_deg) ++current;
+    if (current >= kMaxRings) return current + 1;
+    (*ring)[order[k]] = static_cast<std::uint16_t>(current);
+  }
+  return current + 1;
+}
+
 }  // namespace
+
+void AssignLasers(LidarScan* scan, double cluster_gap_deg) {
+  scan->laser.clear();
+  if (scan->size() < 2 * kMinPointsPerRing) return;
+  std::vector<std::uint16_t> ring;
+  std::size_t rings = RingsByOrder(*scan, &ring);
+  if (!PlausibleRings(rings, scan->size())) {
+    rings = RingsByElevation(*scan, cluster_gap_deg, &ring);
+    if (!PlausibleRings(rings, scan->size())) return;
+  }
+  std::vector<std::vector<double>> elevations(rings);
+  for (std::size_t i = 0; i < scan->size(); ++i) elevations[ring[i]].push_back(ElevationDeg(scan->points_lidar[i]));
+  std::vector<std::uint16_t> id(rings, 0);
+  for (std::size_t r = 0; r < rings; ++r) {
+    std::vector<double>& e = elevations[r];
+    if (e.empty()) continue;
+    std::nth_element(e.begin(), e.begin() + static_cast<long>(e.size() / 2), e.end());
+    id[r] = static_cast<std::uint16_t>(std::clamp(std::lround((e[e.size() / 2] + 90.0) * 10.0), 0L, 1800L));
+  }
+  scan->laser.resize(scan->size());
+  for (std::size_t i = 0; i < scan->size(); ++i) scan->laser[i] = id[ring[i]];
+}
 
 void LidarScan::Filter(const std::vector<bool>& keep) {
   KeepWhere(keep, &points_lidar);
   KeepWhere(keep, &intensity);
   KeepWhere(keep, &time_offset_s);
+  KeepWhere(keep, &laser);
 }
 
 bool AzimuthRange::Contains(double azimuth_deg) const {

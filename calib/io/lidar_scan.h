@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -14,9 +15,13 @@ struct LidarScan {
   std::vector<float> intensity;               // sensor units (KITTI: reflectance 0..1)
   // Time of each point relative to the scan's timestamp, seconds; empty when the drive has none.
   std::vector<float> time_offset_s;
+  // Which laser took each point: an id that no two lasers of a LiDAR share (AssignLasers: its
+  // ring's median elevation in tenths of a degree above -90); empty when unknown.
+  std::vector<std::uint16_t> laser;
 
   std::size_t size() const { return points_lidar.size(); }
   bool HasPointTime() const { return !time_offset_s.empty(); }
+  bool HasLaser() const { return !laser.empty(); }
   // Keeps the points for which keep[i] is true, in order.
   void Filter(const std::vector<bool>& keep);
 };
@@ -44,5 +49,18 @@ void CropAzimuth(const AzimuthRange& range, LidarScan* scan);
 // az = atan2(y, x) was taken at t = -az / 2pi * period_s, from -period/2 (behind, at the start
 // of the sweep) through 0 (ahead) to +period/2 (behind again).
 void SynthesiseSweepTime(double period_s, LidarScan* scan);
+
+// Laser ids for a scan file that has none, so that each laser's intensity gain can be
+// normalised. First the rings: a file that stores its points ring after ring (KITTI's velodyne
+// .bin) gives them by its order (within a ring the azimuth turns one way, and a ring ends where
+// it jumps back or has turned a full circle); a file in firing order (every laser at one
+// azimuth, then the next azimuth) by elevation (lasers at distinct elevations form clusters
+// apart by more than cluster_gap_deg). A ring's id is then its median elevation in tenths of a
+// degree above -90: a laser keeps about the same id in every scan (within a few tenths of a
+// degree: the median moves with what the ring hits) even where a ring is missing or split, and
+// lasers a third of a degree apart (an HDL-64E's closest) rarely share one. Leaves
+// the scan without ids when neither reading is plausible (fewer than 2 or more than 256 rings,
+// or rings of fewer than 20 points on average).
+void AssignLasers(LidarScan* scan, double cluster_gap_deg = 0.15);
 
 }  // namespace roadcalib

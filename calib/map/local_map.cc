@@ -9,6 +9,9 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "calib/map/free_space_filter.h"
+#include "calib/map/intensity_smoothing.h"
+#include "calib/map/laser_gain.h"
 #include "calib/map/voxel_key.h"
 
 namespace roadcalib {
@@ -18,8 +21,10 @@ namespace {
 struct WorldPoints {
   std::vector<Eigen::Vector3f> points;
   std::vector<float> intensity;
+  std::vector<std::uint16_t> laser;  // empty when the scan has no laser ids
   std::size_t read = 0;
   std::size_t outside_poses = 0;
+  SweepBeams beams;  // for the free-space test; empty when it is off
 };
 
 WorldPoints AccumulateScan(const Drive& drive, const ScanRecord& record,
@@ -47,6 +52,7 @@ WorldPoints AccumulateScan(const Drive& drive, const ScanRecord& record,
   const float max_range2 = static_cast<float>(options.max_range_m * options.max_range_m);
   out.points.reserve(scan.size());
   out.intensity.reserve(scan.size());
+  std::vector<bool> kept(scan.size(), false);
   for (std::size_t i = 0; i < scan.size(); ++i) {
     const Eigen::Vector3f& p = scan.points_lidar[i];
     const float range2 = p.squaredNorm();
@@ -68,8 +74,30 @@ WorldPoints AccumulateScan(const Drive& drive, const ScanRecord& record,
     }
     out.points.push_back((*T * p.cast<double>()).cast<float>());
     out.intensity.push_back(scan.intensity[i]);
+    if (scan.HasLaser()) out.laser.push_back(scan.laser[i]);
+    kept[i] = true;
+  }
+  if (options.free_space.enabled) {
+    // Times the poses do not reach take the nearest pose they do.
+    const auto T_world_lidar_at = [&](double offset_s) {
+      const double t = std::clamp(record.timestamp_s + offset_s, trajectory.StartTime(),
+                                  trajectory.EndTime());
+      return trajectory.T_world_vehicle(t) * T_vehicle_lidar;
+    };
+    out.beams = SweepBeams(scan, kept, options.free_space, T_world_lidar_at);
   }
   return out;
+}
+
+// Keeps the points (and their intensities and LiDARs) for which keep[i] is true, in order.
+template <typename T>
+void KeepWhere(const std::vector<bool>& keep, std::vector<T>* values) {
+  if (values->empty()) return;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < values->size(); ++i) {
+    if (keep[i]) (*values)[n++] = (*values)[i];
+  }
+  values->resize(n);
 }
 
 // The value below which `fraction` of the values lie.
@@ -115,7 +143,8 @@ void VoxelDownsample(double voxel_m, std::vector<Eigen::Vector3f>* points,
 
 bool LocalMapOptions::Check() const {
   return window_behind_m >= 0 && window_ahead_m >= 0 && min_range_m >= 0 &&
-         max_range_m > min_range_m && voxel_m >= 0 && discs.Check();
+         max_range_m > min_range_m && voxel_m >= 0 && discs.Check() && free_space.Check() &&
+         laser_gain.Check() && intensity_radius_m >= 0;
 }
 
 LocalMap BuildLocalMap(const Drive& drive, const std::vector<double>& image_times_s,
@@ -159,20 +188,50 @@ LocalMap BuildLocalMap(const Drive& drive, const std::vector<double>& image_time
   std::vector<Eigen::Vector3f> points;
   std::vector<float> intensity;
   std::vector<std::uint8_t> lidar;
+  std::vector<std::uint16_t> laser;  // kept only while every scan has laser ids
+  bool lasers_known = true;
   std::size_t total = 0;
   for (const WorldPoints& w : per_scan) total += w.points.size();
   points.reserve(total);
   intensity.reserve(total);
   lidar.reserve(total);
+  for (const WorldPoints& w : per_scan) lasers_known = lasers_known && w.laser.size() == w.points.size();
   for (std::size_t k = 0; k < scans.size(); ++k) {
     WorldPoints& w = per_scan[k];
+    if (lasers_known) laser.insert(laser.end(), w.laser.begin(), w.laser.end());
     result.points_read += w.read;
     result.points_outside_poses += w.outside_poses;
     points.insert(points.end(), w.points.begin(), w.points.end());
     intensity.insert(intensity.end(), w.intensity.begin(), w.intensity.end());
     lidar.insert(lidar.end(), w.points.size(), static_cast<std::uint8_t>(scans[k]->lidar_index));
-    w = WorldPoints{};
+    w.points = {};
+    w.intensity = {};
+    w.laser = {};
   }
+  if (options.free_space.enabled) {
+    std::vector<SweepBeams> sweeps;
+    sweeps.reserve(per_scan.size());
+    for (WorldPoints& w : per_scan) {
+      if (!w.beams.empty()) sweeps.push_back(std::move(w.beams));
+    }
+    per_scan.clear();
+    std::vector<bool> keep(points.size(), true);
+    result.free_space = FindTransientPoints(points, sweeps, options.free_space, options.max_range_m,
+                                            &keep, progress);
+    KeepWhere(keep, &points);
+    KeepWhere(keep, &intensity);
+    KeepWhere(keep, &lidar);
+    KeepWhere(keep, &laser);
+  }
+
+  // Each laser's gain and offset, from the road along the path the scans were taken on.
+  std::vector<Eigen::Vector3f> path;
+  for (const ScanRecord* scan : scans) {
+    const double t = std::clamp(scan->timestamp_s, drive.trajectory.StartTime(), drive.trajectory.EndTime());
+    path.push_back(drive.trajectory.T_world_vehicle(t).translation().cast<float>());
+  }
+  result.laser_gain = NormaliseLaserGains(options.laser_gain, points, lidar, laser, path, &intensity);
+  laser = {};
 
   // Two LiDARs rarely agree on their intensity scale: map each one's 1st..99th percentile to 0..1.
   result.intensity_scales.assign(drive.lidars.size(), LidarIntensityScale{});
@@ -191,6 +250,10 @@ LocalMap BuildLocalMap(const Drive& drive, const std::vector<double>& image_time
       const LidarIntensityScale& scale = result.intensity_scales[lidar[i]];
       intensity[i] = std::clamp((intensity[i] - scale.low) / (scale.high - scale.low), 0.0F, 1.0F);
     }
+  }
+  if (options.intensity_radius_m > 0.0) {
+    ReportProgress(progress, "averaging intensities", 0, 1);
+    SmoothIntensities(options.intensity_radius_m, points, &intensity);
   }
   if (options.voxel_m > 0.0) VoxelDownsample(options.voxel_m, &points, &intensity, &lidar);
 

@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "calib/io/drive.h"
+#include "calib/map/free_space_filter.h"
+#include "calib/map/laser_gain.h"
 #include "calib/map/surface_discs.h"
 #include "render/common/progress.h"
 #include "render/map/point_map.h"
@@ -23,6 +25,11 @@ struct LocalMapOptions {
   bool deskew = true;             // move each point with the pose at its own time, when known
   double voxel_m = 0.0;           // > 0: one averaged point per voxel of this size
   bool normalise_intensity = true;  // per LiDAR: its 1st..99th percentile to 0..1
+  FreeSpaceOptions free_space;    // removes what other sweeps see through (moving objects)
+  LaserGainOptions laser_gain;    // per laser: its road intensities onto its LiDAR's
+  // > 0: each point's intensity the mean of the points within this radius, over all sweeps
+  // (calib/map/intensity_smoothing.h); 0: each point keeps its own return's.
+  double intensity_radius_m = 0.0;
   SurfaceDiscOptions discs;
   bool Check() const;
 };
@@ -40,6 +47,8 @@ struct LocalMap {
   std::vector<LidarIntensityScale> intensity_scales;  // one per LiDAR
   double window_start_m = 0.0;   // the path-distance window(s) covered, from the trajectory start
   double window_end_m = 0.0;
+  FreeSpaceStats free_space;     // the moving objects' points removed
+  LaserGainStats laser_gain;     // the lasers whose intensities were mapped
   SurfaceDiscStats surface;      // the snapping, and the markings' relief it kept
 };
 

@@ -222,4 +222,18 @@ RoadPoints ExtractRoadPoints(const PointMap& map, const Trajectory& trajectory, 
   return result;
 }
 
+void StretchIntensities(double low_fraction, double high_fraction, PointMap* map) {
+  if (map->intensity.size() < 2) return;
+  std::vector<float> sorted = map->intensity;
+  const auto at = [&](double fraction) {
+    const auto k = static_cast<long>(fraction * static_cast<double>(sorted.size() - 1));
+    std::nth_element(sorted.begin(), sorted.begin() + k, sorted.end());
+    return sorted[static_cast<std::size_t>(k)];
+  };
+  const float low = at(low_fraction);
+  const float high = at(high_fraction);
+  if (!(high > low)) return;
+  for (float& value : map->intensity) value = std::clamp((value - low) / (high - low), 0.0F, 1.0F);
+}
+
 }  // namespace roadcalib

@@ -49,6 +49,12 @@ struct RoadPoints {
 RoadPoints ExtractRoadPoints(const PointMap& map, const Trajectory& trajectory, double t0_s,
                              double t1_s, const RoadPointOptions& options = {});
 
+// Maps the intensities' low..high quantiles (fractions) to 0..1, clamped. The map's own
+// normalisation spans everything its LiDARs saw, and vegetation and signs return far more than
+// asphalt, so on a real road the asphalt and its paint share a small part of that range; over
+// the road alone, the paint (the brightest few percent) reaches the top of it.
+void StretchIntensities(double low_fraction, double high_fraction, PointMap* map);
+
 // The map restricted to the given points (for example the road), in their order.
 PointMap SubsetOf(const PointMap& map, const std::vector<std::uint32_t>& indices);
 

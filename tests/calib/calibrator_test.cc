@@ -322,15 +322,15 @@ TEST(Calibrator, TheProbeAlongTheRoadRestartsTheSearchFromItsLowestSample) {
 }
 
 TEST(Calibrator, TheSearchAgainFromTheProbeIsKeptOnlyWhenLowerByTheDrop) {
-  // Started 0.35 m behind on this short drive, the probe's lowest sample is 4.4 below the
-  // optimum and the search again from it, given one evaluation per level, ends 0.38 lower by the
-  // final level's costs. With a drop between the two the search runs again (its levels follow
+  // Started 0.4 m behind on this short drive, the probe's lowest sample lies further below the
+  // optimum than the search again from it, given one evaluation per level, ends lower by the
+  // final level's costs (the test asserts this premise first). With a drop between the two the search runs again (its levels follow
   // the probe in the trace) and the first optimum stays: a gain within the flatness along x is
   // not taken (on KITTI 0009 such a restart took x to the search bound, README).
   const Drive& drive = sim::test::CalibrationTestDrive().drive;
   CalibrationOptions options = StalledProbeOptions();
   const CalibrationProblem problem(drive, options);
-  const Eigen::Isometry3d start = AlongRoadFromTheTruth(drive, -0.35);
+  const Eigen::Isometry3d start = AlongRoadFromTheTruth(drive, -0.4);
 
   const CalibrationResult probed = Calibrate(problem, start, options);
   ASSERT_NE(probed.status, CalibrationResult::Status::kFailed) << probed.message;

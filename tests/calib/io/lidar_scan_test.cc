@@ -2,8 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <map>
+#include <set>
 #include <stdexcept>
+
+#include "calib/io/scan_file.h"
+#include "tests/test_support.h"
 
 namespace roadcalib {
 namespace {
@@ -55,6 +62,78 @@ TEST(AzimuthRange, RejectsMalformedText) {
   EXPECT_THROW(AzimuthRange::Parse("90:90"), std::invalid_argument);
   EXPECT_THROW(AzimuthRange::Parse("0:400"), std::invalid_argument);
   EXPECT_THROW(AzimuthRange::Parse("10x:20"), std::invalid_argument);
+}
+
+
+// KITTI's velodyne files store their points ring after ring: each of the 64 lasers gets one id,
+// about the same in every scan.
+TEST(AssignLasers, KittiScansGetTheirRingsFromTheFileOrder) {
+  const std::filesystem::path scans = test::KittiRawDrive("0002") / "velodyne_points" / "data";
+  std::set<std::uint16_t> first_ids;
+  for (const char* name : {"0000000000.bin", "0000000005.bin"}) {
+    LidarScan scan = ReadScanFile(scans / name, ScanFileFormat::kBinXyzi);
+    AssignLasers(&scan);
+    ASSERT_EQ(scan.laser.size(), scan.size());
+    std::map<std::uint16_t, std::vector<double>> elevations;
+    for (std::size_t i = 0; i < scan.size(); ++i) {
+      const Eigen::Vector3f& p = scan.points_lidar[i];
+      elevations[scan.laser[i]].push_back(std::atan2(p.z(), std::hypot(p.x(), p.y())) * 180.0 / M_PI);
+    }
+    EXPECT_GE(elevations.size(), 60u);
+    EXPECT_LE(elevations.size(), 70u);
+    std::set<std::uint16_t> ids;
+    for (auto& [id, e] : elevations) {
+      ids.insert(id);
+      std::sort(e.begin(), e.end());
+      // The middle 90 % of a laser's points within 2 degrees of each other: elevations seen from
+      // the sensor's origin spread with range, since an HDL-64E's lasers sit off its axis; two
+      // rings taken for one would spread over the 64 lasers' 27 degrees.
+      EXPECT_LT(e[e.size() * 95 / 100] - e[e.size() * 5 / 100], 2.0) << "laser id " << id;
+    }
+    if (first_ids.empty()) {
+      first_ids = ids;
+    } else {
+      // The same lasers, ids within a few tenths of a degree (a ring's median elevation moves
+      // with what it hits).
+      for (const std::uint16_t id : ids) {
+        const auto nearest = first_ids.lower_bound(static_cast<std::uint16_t>(id - 3));
+        EXPECT_TRUE(nearest != first_ids.end() && *nearest <= id + 3) << "laser id " << id;
+      }
+    }
+  }
+}
+
+// A file in firing order (every laser at one azimuth, then the next azimuth), as the simulator
+// writes, gets its lasers by elevation.
+TEST(AssignLasers, FiringOrderScansGetTheirLasersByElevation) {
+  LidarScan scan;
+  const double elevations_deg[] = {-15, 1, -13, 3, -11, 5, -9, 7};
+  for (int step = 0; step < 900; ++step) {
+    const double azimuth = -step * 0.4 * M_PI / 180.0;
+    for (const double e : elevations_deg) {
+      const double el = e * M_PI / 180.0;
+      scan.points_lidar.emplace_back(10 * std::cos(el) * std::cos(azimuth),
+                                     10 * std::cos(el) * std::sin(azimuth), 10 * std::sin(el));
+      scan.intensity.push_back(0.5F);
+    }
+  }
+  AssignLasers(&scan);
+  ASSERT_EQ(scan.laser.size(), scan.size());
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    const double e = elevations_deg[i % 8];
+    EXPECT_EQ(scan.laser[i], static_cast<std::uint16_t>(std::lround((e + 90.0) * 10.0)));
+  }
+  // Filtering keeps each point's id with it.
+  std::vector<bool> keep(scan.size(), false);
+  for (std::size_t i = 1; i < scan.size(); i += 8) keep[i] = true;
+  scan.Filter(keep);
+  for (const std::uint16_t id : scan.laser) EXPECT_EQ(id, 910);
+}
+
+TEST(AssignLasers, LeavesAScanWithoutRingsAlone) {
+  LidarScan scan = RingScan(30);  // too few points for rings
+  AssignLasers(&scan);
+  EXPECT_FALSE(scan.HasLaser());
 }
 
 }  // namespace

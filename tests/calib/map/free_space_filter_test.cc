@@ -1,0 +1,175 @@
+#include "calib/map/free_space_filter.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <optional>
+
+namespace roadcalib {
+namespace {
+
+// A LiDAR 1.7 m above a flat road, driving along +x at 10 m/s, looking back (azimuth 90..270),
+// with a car (a box) that follows it 15 m behind in its lane. A bright stripe (a marking) lies
+// 1.5 m to the left of the path. Each sweep's returns: the nearest of the road and the car.
+constexpr double kSpeed = 10.0;
+constexpr double kHeight = 1.7;
+constexpr double kFollowM = 15.0;
+
+struct Box {
+  Eigen::Vector3d min;
+  Eigen::Vector3d max;
+};
+
+std::optional<double> HitBox(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Box& box) {
+  double t0 = 0.0;
+  double t1 = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a) {
+    if (std::abs(d[a]) < 1e-12) {
+      if (o[a] < box.min[a] || o[a] > box.max[a]) return std::nullopt;
+      continue;
+    }
+    double ta = (box.min[a] - o[a]) / d[a];
+    double tb = (box.max[a] - o[a]) / d[a];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+  if (t0 > t1) return std::nullopt;
+  return t0;
+}
+
+struct Sweep {
+  LidarScan scan;                // LiDAR frame (= world orientation, origin at the LiDAR)
+  Eigen::Vector3d origin;        // LiDAR position in the world
+  std::vector<bool> is_car;      // which returns hit the car
+};
+
+Sweep SimulateSweep(double t_s) {
+  Sweep sweep;
+  sweep.origin = Eigen::Vector3d(kSpeed * t_s, 0.0, kHeight);
+  const double car_x = sweep.origin.x() - kFollowM;
+  const Box car{{car_x - 2.0, -0.9, 0.3}, {car_x + 2.0, 0.9, 1.5}};
+  for (int ring = 0; ring < 40; ++ring) {
+    const double elevation = (-24.0 + 0.6 * ring) * M_PI / 180.0;
+    for (double azimuth_deg = 90.0; azimuth_deg <= 270.0; azimuth_deg += 0.2) {
+      const double azimuth = azimuth_deg * M_PI / 180.0;
+      const Eigen::Vector3d d(std::cos(elevation) * std::cos(azimuth),
+                              std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
+      double range = std::numeric_limits<double>::infinity();
+      if (d.z() < 0) range = -kHeight / d.z();
+      const std::optional<double> car_range = HitBox(sweep.origin, d, car);
+      const bool hit_car = car_range && *car_range < range;
+      if (hit_car) range = *car_range;
+      if (!(range < 60.0)) continue;
+      const Eigen::Vector3d p = range * d;
+      const Eigen::Vector3d world = sweep.origin + p;
+      const bool stripe = !hit_car && std::abs(world.y() - 1.5) < 0.075;
+      sweep.scan.points_lidar.push_back(p.cast<float>());
+      sweep.scan.intensity.push_back(stripe ? 0.9F : 0.2F);
+      sweep.is_car.push_back(hit_car);
+    }
+  }
+  return sweep;
+}
+
+TEST(FreeSpaceFilter, RemovesAFollowingCarsTrailAndKeepsTheRoadAndItsMarking) {
+  const FreeSpaceOptions options;
+  std::vector<SweepBeams> beams;
+  std::vector<Eigen::Vector3f> points;
+  std::vector<bool> is_car;
+  std::vector<bool> is_stripe;
+  for (int k = 0; k < 40; ++k) {
+    const Sweep sweep = SimulateSweep(0.1 * k);
+    const Eigen::Vector3d origin = sweep.origin;
+    const auto pose_at = [&](double) {
+      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+      T.translation() = origin;
+      return T;
+    };
+    beams.emplace_back(sweep.scan, std::vector<bool>(sweep.scan.size(), true), options, pose_at);
+    for (std::size_t i = 0; i < sweep.scan.size(); ++i) {
+      points.push_back((origin + sweep.scan.points_lidar[i].cast<double>()).cast<float>());
+      is_car.push_back(sweep.is_car[i]);
+      is_stripe.push_back(sweep.scan.intensity[i] > 0.5F);
+    }
+  }
+  std::vector<bool> keep(points.size(), true);
+  const FreeSpaceStats stats = FindTransientPoints(points, beams, options, 60.0, &keep);
+  std::size_t car = 0, car_kept = 0, road = 0, road_removed = 0, stripe = 0, stripe_kept = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (is_car[i]) {
+      ++car;
+      car_kept += keep[i];
+    } else {
+      ++road;
+      road_removed += !keep[i];
+    }
+    if (is_stripe[i]) {
+      ++stripe;
+      stripe_kept += keep[i];
+    }
+  }
+  ASSERT_GT(car, 2000u);
+  ASSERT_GT(stripe, 200u);
+  // The trail goes, except where fewer than two earlier sweeps could look under it (the first
+  // two sweeps' car, 2 of 40).
+  EXPECT_LT(car_kept, car / 8) << car_kept << " of " << car << " car points kept";
+  EXPECT_EQ(road_removed, 0u) << road_removed << " of " << road << " road points removed";
+  EXPECT_EQ(stripe_kept, stripe);
+  EXPECT_EQ(stats.points_removed, car - car_kept);
+}
+
+TEST(FreeSpaceFilter, KeepsAParkedCar) {
+  // The same sweeps, but the car stands still at x = -5: every sweep sees it where it is.
+  const FreeSpaceOptions options;
+  const Box parked{{-7.0, -3.5, 0.3}, {-3.0, -1.7, 1.5}};
+  std::vector<SweepBeams> beams;
+  std::vector<Eigen::Vector3f> points;
+  std::vector<bool> is_car;
+  for (int k = 0; k < 30; ++k) {
+    const Eigen::Vector3d origin(kSpeed * 0.1 * k, 0.0, kHeight);
+    LidarScan scan;
+    std::vector<bool> car_flags;
+    for (int ring = 0; ring < 40; ++ring) {
+      const double elevation = (-24.0 + 0.6 * ring) * M_PI / 180.0;
+      for (double azimuth_deg = 90.0; azimuth_deg <= 270.0; azimuth_deg += 0.2) {
+        const double azimuth = azimuth_deg * M_PI / 180.0;
+        const Eigen::Vector3d d(std::cos(elevation) * std::cos(azimuth),
+                                std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
+        double range = d.z() < 0 ? -kHeight / d.z() : std::numeric_limits<double>::infinity();
+        const std::optional<double> hit = HitBox(origin, d, parked);
+        const bool on_car = hit && *hit < range;
+        if (on_car) range = *hit;
+        if (!(range < 60.0)) continue;
+        scan.points_lidar.push_back((range * d).cast<float>());
+        scan.intensity.push_back(0.2F);
+        car_flags.push_back(on_car);
+      }
+    }
+    const auto pose_at = [&](double) {
+      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+      T.translation() = origin;
+      return T;
+    };
+    beams.emplace_back(scan, std::vector<bool>(scan.size(), true), options, pose_at);
+    for (std::size_t i = 0; i < scan.size(); ++i) {
+      points.push_back((origin + scan.points_lidar[i].cast<double>()).cast<float>());
+      is_car.push_back(car_flags[i]);
+    }
+  }
+  std::vector<bool> keep(points.size(), true);
+  FindTransientPoints(points, beams, options, 60.0, &keep);
+  std::size_t car = 0, car_kept = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!is_car[i]) continue;
+    ++car;
+    car_kept += keep[i];
+  }
+  ASSERT_GT(car, 1000u);
+  // Only its lower edge, under which beams pass to the road behind it, may go.
+  EXPECT_GT(car_kept, 0.8 * car) << car_kept << " of " << car << " parked-car points kept";
+}
+
+}  // namespace
+}  // namespace roadcalib
