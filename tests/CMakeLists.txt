@@ -40,6 +40,7 @@ roadcalib_add_test_program(calib_io_tests
     calib/io/kitti_raw_test.cc
     calib/io/kitti_odometry_test.cc
     calib/io/native_drive_test.cc
+    calib/io/output_folder_test.cc
     calib/io/bad_input_test.cc
     calib/io/drive_fixtures.cc
   LIBRARIES roadcalib_calib roadcalib_report opencv_imgcodecs opencv_imgproc)
