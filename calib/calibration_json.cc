@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "calib/io/input_error.h"
+#include "calib/io/output_folder.h"
 #include "calib/optim/extrinsic_perturbation.h"
 #include "render/common/angles.h"
 
@@ -555,12 +556,16 @@ CalibrationFile ReadCalibrationJson(const std::filesystem::path& file) {
 }
 
 void WriteJsonFile(const nlohmann::json& json, const std::filesystem::path& file) {
-  std::filesystem::path partial = file;
-  partial += ".partial";
+  const std::filesystem::path partial = TemporaryName(file);  // unique per run
   {
     std::ofstream out(partial, std::ios::trunc);
     out << json.dump(2) << "\n";
-    if (!out) throw InputError(file, "could not write");
+    out.close();
+    if (!out) {
+      std::error_code ignored;
+      std::filesystem::remove(partial, ignored);
+      throw InputError(file, "could not write");
+    }
   }
   std::filesystem::rename(partial, file);
 }

@@ -405,28 +405,18 @@ void WriteProvenance(const CalibrationResult& result, const CalibrationRecord& r
        << "<li><b>usable</b>: it converged and none of these holds.</li>\n</ul>\n";
 }
 
-// Removes a file or folder if present.
-void Remove(const fs::path& path) {
-  std::error_code ignored;
-  fs::remove_all(path, ignored);
-}
-
 CalibrationReportSummary WriteReport(const Drive* drive, const CalibrationResult& result,
                                      const CalibrationRecord& record,
-                                     const CalibrationReportOptions& report_options, const fs::path& dir,
+                                     const CalibrationReportOptions& report_options, OutputFolder& out,
                                      const std::string& why_no_drive, const ProgressCallback& progress) {
   if (!report_options.Check()) throw std::invalid_argument("WriteCalibrationReport: invalid options");
   const auto start = std::chrono::steady_clock::now();
   const CalibrationOptions options =
       report_options.calibration ? *report_options.calibration
                                  : (record.options ? *record.options : CalibrationOptions{});
-  fs::create_directories(dir);
-  const fs::path html_file = dir / ReportHtmlName();
-  const fs::path files = dir / ReportFilesFolder();
-  fs::path staging = files;
-  staging += ".partial";
-  Remove(html_file);  // from here until the end, DIR holds no report that looks complete
-  Remove(staging);
+  const fs::path html_file = out.dir() / ReportHtmlName();
+  const fs::path files = out.dir() / ReportFilesFolder();  // the earlier report's figures
+  const fs::path staging = out.Stage() / ReportFilesFolder();
   fs::create_directories(staging);
 
   CalibrationReportSummary summary;
@@ -513,19 +503,25 @@ CalibrationReportSummary WriteReport(const Drive* drive, const CalibrationResult
   WriteProvenance(result, record, options, report_options.verdict, summary.seconds, drive_note, html);
   html << "</body>\n</html>\n";
 
-  // Swap the figure folder in, then write the page last.
-  Remove(files);
-  fs::rename(staging, files);
-  fs::path partial = html_file;
-  partial += ".partial";
+  // The figures move into place, then the page (its old version removed first); figures of the
+  // earlier report that this one does not draw are removed.
+  const fs::path staged_html = out.Stage() / ReportHtmlName();
   {
-    std::ofstream out(partial, std::ios::trunc);
-    out << html.str();
-    if (!out) throw InputError(partial, "could not write the report");
+    std::ofstream page_file(staged_html, std::ios::trunc);
+    page_file << html.str();
+    page_file.close();
+    if (!page_file) throw InputError(html_file, "could not write the report");
   }
-  fs::rename(partial, html_file);
+  out.Commit(kReportGroup, {ReportHtmlName()});
   summary.html = html_file;
   return summary;
+}
+
+OutputFolderOptions ReportFolderOptions(const Drive* drive) {
+  OutputFolderOptions rule;
+  rule.command = "report";
+  if (drive) rule.inputs = {drive->source};
+  return rule;
 }
 
 }  // namespace
@@ -533,8 +529,25 @@ CalibrationReportSummary WriteReport(const Drive* drive, const CalibrationResult
 CalibrationReportSummary WriteCalibrationReport(const Drive& drive, const CalibrationResult& result,
                                                 const CalibrationRecord& record,
                                                 const CalibrationReportOptions& options,
+                                                OutputFolder& out, const ProgressCallback& progress) {
+  return WriteReport(&drive, result, record, options, out, "", progress);
+}
+
+CalibrationReportSummary WriteCalibrationReportWithoutDrive(const CalibrationResult& result,
+                                                            const CalibrationRecord& record,
+                                                            const CalibrationReportOptions& options,
+                                                            OutputFolder& out,
+                                                            const std::string& why_no_drive,
+                                                            const ProgressCallback& progress) {
+  return WriteReport(nullptr, result, record, options, out, why_no_drive, progress);
+}
+
+CalibrationReportSummary WriteCalibrationReport(const Drive& drive, const CalibrationResult& result,
+                                                const CalibrationRecord& record,
+                                                const CalibrationReportOptions& options,
                                                 const fs::path& dir, const ProgressCallback& progress) {
-  return WriteReport(&drive, result, record, options, dir, "", progress);
+  OutputFolder out(dir, ReportFolderOptions(&drive));
+  return WriteCalibrationReport(drive, result, record, options, out, progress);
 }
 
 CalibrationReportSummary WriteCalibrationReportWithoutDrive(const CalibrationResult& result,
@@ -543,7 +556,8 @@ CalibrationReportSummary WriteCalibrationReportWithoutDrive(const CalibrationRes
                                                             const fs::path& dir,
                                                             const std::string& why_no_drive,
                                                             const ProgressCallback& progress) {
-  return WriteReport(nullptr, result, record, options, dir, why_no_drive, progress);
+  OutputFolder out(dir, ReportFolderOptions(nullptr));
+  return WriteCalibrationReportWithoutDrive(result, record, options, out, why_no_drive, progress);
 }
 
 }  // namespace roadcalib

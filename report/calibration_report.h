@@ -5,9 +5,10 @@
 // provenance. Every figure is a PNG in DIR/report_files/ (charts and the 3D view drawn by VTK
 // off-screen, report/plots), linked relatively: the page works offline from its folder.
 //
-// Writing is staged: report.html is removed first, the figures are drawn into
-// DIR/report_files.partial/, which then replaces DIR/report_files/, and report.html is written
-// last (through a temporary name), so a half-written report never looks complete.
+// Writing follows the output rule (calib/io/output_folder.h): the page and its figures are drawn
+// into this run's staging folder, then the figures move into DIR/report_files/ and report.html
+// last (its old version removed first), so a half-written report never looks complete; figures
+// of an earlier report that this one does not draw are removed, nothing else.
 #pragma once
 
 #include <filesystem>
@@ -18,6 +19,7 @@
 #include "calib/calibration_json.h"
 #include "calib/calibrator.h"
 #include "calib/io/drive.h"
+#include "calib/io/output_folder.h"
 #include "render/common/progress.h"
 #include "report/drive_figures.h"
 #include "report/verdict.h"
@@ -44,9 +46,12 @@ struct CalibrationReportSummary {
 
 inline const char* ReportHtmlName() { return "report.html"; }
 inline const char* ReportFilesFolder() { return "report_files"; }
+// The group (OutputFolder::Commit) of report.html and its figures in the folder's marker.
+inline constexpr const char* kReportGroup = "report";
 
-// Draws every figure and writes DIR/report.html. Throws InputError when DIR cannot be written,
-// std::runtime_error when a figure cannot be drawn.
+// Draws every figure and writes DIR/report.html. Throws InputError when DIR cannot be written
+// (or is refused: the forms taking a path open DIR as `roadcalib report` does), std::runtime_error
+// when a figure cannot be drawn.
 CalibrationReportSummary WriteCalibrationReport(const Drive& drive, const CalibrationResult& result,
                                                 const CalibrationRecord& record,
                                                 const CalibrationReportOptions& options,
@@ -59,6 +64,19 @@ CalibrationReportSummary WriteCalibrationReportWithoutDrive(const CalibrationRes
                                                             const CalibrationRecord& record,
                                                             const CalibrationReportOptions& options,
                                                             const std::filesystem::path& dir,
+                                                            const std::string& why_no_drive,
+                                                            const ProgressCallback& progress = nullptr);
+
+// The same into a folder the caller opened (and holds locked), e.g. `roadcalib calibrate`'s --out.
+CalibrationReportSummary WriteCalibrationReport(const Drive& drive, const CalibrationResult& result,
+                                                const CalibrationRecord& record,
+                                                const CalibrationReportOptions& options,
+                                                OutputFolder& out,
+                                                const ProgressCallback& progress = nullptr);
+CalibrationReportSummary WriteCalibrationReportWithoutDrive(const CalibrationResult& result,
+                                                            const CalibrationRecord& record,
+                                                            const CalibrationReportOptions& options,
+                                                            OutputFolder& out,
                                                             const std::string& why_no_drive,
                                                             const ProgressCallback& progress = nullptr);
 

@@ -55,14 +55,6 @@ std::string TransformText(const Eigen::Isometry3d& T) {
   return text.str();
 }
 
-void PrepareOutput(const fs::path& out_dir, const fs::path& staging) {
-  if (fs::exists(out_dir) && !fs::is_empty(out_dir) && !fs::exists(out_dir / kIndexName)) {
-    throw InputError(out_dir, "exists and holds files that are not a QA report: choose another folder");
-  }
-  fs::remove_all(staging);
-  fs::create_directories(staging);
-}
-
 }  // namespace
 
 std::vector<std::size_t> SpreadFrames(std::size_t frame_count, int count) {
@@ -79,9 +71,18 @@ QaResult WriteQaReport(const Drive& drive, const Eigen::Isometry3d& T_cam_vehicl
                        const std::string& extrinsic_label, const QaOptions& options,
                        const fs::path& out_dir, const ProgressCallback& progress) {
   if (!options.Check()) throw std::invalid_argument("WriteQaReport: invalid options");
-  fs::path staging = out_dir;
-  staging += ".partial";
-  PrepareOutput(out_dir, staging);
+  OutputFolderOptions rule;
+  rule.command = "qa";
+  rule.inputs = {drive.source};
+  OutputFolder out(out_dir, rule);
+  return WriteQaReport(drive, T_cam_vehicle, extrinsic_label, options, out, progress);
+}
+
+QaResult WriteQaReport(const Drive& drive, const Eigen::Isometry3d& T_cam_vehicle,
+                       const std::string& extrinsic_label, const QaOptions& options,
+                       OutputFolder& out, const ProgressCallback& progress) {
+  if (!options.Check()) throw std::invalid_argument("WriteQaReport: invalid options");
+  const fs::path staging = out.Stage();
 
   const std::vector<std::size_t> chosen = SpreadFrames(drive.frames.size(), options.max_images);
   std::vector<double> times;
@@ -172,9 +173,8 @@ QaResult WriteQaReport(const Drive& drive, const Eigen::Isometry3d& T_cam_vehicl
     index << html.str();
     if (!index) throw InputError(staging / kIndexName, "could not write");
   }
-  fs::remove_all(out_dir);
-  fs::rename(staging, out_dir);
-  result.index_html = out_dir / kIndexName;
+  out.Commit("qa", {kIndexName});  // the page last; an earlier QA's other files removed
+  result.index_html = out.dir() / kIndexName;
   return result;
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "calib/io/drive.h"
+#include "calib/io/output_folder.h"
 #include "calib/map/local_map.h"
 #include "render/common/progress.h"
 
@@ -40,11 +41,16 @@ struct QaResult {
 // The frames QA renders: at most `count`, evenly spread, always the first and the last.
 std::vector<std::size_t> SpreadFrames(std::size_t frame_count, int count);
 
-// Renders the frames and writes DIR/index.html with the overlays beside it. Everything is
-// written into DIR.partial and moved to DIR at the end, replacing an earlier QA output there;
-// a DIR that holds other files is refused (InputError).
+// Renders the frames and writes DIR/index.html with the overlays beside it, under the output
+// rule (calib/io/output_folder.h): staged, then moved into place with the page last, replacing
+// an earlier QA output there (its files that this one does not write are removed). The first
+// form opens DIR itself and so refuses (InputError) a DIR that is the drive, holds a drive or
+// holds files roadcalib did not write.
 QaResult WriteQaReport(const Drive& drive, const Eigen::Isometry3d& T_cam_vehicle,
                        const std::string& extrinsic_label, const QaOptions& options,
                        const std::filesystem::path& out_dir, const ProgressCallback& progress = nullptr);
+QaResult WriteQaReport(const Drive& drive, const Eigen::Isometry3d& T_cam_vehicle,
+                       const std::string& extrinsic_label, const QaOptions& options,
+                       OutputFolder& out, const ProgressCallback& progress = nullptr);
 
 }  // namespace roadcalib

@@ -80,7 +80,7 @@ roadcalib_add_test_program(calib_optim_tests
 
 roadcalib_add_test_program(app_tests
   SOURCES app/info_command_test.cc app/qa_command_test.cc app/calibrate_command_test.cc
-    app/run_roadcalib.cc
+    app/output_rule_test.cc app/run_roadcalib.cc
   LIBRARIES roadcalib_calib roadcalib_sim_test_drives)
 target_compile_definitions(app_tests PRIVATE ROADCALIB_EXECUTABLE="$<TARGET_FILE:roadcalib>")
 add_dependencies(app_tests roadcalib)

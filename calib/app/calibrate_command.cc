@@ -3,7 +3,10 @@
 #include <fmt/core.h>
 #include <tbb/global_control.h>
 
+#include <filesystem>
+#include <fstream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 
@@ -13,6 +16,7 @@
 #include "calib/calibration_json.h"
 #include "calib/io/extrinsic_file.h"
 #include "calib/io/input_error.h"
+#include "calib/io/output_folder.h"
 #include "calib/optim/extrinsic_perturbation.h"
 #include "render/common/angles.h"
 #include "report/calibration_report.h"
@@ -32,7 +36,19 @@ struct CalibrateArguments {
   int threads = 0;  // 0: all cores
   bool no_sweep = false;
   bool no_report = false;
+  bool overwrite = false;
 };
+
+constexpr const char* kCalibrationName = "calibration.json";
+constexpr const char* kFailedCalibrationName = "calibration.failed.json";
+
+// Whether FILE is a calibration.json of a run that converged (what a failed run must not replace).
+bool HoldsConvergedCalibration(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) return false;
+  const nlohmann::json json = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  return json.is_object() && json.contains("status") && json["status"] == "converged";
+}
 
 std::string AxesText(const Vector6d& v) {
   return fmt::format("x {:+.4f} y {:+.4f} z {:+.4f} m, roll {:+.3f} pitch {:+.3f} yaw {:+.3f} deg",
@@ -45,11 +61,27 @@ int RunCalibrate(const CalibrateArguments& arguments) {
     threads.emplace(tbb::global_control::max_allowed_parallelism,
                     static_cast<std::size_t>(arguments.threads));
   }
-  const Drive drive = LoadDriveFromArguments(arguments.drive);
   CalibrationOptions options;
   if (!arguments.config.empty()) ApplyOptionsFile(arguments.config, &options);
   if (arguments.images > 0) options.selection.choice.count = arguments.images;
   options.sweep.enabled = !arguments.no_sweep;
+  double t_m = 0.0, r_deg = 0.0;
+  if (!arguments.init_perturb.empty()) {
+    char comma = 0;
+    std::istringstream text(arguments.init_perturb);
+    if (!(text >> t_m >> comma >> r_deg) || comma != ',' || t_m < 0 || r_deg < 0) {
+      throw std::invalid_argument("--init-perturb '" + arguments.init_perturb +
+                                  "' is not T_M,R_DEG (for example 0.3,3)");
+    }
+  }
+  // The output folder before any work (docs/output-rule.md): refused, unwritable or in use, the
+  // command stops here; locked until it ends.
+  OutputFolderOptions rule;
+  rule.command = "calibrate";
+  rule.overwrite = arguments.overwrite;
+  rule.inputs = {arguments.drive.folder};
+  OutputFolder out(arguments.out, rule);
+  const Drive drive = LoadDriveFromArguments(arguments.drive);
 
   Eigen::Isometry3d initial = drive.initial_T_cam_vehicle;
   std::string initial_source = drive.initial_guess_source;
@@ -58,13 +90,6 @@ int RunCalibrate(const CalibrateArguments& arguments) {
     initial_source = "from " + arguments.init;
   }
   if (!arguments.init_perturb.empty()) {
-    double t_m = 0.0, r_deg = 0.0;
-    char comma = 0;
-    std::istringstream text(arguments.init_perturb);
-    if (!(text >> t_m >> comma >> r_deg) || comma != ',' || t_m < 0 || r_deg < 0) {
-      throw std::invalid_argument("--init-perturb '" + arguments.init_perturb +
-                                  "' is not T_M,R_DEG (for example 0.3,3)");
-    }
     if (!drive.ground_truth_T_cam_vehicle) {
       throw InputError(drive.source, "--init-perturb needs a ground truth, and the drive has none");
     }
@@ -77,7 +102,6 @@ int RunCalibrate(const CalibrateArguments& arguments) {
                                  arguments.seed, t_m, r_deg, AxesText(offset));
   }
 
-  std::filesystem::create_directories(arguments.out);
   TerminalProgress progress;
   CalibrationCallbacks callbacks;
   callbacks.progress = progress.Callback();
@@ -104,12 +128,21 @@ int RunCalibrate(const CalibrateArguments& arguments) {
                    arguments.drive.lidar_azimuth, arguments.drive.poses};
   record.config_file = arguments.config;
   record.options = options;
-  const std::filesystem::path file = std::filesystem::path(arguments.out) / "calibration.json";
-  WriteJsonFile(CalibrationToJson(result, record), file);
+  // A run that failed or did not converge does not replace a calibration that converged: its
+  // record goes to calibration.failed.json and the earlier calibration.json and report stay.
+  const bool keep_earlier = !result.IsUsable() && HoldsConvergedCalibration(out.dir() / kCalibrationName);
+  const std::filesystem::path file = out.dir() / (keep_earlier ? kFailedCalibrationName : kCalibrationName);
+  WriteJsonFile(CalibrationToJson(result, record), out.Stage() / file.filename());
   std::optional<CalibrationReportSummary> report;
-  if (!arguments.no_report) {
-    report = WriteCalibrationReport(drive, result, record, {}, arguments.out, progress.Callback());
-    progress.Finish();
+  if (keep_earlier) {
+    out.Commit("failed-calibration");
+  } else {
+    out.Commit("calibration");
+    out.Forget("failed-calibration");  // an earlier failure's record no longer applies
+    if (!arguments.no_report) {
+      report = WriteCalibrationReport(drive, result, record, {}, out, progress.Callback());
+      progress.Finish();
+    }
   }
 
   const char* banner = result.IsUsable() ? "CONVERGED" : "NOT CONVERGED";
@@ -135,6 +168,11 @@ int RunCalibrate(const CalibrateArguments& arguments) {
   double total = 0.0;
   for (const StageTiming& timing : result.timings) total += timing.seconds;
   fmt::print("took           {:.1f} s\nwrote          {}\n", total, file.string());
+  if (keep_earlier) {
+    fmt::print("kept           {} and its report: an earlier calibration that converged, not "
+               "replaced by a run that did not\n",
+               (out.dir() / kCalibrationName).string());
+  }
   if (report) {
     fmt::print("report         {} ({}, {:.1f} s)\n", report->html.string(),
                ToString(report->verdict.level), report->seconds);
@@ -163,6 +201,9 @@ void AddCalibrateCommand(CLI::App* app) {
       ->check(CLI::PositiveNumber);
   command->add_flag("--no-sweep", arguments->no_sweep, "skip the cost curves and uncertainty");
   command->add_flag("--no-report", arguments->no_report, "do not write DIR/report.html");
+  command->add_flag("--overwrite", arguments->overwrite,
+                    "write into an --out that holds a drive or files roadcalib did not write "
+                    "(only the files it writes are replaced; never the input drive)");
   command->callback([arguments]() {
     const int code = RunCalibrate(*arguments);
     if (code != 0) throw CLI::RuntimeError(code);

@@ -10,6 +10,7 @@
 #include "calib/app/drive_options.h"
 #include "calib/app/options_file.h"
 #include "calib/app/terminal_progress.h"
+#include "calib/io/output_folder.h"
 #include "experiments/workbench/experiment.h"
 #include "experiments/workbench/merge_runs.h"
 #include "experiments/workbench/workbench.h"
@@ -26,6 +27,7 @@ struct ExperimentArguments {
   std::string variants;  // an ablation's variant (basin's size) numbers, "1-4,9" (empty: all)
   int threads = 0;       // 0: all cores
   bool list = false;
+  bool overwrite = false;
   std::vector<std::string> merge;  // experiment output folders to merge into --out
 };
 
@@ -40,6 +42,29 @@ std::string ExperimentNames() {
 // The other camera of the rectified pair: native 0 <-> 1, KITTI 0 <-> 1 and 2 <-> 3.
 int PartnerCamera(int camera, DriveFormat format) {
   return format == DriveFormat::kNative ? 1 - camera : camera ^ 1;
+}
+
+// The output folder (docs/output-rule.md) an experiment or a merge writes into; `inputs` are the
+// folders it reads.
+OutputFolderOptions ExperimentRule(const ExperimentArguments& arguments,
+                                   std::vector<std::filesystem::path> inputs) {
+  OutputFolderOptions rule;
+  rule.command = "experiment";
+  rule.overwrite = arguments.overwrite;
+  rule.inputs = std::move(inputs);
+  return rule;
+}
+
+// The paths of an output written into OutputFolder::Stage(), as they are once committed.
+void MoveOutputPaths(const std::filesystem::path& staging, const std::filesystem::path& dir,
+                     experiments::ExperimentOutput* output) {
+  const auto moved = [&](std::filesystem::path* path) {
+    const std::filesystem::path relative = path->lexically_relative(staging);
+    if (!relative.empty() && *relative.begin() != "..") *path = dir / relative;
+  };
+  moved(&output->html);
+  for (auto& csv : output->csv) moved(&csv);
+  for (auto& png : output->png) moved(&png);
 }
 
 void PrintOutput(const experiments::ExperimentOutput& output) {
@@ -58,7 +83,11 @@ int MergeExperimentParts(const ExperimentArguments& arguments) {
   }
   if (arguments.out.empty()) throw std::invalid_argument("--out DIR is required");
   std::vector<std::filesystem::path> folders(arguments.merge.begin(), arguments.merge.end());
-  const experiments::ExperimentOutput output = experiments::MergeRuns(folders, arguments.out);
+  OutputFolder out(arguments.out, ExperimentRule(arguments, folders));
+  const std::filesystem::path staging = out.Stage();
+  experiments::ExperimentOutput output = experiments::MergeRuns(folders, staging, out.dir());
+  out.Commit("merge", {output.html.lexically_relative(staging).generic_string()});
+  MoveOutputPaths(staging, out.dir(), &output);
   fmt::print("merged         {} parts\n", folders.size());
   PrintOutput(output);
   return 0;
@@ -107,13 +136,14 @@ int RunExperiment(const ExperimentArguments& arguments) {
     threads.emplace(tbb::global_control::max_allowed_parallelism,
                     static_cast<std::size_t>(arguments.threads));
   }
-  std::filesystem::create_directories(arguments.out);
+  // The output folder before any work: refused, unwritable or in use, the command stops here.
+  OutputFolder out(arguments.out, ExperimentRule(arguments, {arguments.drive.folder}));
   TerminalProgress progress;
 
   DriveArguments drive_arguments = arguments.drive;
   if (drive_arguments.folder.empty()) {
     const sim::SimulationOptions simulation =
-        experiments::SimulatedDriveOptions(size, std::filesystem::path(arguments.out) / "drive");
+        experiments::SimulatedDriveOptions(size, out.dir() / "drive");
     const sim::SimulationResult simulated = sim::Simulate(simulation, progress.Callback());
     progress.Finish();
     fmt::print("simulated      {} ({} frames, {:.1f} s)\n", simulated.folder.string(),
@@ -132,8 +162,13 @@ int RunExperiment(const ExperimentArguments& arguments) {
   input.drive = &drive;
   input.partner_drive = partner ? &*partner : nullptr;
   input.progress = progress.Callback();
-  const experiments::ExperimentOutput output = info->run(input);
+  const std::filesystem::path staging = out.Stage();
+  input.out = staging;  // staged, moved into place when the experiment is complete
+  experiments::ExperimentOutput output = info->run(input);
   progress.Finish();
+  // One group per experiment, so that experiments sharing a folder keep each other's files.
+  out.Commit("experiment-" + info->name, {output.html.lexically_relative(staging).generic_string()});
+  MoveOutputPaths(staging, out.dir(), &output);
 
   fmt::print("experiment     {} ({}) on {}\n", info->name, ToString(size), drive.name);
   if (!arguments.config.empty()) fmt::print("options        {}\n", arguments.config);
@@ -155,6 +190,9 @@ void AddExperimentCommand(CLI::App* app) {
                       "experiment output folders (parts run with --variants) to merge into one "
                       "page in --out");
   command->add_option("--out", arguments->out, "output folder");
+  command->add_flag("--overwrite", arguments->overwrite,
+                    "write into an --out that holds a drive or files roadcalib did not write "
+                    "(only the files it writes are replaced; never an input)");
   command->add_option("--size", arguments->size, "quick (smoke test) or full (the paper's size)")
       ->capture_default_str();
   command->add_option("--drive", arguments->drive.folder,

@@ -9,6 +9,7 @@
 #include "calib/app/terminal_progress.h"
 #include "calib/io/extrinsic_file.h"
 #include "calib/io/input_error.h"
+#include "calib/io/output_folder.h"
 #include "report/qa_report.h"
 
 namespace roadcalib::app {
@@ -20,10 +21,17 @@ struct QaArguments {
   bool ground_truth = false;
   bool initial = false;
   std::string out;
+  bool overwrite = false;
   QaOptions options;
 };
 
 void RunQa(const QaArguments& arguments) {
+  // The output folder before any work (docs/output-rule.md).
+  OutputFolderOptions rule;
+  rule.command = "qa";
+  rule.overwrite = arguments.overwrite;
+  rule.inputs = {arguments.drive.folder};
+  OutputFolder out(arguments.out, rule);
   const Drive drive = LoadDriveFromArguments(arguments.drive);
   Eigen::Isometry3d T_cam_vehicle;
   std::string label;
@@ -42,7 +50,7 @@ void RunQa(const QaArguments& arguments) {
   }
   TerminalProgress progress;
   const QaResult result =
-      WriteQaReport(drive, T_cam_vehicle, label, arguments.options, arguments.out, progress.Callback());
+      WriteQaReport(drive, T_cam_vehicle, label, arguments.options, out, progress.Callback());
   progress.Finish();
   fmt::print("qa: {} frames rendered with the {}, map of {} points from {} scans\n",
              result.frames.size(), label, result.map_points, result.scans_used);
@@ -64,6 +72,9 @@ void AddQaCommand(CLI::App* app) {
   extrinsic->excludes(truth)->excludes(initial);
   truth->excludes(initial);
   command->add_option("--out", arguments->out, "output folder (index.html and PNG overlays)")->required();
+  command->add_flag("--overwrite", arguments->overwrite,
+                    "write into an --out that holds a drive or files roadcalib did not write "
+                    "(only the files it writes are replaced; never the input drive)");
   command->add_option("--images", arguments->options.max_images, "frames to render, spread evenly")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);

@@ -9,6 +9,7 @@
 #include "calib/app/drive_options.h"
 #include "calib/app/terminal_progress.h"
 #include "calib/calibration_json.h"
+#include "calib/io/output_folder.h"
 #include "report/calibration_report.h"
 
 namespace roadcalib::app {
@@ -18,6 +19,7 @@ struct ReportArguments {
   std::string dir;
   std::string drive;  // overrides the recorded drive folder
   bool no_drive = false;
+  bool overwrite = false;
 };
 
 void PrintSummary(const CalibrationReportSummary& summary) {
@@ -32,6 +34,14 @@ void PrintSummary(const CalibrationReportSummary& summary) {
 void RunReport(const ReportArguments& arguments) {
   const std::filesystem::path dir = arguments.dir;
   const CalibrationFile file = ReadCalibrationJson(dir / "calibration.json");
+  // DIR under the output rule (docs/output-rule.md), before the drive is read: a folder
+  // `roadcalib calibrate` wrote carries its marker; any other is refused unless --overwrite.
+  OutputFolderOptions rule;
+  rule.command = "report";
+  rule.overwrite = arguments.overwrite;
+  rule.inputs = {arguments.drive.empty() ? file.record.drive_source
+                                         : std::filesystem::path(arguments.drive)};
+  OutputFolder out(dir, rule);
   CalibrationReportOptions options;
   options.calibration = file.options;
   TerminalProgress progress;
@@ -56,8 +66,8 @@ void RunReport(const ReportArguments& arguments) {
     }
   }
   const CalibrationReportSummary summary =
-      drive ? WriteCalibrationReport(*drive, file.result, file.record, options, dir, progress.Callback())
-            : WriteCalibrationReportWithoutDrive(file.result, file.record, options, dir, why,
+      drive ? WriteCalibrationReport(*drive, file.result, file.record, options, out, progress.Callback())
+            : WriteCalibrationReportWithoutDrive(file.result, file.record, options, out, why,
                                                  progress.Callback());
   progress.Finish();
   PrintSummary(summary);
@@ -75,6 +85,9 @@ void AddReportCommand(CLI::App* app) {
   command->add_flag("--no-drive", arguments->no_drive,
                     "do not read the drive: keep the earlier report's drive figures")
       ->excludes(drive);
+  command->add_flag("--overwrite", arguments->overwrite,
+                    "write into a DIR that roadcalib's marker does not mark as its output (only "
+                    "report.html and report_files/ are replaced)");
   command->callback([arguments]() { RunReport(*arguments); });
 }
 

@@ -12,6 +12,7 @@
 #include "calib/app/drive_options.h"
 #include "calib/app/terminal_progress.h"
 #include "calib/io/input_error.h"
+#include "calib/io/output_folder.h"
 #include "calib/stereo/stereo_analysis.h"
 #include "calib/stereo/stereo_drawing.h"
 #include "report/html.h"
@@ -22,6 +23,7 @@ namespace {
 struct SelectArguments {
   DriveArguments drive;
   std::string out;
+  bool overwrite = false;
   SelectionOptions options;
 };
 
@@ -121,9 +123,15 @@ void WriteIndex(const Drive& drive, const ImageSelection& selection,
 }
 
 void RunSelect(const SelectArguments& arguments) {
+  // The output folder before any work (docs/output-rule.md); the files are staged in it and
+  // moved into place at the end, index.html last.
+  OutputFolderOptions rule;
+  rule.command = "select";
+  rule.overwrite = arguments.overwrite;
+  rule.inputs = {arguments.drive.folder};
+  OutputFolder out(arguments.out, rule);
   const Drive drive = LoadDriveFromArguments(arguments.drive);
-  const std::filesystem::path folder = arguments.out;
-  std::filesystem::create_directories(folder);
+  const std::filesystem::path folder = out.Stage();
   TerminalProgress progress;
   const ImageSelection selection = SelectImages(drive, arguments.options, progress.Callback());
   progress.Finish();
@@ -134,6 +142,7 @@ void RunSelect(const SelectArguments& arguments) {
   }
   WriteCsv(selection, folder / "utilities.csv");
   WriteIndex(drive, selection, pictures, folder / "index.html");
+  out.Commit("select", {"index.html"});
   fmt::print("select: {} frames analysed in {:.1f} s, selected:", selection.images.size(),
              selection.seconds);
   for (std::size_t i : selection.selected) {
@@ -141,7 +150,7 @@ void RunSelect(const SelectArguments& arguments) {
   }
   fmt::print("\n");
   if (!selection.message.empty()) fmt::print("note: {}\n", selection.message);
-  fmt::print("wrote {}\n", (folder / "index.html").string());
+  fmt::print("wrote {}\n", (out.dir() / "index.html").string());
 }
 
 }  // namespace
@@ -154,6 +163,9 @@ void AddSelectCommand(CLI::App* app) {
   SelectionOptions& options = arguments->options;
   command->add_option("--out", arguments->out, "output folder (index.html, utilities.csv, PNGs)")
       ->required();
+  command->add_flag("--overwrite", arguments->overwrite,
+                    "write into an --out that holds a drive or files roadcalib did not write "
+                    "(only the files it writes are replaced; never the input drive)");
   command->add_option("--count", options.choice.count, "images to select (K)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);

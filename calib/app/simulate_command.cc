@@ -7,6 +7,7 @@
 
 #include "calib/app/terminal_progress.h"
 #include "calib/app/transform_text.h"
+#include "calib/io/output_folder.h"
 #include "render/geometry/rigid_transform.h"
 #include "render/sim/simulate.h"
 
@@ -39,8 +40,19 @@ void AddSimulateCommand(CLI::App* app) {
                       "Odometry position noise per sample, metres");
   command->add_option("--odometry-drift", options->odometry_noise.yaw_drift_deg_per_s,
                       "Odometry heading drift, degrees per second");
-  command->add_flag("--overwrite", options->overwrite, "Replace an existing output folder");
+  command->add_flag("--overwrite", options->overwrite,
+                    "Write into an --out that holds a drive or files roadcalib did not write (the "
+                    "drive's files are replaced, those of a drive roadcalib wrote there before "
+                    "removed, nothing else)");
   command->callback([options]() {
+    {
+      // The output folder checked before any work (docs/output-rule.md): refused, unwritable or
+      // in use, the command stops here. The drive writer opens it again, and locks it, to write.
+      OutputFolderOptions rule;
+      rule.command = "simulate";
+      rule.overwrite = options->overwrite;
+      const OutputFolder check(options->out_folder, rule);
+    }
     TerminalProgress progress;
     const sim::SimulationResult result = sim::Simulate(*options, progress.Callback());
     progress.Finish();

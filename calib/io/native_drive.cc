@@ -10,6 +10,7 @@
 
 #include "calib/io/input_error.h"
 #include "calib/io/kitti_common.h"
+#include "calib/io/output_folder.h"
 #include "calib/io/yaml_field.h"
 #include "render/common/angles.h"
 #include "render/geometry/rigid_transform.h"
@@ -237,15 +238,17 @@ Drive LoadNativeDrive(const fs::path& folder, const DriveLoadOptions& options) {
 }
 
 NativeDriveWriter::NativeDriveWriter(fs::path folder, const Drive& description, bool overwrite)
-    : folder_(std::move(folder)), description_(description), overwrite_(overwrite) {
+    : folder_(std::move(folder)), description_(description) {
   description_.frames.clear();
   description_.scans.clear();
-  staging_ = folder_;
-  staging_ += ".partial";
-  if (fs::exists(folder_) && !overwrite_) {
-    throw InputError(folder_, "already exists (choose another folder or allow overwriting)");
-  }
-  fs::remove_all(staging_);
+  // The output rule (calib/io/output_folder.h): a folder that holds a drive (or files roadcalib
+  // did not write) is refused unless `overwrite`, and even then only the drive's own files are
+  // replaced, those an earlier drive written there left over removed.
+  OutputFolderOptions options;
+  options.command = "simulate";
+  options.overwrite = overwrite;
+  output_ = std::make_unique<OutputFolder>(folder_, options);
+  staging_ = output_->Stage();
   fs::create_directories(staging_ / "images" / description_.camera_name);
   fs::create_directories(staging_ / "images" / description_.partner_name);
   for (const LidarSensor& lidar : description_.lidars) {
@@ -254,12 +257,7 @@ NativeDriveWriter::NativeDriveWriter(fs::path folder, const Drive& description, 
   lidar_point_time_.assign(description_.lidars.size(), -1);
 }
 
-NativeDriveWriter::~NativeDriveWriter() {
-  if (!finished_) {
-    std::error_code ignored;
-    fs::remove_all(staging_, ignored);
-  }
-}
+NativeDriveWriter::~NativeDriveWriter() = default;  // an unfinished run's staging goes with output_
 
 void NativeDriveWriter::AddFrame(int frame_index, double timestamp_s, const cv::Mat& image,
                                  const cv::Mat& partner_image) {
@@ -398,8 +396,9 @@ fs::path NativeDriveWriter::Finish() {
   write_text(kNativeManifestName, "# roadcalib drive manifest (docs/drive-format.md)",
              {out.c_str()});
 
-  if (fs::exists(folder_)) fs::remove_all(folder_);
-  fs::rename(staging_, folder_);
+  // The manifest last: until it is in place the folder does not look like a drive.
+  output_->Commit("drive", {kNativeManifestName});
+  output_.reset();  // lets go of the lock
   finished_ = true;
   return folder_;
 }

@@ -4,11 +4,13 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <opencv2/core/mat.hpp>
 #include <vector>
 
 #include "calib/io/drive.h"
 #include "calib/io/drive_load_options.h"
+#include "calib/io/output_folder.h"
 #include "render/common/progress.h"
 
 namespace roadcalib {
@@ -20,13 +22,17 @@ bool IsNativeDrive(const std::filesystem::path& folder);
 // Loads a native drive; options.camera 1 makes the manifest camera's partner the calibrated one.
 Drive LoadNativeDrive(const std::filesystem::path& folder, const DriveLoadOptions& options);
 
-// Writes a native drive folder incrementally. Everything goes into FOLDER.partial first and
-// Finish() renames it to FOLDER, so a run that fails or is interrupted never leaves a folder
-// that looks complete; the destructor removes an unfinished FOLDER.partial.
+// Writes a native drive folder incrementally, under the output rule (calib/io/output_folder.h):
+// everything goes into a per-run staging folder inside FOLDER and Finish() moves it into place,
+// drive.yaml last, so a run that fails or is interrupted never leaves a folder that looks
+// complete; the destructor removes an unfinished run's staging folder (and FOLDER, when it
+// created it).
 class NativeDriveWriter {
  public:
   // Takes the name, cameras, LiDARs, initial guess and ground truth of `description` (its frames,
-  // scans and trajectory are ignored). An existing FOLDER is replaced only when `overwrite`.
+  // scans and trajectory are ignored). A FOLDER that holds a drive, or files roadcalib did not
+  // write, is refused (InputError) unless `overwrite`; then the files of the drive are replaced
+  // and those of an earlier drive roadcalib wrote there removed, nothing else.
   NativeDriveWriter(std::filesystem::path folder, const Drive& description, bool overwrite = false);
   ~NativeDriveWriter();
   NativeDriveWriter(const NativeDriveWriter&) = delete;
@@ -49,9 +55,9 @@ class NativeDriveWriter {
 
  private:
   std::filesystem::path folder_;
+  std::unique_ptr<OutputFolder> output_;  // locked from construction to Finish()
   std::filesystem::path staging_;
   Drive description_;
-  bool overwrite_ = false;
   bool finished_ = false;
   std::vector<int> lidar_point_time_;  // -1 unknown, 0 no, 1 yes
   std::vector<std::string> frame_lines_;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "calib/io/input_error.h"
+#include "calib/io/output_folder.h"
 #include "calib/io/pcd_scan.h"
 
 namespace roadcalib {
@@ -93,8 +94,7 @@ LidarScan ReadScanFile(const std::filesystem::path& file, ScanFileFormat format)
 
 void WriteScanFile(const LidarScan& scan, const std::filesystem::path& file,
                    ScanFileFormat format) {
-  std::filesystem::path partial = file;
-  partial += ".partial";
+  const std::filesystem::path partial = TemporaryName(file);  // unique per run
   if (format == ScanFileFormat::kPcd) {
     WritePcdScan(scan, partial);
   } else {

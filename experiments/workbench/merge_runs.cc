@@ -90,7 +90,8 @@ void CheckComparable(const std::vector<Part>& parts) {
 }  // namespace
 
 ExperimentOutput MergeRuns(const std::vector<std::filesystem::path>& folders,
-                           const std::filesystem::path& out) {
+                           const std::filesystem::path& out,
+                           const std::filesystem::path& page_folder) {
   const auto begin = std::chrono::steady_clock::now();
   if (folders.size() < 2) {
     throw std::invalid_argument("merging needs at least two experiment output folders");
@@ -120,7 +121,8 @@ ExperimentOutput MergeRuns(const std::vector<std::filesystem::path>& folders,
                          "same seeded {}; each part's page says its drive, reference and size.",
                          sizes ? "directions, each group at its size" : "offsets"));
   std::vector<std::pair<std::string, std::string>> links;
-  const std::filesystem::path absolute_out = std::filesystem::absolute(out);
+  const std::filesystem::path absolute_out =
+      std::filesystem::absolute(page_folder.empty() ? out : page_folder);
   for (const Part& part : parts) {
     std::string labels;
     for (const RunGroup& group : part.groups) labels += (labels.empty() ? "" : ", ") + group.label;

@@ -18,8 +18,10 @@ namespace roadcalib::experiments {
 // group from those offsets scaled by one factor, so a run whose seed another part started from a
 // different offset, not so scaled, is refused, as is a group label in two parts. Every
 // folder is read and checked before anything is written; throws roadcalib::InputError naming
-// the folder or file.
+// the folder or file. The page links each part's page relative to `page_folder` (default: out),
+// the folder the page will be read from when `out` is a staging folder (OutputFolder::Stage).
 ExperimentOutput MergeRuns(const std::vector<std::filesystem::path>& folders,
-                           const std::filesystem::path& out);
+                           const std::filesystem::path& out,
+                           const std::filesystem::path& page_folder = {});
 
 }  // namespace roadcalib::experiments

@@ -39,8 +39,9 @@ TEST(CalibrateCommand, AConfigurationCanLowerThePathAheadThatTheMapNeeds) {
   // the 30 m of driving that a rear-looking LiDAR needs after the image do not apply. The other
   // settings (the search's, the ray caster for every render) reach the calibration too.
   const auto& drive = sim::test::StraightTestDrive();
-  const auto out = test::ScratchDir("calibrate_command_path_ahead");
-  std::ofstream(out / "config.yaml")
+  const auto scratch = test::ScratchDir("calibrate_command_path_ahead");
+  const auto out = scratch / "out";  // the options file beside it: --out is roadcalib's alone
+  std::ofstream(scratch / "config.yaml")
       << "map: {min_path_ahead_m: 0}\n"
          "optimizer: {max_evaluations_per_level: 5, translation_bound_m: 1.2,\n"
          "            rotation_bound_deg: 9, along_road_probe: false, significant_rise: 40,\n"
@@ -49,7 +50,7 @@ TEST(CalibrateCommand, AConfigurationCanLowerThePathAheadThatTheMapNeeds) {
          "costs: {preset: paper, plane_form: absolute}\n";
   const auto result = RunRoadcalib("calibrate " + drive.result.folder.string() + " --out " +
                                    out.string() + " --no-sweep --config " +
-                                   (out / "config.yaml").string());
+                                   (scratch / "config.yaml").string());
   EXPECT_EQ(result.output.find("too short"), std::string::npos) << result.output;
   EXPECT_NE(result.output.find("optimising, level 3 of 3"), std::string::npos) << result.output;
   const nlohmann::json json = ReadJson(out / "calibration.json");

@@ -24,7 +24,9 @@ TEST(CalibrationReport, ShowsEverySectionAndFigureOfACalibration) {
       WriteCalibrationReport(*c.drive, c.result, c.record, {}, dir);
   std::printf("writing the report: %.2f s\n", summary.seconds);
   ASSERT_TRUE(fs::exists(dir / "report.html"));
-  EXPECT_FALSE(fs::exists(dir / "report_files.partial"));
+  for (const auto& entry : fs::directory_iterator(dir)) {  // no staging folder left
+    EXPECT_EQ(entry.path().filename().string().find(kStagingPrefix), std::string::npos) << entry.path();
+  }
   EXPECT_TRUE(summary.drive_figures_rendered);
   const std::string html = ReadText(dir / "report.html");
   for (const char* id : {"verdict", "result", "selection", "overlays", "curves", "convergence", "map",

@@ -47,18 +47,34 @@ TEST(QaReport, WritesOverlaysAndAnIndexThatLinksThem) {
     EXPECT_GT(frame.rendered_pixels, 1242 * 375 / 4);  // the map covers the road and more
   }
   EXPECT_NE(html.find("ground truth"), std::string::npos);
-  EXPECT_FALSE(std::filesystem::exists(out.string() + ".partial"));
-  // Running again replaces the earlier QA output.
+  for (const auto& entry : std::filesystem::directory_iterator(out)) {  // no staging left
+    EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos) << entry.path();
+  }
+  EXPECT_TRUE(std::filesystem::exists(out / kOutputMarkerName));
+  // Running again replaces the earlier QA output: one frame now, the other frame's files removed.
+  options.max_images = 1;
   EXPECT_NO_THROW(WriteQaReport(drive, *drive.ground_truth_T_cam_vehicle, "again", options, out));
   EXPECT_NE(ReadText(out / "index.html").find("again"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(out / result.frames[0].blend));
+  EXPECT_FALSE(std::filesystem::exists(out / result.frames[1].blend));
 }
 
 TEST(QaReport, RefusesAFolderHoldingOtherFiles) {
   const Drive drive = LoadKittiRawDrive(test::KittiRawDrive("0002"), DriveLoadOptions{});
   const auto out = test::ScratchDir("qa_refuse");
   std::ofstream(out / "precious.txt") << "keep me";
+  std::ofstream(out / "index.html") << "a page of mine";  // once enough to have it all removed
   EXPECT_THROW(WriteQaReport(drive, drive.initial_T_cam_vehicle, "x", QaOptions{}, out), InputError);
   EXPECT_TRUE(std::filesystem::exists(out / "precious.txt"));
+  EXPECT_EQ(ReadText(out / "index.html"), "a page of mine");
+  EXPECT_FALSE(std::filesystem::exists(out / kOutputMarkerName));
+}
+
+TEST(QaReport, RefusesTheDriveItself) {
+  const Drive drive = LoadKittiRawDrive(test::KittiRawDrive("0002"), DriveLoadOptions{});
+  EXPECT_THROW(WriteQaReport(drive, drive.initial_T_cam_vehicle, "x", QaOptions{}, drive.source),
+               InputError);
+  EXPECT_FALSE(std::filesystem::exists(drive.source / "index.html"));
 }
 
 TEST(QaReport, SpreadFramesIncludesBothEnds) {

@@ -27,8 +27,9 @@ int RunCommand(const std::string& arguments, std::string* output) {
 TEST(ReportCommand, RebuildsTheReportFromItsFolderWithAndWithoutTheDrive) {
   const CalibratedDrive& c = CalibratedTestDrive();
   const fs::path dir = ScratchDir("report_command");
-  WriteJsonFile(CalibrationToJson(c.result, c.record), dir / "calibration.json");
+  // As `roadcalib calibrate` leaves it: the report (which marks the folder as roadcalib's), the JSON.
   const CalibrationReportSummary first = WriteCalibrationReport(*c.drive, c.result, c.record, {}, dir);
+  WriteJsonFile(CalibrationToJson(c.result, c.record), dir / "calibration.json");
   const std::string original = ReadText(dir / "report.html");
   fs::remove(dir / "report.html");
   fs::remove_all(dir / "report_files");
@@ -66,6 +67,21 @@ TEST(ReportCommand, RebuildsTheReportFromItsFolderWithAndWithoutTheDrive) {
   EXPECT_NE(bare.find("report_files/cost_curves.png"), std::string::npos);
   EXPECT_EQ(bare.find("report_files/map_view.png"), std::string::npos);
   EXPECT_NE(bare.find("3D view of the local map: the drive could not be read"), std::string::npos);
+}
+
+TEST(ReportCommand, AFolderRoadcalibDidNotWriteIsRefusedUnlessOverwrite) {
+  const CalibratedDrive& c = CalibratedTestDrive();
+  const fs::path dir = ScratchDir("report_command_foreign");
+  WriteJsonFile(CalibrationToJson(c.result, c.record), dir / "calibration.json");
+  std::ofstream(dir / "report.html") << "a page of mine";
+  std::string output;
+  EXPECT_EQ(RunCommand("report " + dir.string() + " --no-drive", &output), 2) << output;
+  EXPECT_NE(output.find(dir.string() + ": holds files roadcalib did not write"), std::string::npos)
+      << output;
+  EXPECT_EQ(ReadText(dir / "report.html"), "a page of mine");
+  output.clear();
+  ASSERT_EQ(RunCommand("report " + dir.string() + " --no-drive --overwrite", &output), 0) << output;
+  EXPECT_NE(ReadText(dir / "report.html").find("Calibration report"), std::string::npos);
 }
 
 TEST(ReportCommand, AFolderWithoutCalibrationIsBadInput) {

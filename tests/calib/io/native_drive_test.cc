@@ -165,15 +165,60 @@ TEST(NativeDriveWriter, AnUnfinishedWriteLeavesNothingBehind) {
     NativeDriveWriter writer(dir / "drive", description);
     writer.AddFrame(0, 1000.0, cv::Mat(48, 64, CV_8U, cv::Scalar(7)),
                     cv::Mat(48, 64, CV_8U, cv::Scalar(9)));
-    EXPECT_TRUE(std::filesystem::exists(dir / "drive.partial"));
+    // Staged inside the folder under a per-run name; no manifest yet, so no drive.
+    std::size_t staging = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(dir / "drive")) {
+      staging += entry.path().filename().string().rfind(kStagingPrefix, 0) == 0;
+    }
+    EXPECT_EQ(staging, 1u);
+    EXPECT_FALSE(IsNativeDrive(dir / "drive"));
     EXPECT_THROW(writer.AddFrame(1, 1000.1, cv::Mat(10, 10, CV_8U), cv::Mat(10, 10, CV_8U)),
                  std::invalid_argument);
   }  // destroyed without Finish(), as when a run fails
   EXPECT_FALSE(std::filesystem::exists(dir / "drive"));
-  EXPECT_FALSE(std::filesystem::exists(dir / "drive.partial"));
   // An existing drive is not overwritten unless asked.
   const auto existing = test::MakeSyntheticNativeDrive("native_existing", 1);
   EXPECT_THROW(NativeDriveWriter(existing, description), InputError);
+}
+
+// Asked to, the writer replaces a drive it wrote: the old drive's files that the new one does not
+// have are removed, a file the user put beside them is not.
+TEST(NativeDriveWriter, OverwritingReplacesOnlyTheDrivesOwnFiles) {
+  const auto folder = test::MakeSyntheticNativeDrive("native_overwrite", 3);
+  std::ofstream(folder / "my_notes.txt") << "mine";
+  const Drive longer = LoadNativeDrive(folder, DriveLoadOptions{});
+  ASSERT_EQ(longer.frames.size(), 3u);
+  Drive shorter = longer;
+  shorter.frames.resize(1);
+  shorter.scans.resize(2);
+  std::vector<cv::Mat> images, partners;
+  for (const StereoFrame& frame : shorter.frames) {
+    images.push_back(shorter.LoadImage(frame));
+    partners.push_back(shorter.LoadImage(frame, true));
+  }
+  std::vector<LidarScan> scans;
+  for (const ScanRecord& scan : shorter.scans) scans.push_back(shorter.LoadScan(scan));
+  {
+    NativeDriveWriter writer(folder, shorter, /*overwrite=*/true);
+    for (std::size_t i = 0; i < shorter.frames.size(); ++i) {
+      writer.AddFrame(shorter.frames[i].frame_index, shorter.frames[i].timestamp_s, images[i], partners[i]);
+    }
+    for (std::size_t i = 0; i < shorter.scans.size(); ++i) {
+      writer.AddScan(shorter.scans[i].lidar_index, shorter.scans[i].timestamp_s, scans[i],
+                     shorter.scans[i].format == ScanFileFormat::kPcd);
+    }
+    writer.SetTrajectory(shorter.trajectory);
+    writer.Finish();
+  }
+  const Drive reread = LoadNativeDrive(folder, DriveLoadOptions{});
+  EXPECT_EQ(reread.frames.size(), 1u);
+  EXPECT_EQ(reread.scans.size(), 2u);
+  for (const StereoFrame& frame : longer.frames) {
+    EXPECT_EQ(std::filesystem::exists(frame.image), frame.frame_index == shorter.frames[0].frame_index)
+        << frame.image;
+  }
+  std::ifstream notes(folder / "my_notes.txt");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(notes), {}), "mine");
 }
 
 }  // namespace

@@ -48,7 +48,9 @@ TEST_P(ScanFileRoundTrip, WritesAndReadsTheSamePoints) {
   const auto dir = test::ScratchDir(std::string("scan_round_trip_") + c.file);
   const LidarScan scan = RandomScan(1000, c.with_time);
   WriteScanFile(scan, dir / c.file, c.format);
-  EXPECT_FALSE(std::filesystem::exists(dir / (std::string(c.file) + ".partial")));
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {  // no temporary left
+    EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos) << entry.path();
+  }
   ExpectSameScan(scan, ReadScanFile(dir / c.file, c.format));
 }
 

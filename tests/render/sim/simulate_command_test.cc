@@ -27,12 +27,22 @@ TEST(SimulateCommand, WritesADriveAndSaysWhat) {
   EXPECT_NE(result.output.find("5 stereo pairs of 320x140 px"), std::string::npos) << result.output;
   EXPECT_NE(result.output.find("rendering images"), std::string::npos) << result.output;
   EXPECT_TRUE(std::filesystem::exists(out / "drive.yaml"));
-  // A second run into the same folder is refused.
+  EXPECT_TRUE(std::filesystem::exists(out / ".roadcalib-output"));  // the output rule's marker
+  // A second run into the same folder is refused: it holds a drive.
   const CommandResult again =
       RunRoadcalib("simulate --scene " + sim::test::SceneFile("curved_junction").string() +
                    " --out " + out.string() + " --duration 0.5 --image-scale 0.25");
   EXPECT_EQ(again.exit_code, 2);
-  EXPECT_NE(again.output.find("already exists"), std::string::npos) << again.output;
+  EXPECT_NE(again.output.find(out.string() + ": holds a drive (drive.yaml"), std::string::npos)
+      << again.output;
+  // With --overwrite it replaces the drive: a shorter one leaves none of the longer one's files.
+  const CommandResult shorter =
+      RunRoadcalib("simulate --scene " + sim::test::SceneFile("curved_junction").string() +
+                   " --out " + out.string() + " --duration 0.3 --image-scale 0.25 --overwrite");
+  ASSERT_EQ(shorter.exit_code, 0) << shorter.output;
+  EXPECT_NE(shorter.output.find("3 stereo pairs"), std::string::npos) << shorter.output;
+  EXPECT_TRUE(std::filesystem::exists(out / "images" / "cam_left" / "000002.png"));
+  EXPECT_FALSE(std::filesystem::exists(out / "images" / "cam_left" / "000004.png"));
 }
 
 TEST(SimulateCommand, BadSceneFileNamesTheField) {
