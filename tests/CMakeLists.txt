@@ -40,6 +40,7 @@ roadcalib_add_test_program(calib_io_tests
     calib/io/kitti_raw_test.cc
     calib/io/kitti_odometry_test.cc
     calib/io/native_drive_test.cc
+    calib/io/output_folder_test.cc
     calib/io/bad_input_test.cc
     calib/io/drive_fixtures.cc
   LIBRARIES roadcalib_calib roadcalib_report opencv_imgcodecs opencv_imgproc)
@@ -79,7 +80,7 @@ roadcalib_add_test_program(calib_optim_tests
 
 roadcalib_add_test_program(app_tests
   SOURCES app/info_command_test.cc app/qa_command_test.cc app/calibrate_command_test.cc
-    app/run_roadcalib.cc
+    app/output_rule_test.cc app/run_roadcalib.cc
   LIBRARIES roadcalib_calib roadcalib_sim_test_drives)
 target_compile_definitions(app_tests PRIVATE ROADCALIB_EXECUTABLE="$<TARGET_FILE:roadcalib>")
 add_dependencies(app_tests roadcalib)
