@@ -176,7 +176,8 @@ bool ProbeAlongRoad(const CalibrationProblem& problem,
   for (int k = first; k <= last; ++k) {
     if (k == 0) continue;
     Vector6d x = delta;
-    x[0] += step * k;
+    // A bound sampled despite rounding stays a bound: the search again starts there.
+    x[0] = std::clamp(x[0] + step * k, options.minimizer.lower[0], options.minimizer.upper[0]);
     const CostBreakdown costs = objective.Evaluate(PerturbExtrinsic(initial_T_cam_vehicle, x));
     record(x, costs);
     if (costs.total < lowest_total) {
@@ -486,10 +487,30 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
   result.T_cam_vehicle = PerturbExtrinsic(initial_T_cam_vehicle, delta);
   result.final_costs = current;
 
+  // Never worse than the start by the calibration's own cost: where the search's optimum costs
+  // more than the initial guess (a flat or biased cost on a real road can lead the simplex, the
+  // fit along the road or a restart uphill by a little), the initial guess is the result.
+  const bool worse_than_start = result.final_costs.total > result.initial_costs.total;
+  if (worse_than_start) {
+    char note[200];
+    std::snprintf(note, sizeof(note),
+                  "the initial guess is kept: the search's optimum (f_sum %.4f) costs more than "
+                  "the initial guess (%.4f)",
+                  result.final_costs.total, result.initial_costs.total);
+    result.termination = note;
+    delta = Vector6d::Zero();
+    result.delta = delta;
+    result.T_cam_vehicle = initial_T_cam_vehicle;
+    result.final_costs = result.initial_costs;
+  }
+
   // Verdict.
   const Vector6d margin =
       (options.minimizer.upper - delta).cwiseMin(delta - options.minimizer.lower);
-  if (!last.converged) {
+  if (worse_than_start) {
+    result.status = CalibrationResult::Status::kNotConverged;
+    result.message = "no pose the search found costs less than the initial guess, which is kept";
+  } else if (!last.converged) {
     result.status = CalibrationResult::Status::kNotConverged;
     result.message = "the optimiser did not converge (" + last.termination + ")";
   } else if (margin.minCoeff() < 1e-3) {

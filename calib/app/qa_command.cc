@@ -55,9 +55,10 @@ void RunQa(const QaArguments& arguments) {
   fmt::print("qa: {} frames rendered with the {}, map of {} points from {} scans\n",
              result.frames.size(), label, result.map_points, result.scans_used);
   fmt::print("qa: {} points of moving objects removed ({} of {} voxels); {} of {} lasers' "
-             "intensities normalised\n",
+             "intensities normalised (gains {:.2f} to {:.2f}, 5th to 95th percentile)\n",
              result.moving_removed.points_removed, result.moving_removed.voxels_removed,
-             result.moving_removed.voxels, result.laser_gain.normalised, result.laser_gain.lasers);
+             result.moving_removed.voxels, result.laser_gain.normalised, result.laser_gain.lasers,
+             result.laser_gain.gain_low, result.laser_gain.gain_high);
   fmt::print("wrote {}\n", result.index_html.string());
 }
 
@@ -82,6 +83,9 @@ void AddQaCommand(CLI::App* app) {
   command->add_option("--images", arguments->options.max_images, "frames to render, spread evenly")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  command->add_flag("!--keep-moving-objects",
+                    arguments->options.map.free_space.enabled,
+                    "keep the points that other sweeps see through (by default they are removed)");
   command->add_option("--window-behind", arguments->options.map.window_behind_m,
                       "map window behind each frame, m")
       ->capture_default_str();

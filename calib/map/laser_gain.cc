@@ -1,7 +1,6 @@
 #include "calib/map/laser_gain.h"
 
 #include <algorithm>
-#include <map>
 #include <unordered_map>
 
 #include "calib/map/voxel_key.h"
@@ -54,32 +53,94 @@ LaserGainStats NormaliseLaserGains(const LaserGainOptions& options,
   LaserGainStats stats;
   if (!options.enabled || laser.size() != points_world.size() || path_world.empty()) return stats;
   const std::vector<bool> near = NearPath(points_world, path_world, options.path_band_m);
-  // Road samples per (LiDAR, laser) and per LiDAR.
-  const auto key = [&](std::size_t i) { return (static_cast<std::uint32_t>(lidar[i]) << 16) | laser[i]; };
-  std::map<std::uint32_t, std::vector<float>> per_laser;
-  std::map<std::uint8_t, std::vector<float>> per_lidar;
+  // Each laser (a LiDAR's laser id) a dense index.
+  const auto key = [&](std::size_t i) {
+    return (static_cast<std::uint32_t>(lidar[i]) << 16) | laser[i];
+  };
+  std::unordered_map<std::uint32_t, std::uint32_t> laser_index;
   for (std::size_t i = 0; i < points_world.size(); ++i) {
-    per_laser[key(i)];
+    laser_index.emplace(key(i), static_cast<std::uint32_t>(laser_index.size()));
+  }
+  stats.lasers = laser_index.size();
+  // Per cell of the road near the path, each laser's mean intensity there.
+  const auto inverse = static_cast<float>(1.0 / options.cell_m);
+  std::unordered_map<std::uint64_t, std::uint32_t> cell_index;
+  struct Sample {
+    std::uint32_t cell;
+    std::uint32_t laser;
+    float intensity;
+  };
+  std::vector<Sample> samples;
+  for (std::size_t i = 0; i < points_world.size(); ++i) {
     if (!near[i]) continue;
-    per_laser[key(i)].push_back((*intensity)[i]);
-    per_lidar[lidar[i]].push_back((*intensity)[i]);
+    const auto [it, inserted] = cell_index.emplace(
+        VoxelKey(VoxelCell(points_world[i], inverse)), static_cast<std::uint32_t>(cell_index.size()));
+    samples.push_back({it->second, laser_index[key(i)], (*intensity)[i]});
   }
-  stats.lasers = per_laser.size();
-  std::map<std::uint8_t, float> lidar_median;
-  for (auto& [l, values] : per_lidar) lidar_median[l] = Median(std::move(values));
-  // Each laser's gain; lasers without enough samples keep theirs.
-  std::unordered_map<std::uint32_t, float> gain;
-  for (auto& [k, values] : per_laser) {
-    if (values.size() < static_cast<std::size_t>(options.min_points)) continue;
-    const float own = Median(std::move(values));
-    const float all = lidar_median[static_cast<std::uint8_t>(k >> 16)];
-    if (!(own > 1e-6F) || !(all > 1e-6F)) continue;
-    gain[k] = all / own;
-    ++stats.normalised;
+  std::sort(samples.begin(), samples.end(), [](const Sample& a, const Sample& b) {
+    return a.cell != b.cell ? a.cell < b.cell : a.laser < b.laser;
+  });
+  struct Seen {  // one laser's mean in one cell
+    std::uint32_t cell;
+    std::uint32_t laser;
+    float mean;
+  };
+  std::vector<Seen> seen;
+  for (std::size_t a = 0; a < samples.size();) {
+    std::size_t b = a;
+    double sum = 0.0;
+    while (b < samples.size() && samples[b].cell == samples[a].cell &&
+           samples[b].laser == samples[a].laser) {
+      sum += samples[b].intensity;
+      ++b;
+    }
+    if (b - a >= 2 && sum > 0.0) {
+      seen.push_back({samples[a].cell, samples[a].laser, static_cast<float>(sum / (b - a))});
+    }
+    a = b;
+  }
+  // Gains from the cells two or more lasers saw: each laser's gain is the median, over its
+  // cells, of the cell's mean (over its lasers, corrected) against its own mean there. Paint and
+  // asphalt cancel in each ratio, so a laser that happens to sweep more paint is not dimmed.
+  std::vector<double> gain(laser_index.size(), 1.0);
+  constexpr int kIterations = 4;
+  for (int iteration = 0; iteration < kIterations; ++iteration) {
+    std::vector<std::vector<float>> ratios(laser_index.size());
+    for (std::size_t a = 0; a < seen.size();) {
+      std::size_t b = a;
+      double sum = 0.0;
+      while (b < seen.size() && seen[b].cell == seen[a].cell) {
+        sum += gain[seen[b].laser] * seen[b].mean;
+        ++b;
+      }
+      if (b - a >= 2) {
+        const double cell_mean = sum / static_cast<double>(b - a);
+        for (std::size_t k = a; k < b; ++k) {
+          ratios[seen[k].laser].push_back(static_cast<float>(cell_mean / seen[k].mean));
+        }
+      }
+      a = b;
+    }
+    std::vector<double> next(laser_index.size(), 1.0);
+    std::vector<float> all;
+    for (std::size_t l = 0; l < ratios.size(); ++l) {
+      if (ratios[l].size() < static_cast<std::size_t>(options.min_cells)) continue;
+      next[l] = Median(std::move(ratios[l]));
+      all.push_back(static_cast<float>(next[l]));
+    }
+    // The gains' median is 1: the lasers agree with each other, their LiDAR's scale unchanged.
+    const double scale = all.empty() ? 1.0 : Median(all);
+    stats.normalised = all.size();
+    for (double& g : next) g = g == 1.0 ? 1.0 : g / scale;
+    gain = std::move(next);
+    if (iteration + 1 == kIterations && !all.empty()) {
+      std::sort(all.begin(), all.end());
+      stats.gain_low = all[all.size() * 5 / 100] / scale;
+      stats.gain_high = all[all.size() * 95 / 100] / scale;
+    }
   }
   for (std::size_t i = 0; i < points_world.size(); ++i) {
-    const auto found = gain.find(key(i));
-    if (found != gain.end()) (*intensity)[i] *= found->second;
+    (*intensity)[i] = static_cast<float>(gain[laser_index[key(i)]] * (*intensity)[i]);
   }
   return stats;
 }

@@ -1,11 +1,13 @@
 // Per-laser intensity normalisation: each laser of a multi-beam LiDAR has its own gain, and each
 // sweeps the road at its own range and incidence angle, so an accumulated road shows one streak
-// per laser, often stronger than its markings. Over the road near the path, mostly asphalt for
-// every laser, each laser's intensities are scaled so that their median is the median of all its
-// LiDAR's lasers together (a median: robust to the few bright marking points); every point of
-// that laser, road or not, gets the same scale. A gain alone, not a gain and an offset: the lasers
-// see different mixes of the road (the nearest only the lane under the vehicle, the farthest the
-// verges too), and matching their spreads as well would stretch the uniform ones' noise.
+// per laser, often stronger than its markings. The gains come from co-observation: over the
+// road near the path, cut into small cells, each laser's mean intensity in a cell is compared
+// with the mean of all lasers that saw that cell, in other sweeps; a laser's gain is the median
+// of those ratios over its cells (a few iterations, the gains' median kept at 1). Paint and
+// asphalt cancel in each ratio, so a laser that happens to sweep more paint (a crosswalk) is not
+// dimmed, as matching each laser's own median would do. Every point of that laser, road or not,
+// gets the same gain. A gain alone, not a gain and an offset: matching the lasers' spreads as
+// well stretched the noise of those that see only uniform asphalt.
 #pragma once
 
 #include <Eigen/Core>
@@ -18,13 +20,16 @@ namespace roadcalib {
 struct LaserGainOptions {
   bool enabled = true;
   double path_band_m = 5.0;  // points this close (3D) to the path are the road sample
-  int min_points = 200;      // lasers with fewer road samples keep their intensities
-  bool Check() const { return path_band_m > 0 && min_points >= 10; }
+  double cell_m = 0.25;      // lasers are compared where they saw the same cell of this size
+  int min_cells = 20;        // lasers seen in fewer shared cells keep their intensities
+  bool Check() const { return path_band_m > 0 && cell_m > 0 && min_cells >= 1; }
 };
 
 struct LaserGainStats {
   std::size_t lasers = 0;      // (LiDAR, laser) pairs seen
   std::size_t normalised = 0;  // of them, those mapped
+  double gain_low = 1.0;       // the 5th and 95th percentile of their gains
+  double gain_high = 1.0;
 };
 
 // intensity: one per point, changed in place; lidar and laser: one per point (laser may be empty:

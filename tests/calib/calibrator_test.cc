@@ -391,5 +391,29 @@ TEST(CalibrationJson, HoldsTheTransformsCostsAndErrorAgainstTheTruth) {
   EXPECT_NEAR(json["error"]["per_axis"]["yaw_deg"].get<double>(), 0.001 * kRadToDeg, 1e-6);
 }
 
+
+// The result never costs more than the initial guess by the calibration's own cost: a fit along
+// the road that moves x by whatever its parabola says (every curve counts as flat here) from
+// the truth or near it either lowers f_sum or is undone, the initial guess kept and said so.
+TEST(Calibrator, TheResultNeverCostsMoreThanTheInitialGuess) {
+  const Drive& drive = sim::test::CalibrationTestDrive().drive;
+  const CalibrationOptions options = StalledFitOptions();
+  const CalibrationProblem problem(drive, options);
+  int kept = 0;
+  for (const double offset_m : {0.0, 0.02, -0.03}) {
+    const Eigen::Isometry3d start = AlongRoadFromTheTruth(drive, offset_m);
+    const CalibrationResult result = Calibrate(problem, start, options);
+    ASSERT_NE(result.status, CalibrationResult::Status::kFailed) << result.message;
+    EXPECT_LE(result.final_costs.total, result.initial_costs.total) << "offset " << offset_m;
+    if (result.termination.find("the initial guess is kept") != std::string::npos) {
+      ++kept;
+      EXPECT_TRUE(result.T_cam_vehicle.isApprox(start)) << "offset " << offset_m;
+      EXPECT_EQ(result.status, CalibrationResult::Status::kNotConverged);
+      EXPECT_DOUBLE_EQ(result.final_costs.total, result.initial_costs.total);
+    }
+  }
+  RecordProperty("initial_guess_kept", kept);
+}
+
 }  // namespace
 }  // namespace roadcalib

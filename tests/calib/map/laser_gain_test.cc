@@ -86,8 +86,44 @@ TEST(LaserGain, LeavesLasersWithoutIdsOrFarFromThePathAlone) {
   EXPECT_EQ(NormaliseLaserGains(LaserGainOptions{}, points, lidar, {}, path, &intensity).lasers, 0u);
   const LaserGainStats stats = NormaliseLaserGains(LaserGainOptions{}, points, lidar, laser, path, &intensity);
   EXPECT_EQ(stats.lasers, 1u);
-  EXPECT_EQ(stats.normalised, 0u);
+  EXPECT_EQ(stats.normalised, 0u);  // far from the path, and alone: nothing to compare with
   EXPECT_EQ(intensity.front(), 0.7F);
+}
+
+
+// A laser that happens to sweep mostly paint (a crosswalk) has no other gain than its
+// neighbours: compared cell by cell with the lasers that saw the same road, it keeps its
+// intensities, where matching each laser's own median would dim its paint to asphalt.
+TEST(LaserGain, ALaserThatSweepsMostlyPaintKeepsItsGain) {
+  std::mt19937& random = test::Random();
+  std::normal_distribution<float> texture(0.0F, 0.02F);
+  std::uniform_real_distribution<float> along(0.0F, 20.0F);
+  std::uniform_real_distribution<float> across(-3.0F, 3.0F);
+  std::uniform_real_distribution<float> stripe_across(0.5F, 2.5F);
+  std::vector<Eigen::Vector3f> points;
+  std::vector<std::uint8_t> lidar;
+  std::vector<std::uint16_t> laser;
+  std::vector<float> intensity;
+  const auto paint = [](const Eigen::Vector3f& p) { return p.y() > 0.5F && p.y() < 2.5F; };
+  for (int i = 0; i < 20000; ++i) {  // laser 1 everywhere, laser 2 mostly on the painted band
+    for (std::uint16_t l : {1, 2}) {
+      const bool on_band = l == 2 && i % 10 != 0;
+      const Eigen::Vector3f p(along(random), on_band ? stripe_across(random) : across(random), 0.0F);
+      points.push_back(p);
+      lidar.push_back(0);
+      laser.push_back(l);
+      intensity.push_back((paint(p) ? 0.8F : 0.2F) + texture(random));
+    }
+  }
+  std::vector<Eigen::Vector3f> path;
+  for (float x = 0.0F; x <= 20.0F; x += 1.0F) path.emplace_back(x, 0.0F, 1.0F);
+  const std::vector<float> before = intensity;
+  const LaserGainStats stats =
+      NormaliseLaserGains(LaserGainOptions{}, points, lidar, laser, path, &intensity);
+  EXPECT_EQ(stats.normalised, 2u);
+  for (std::size_t i = 0; i < intensity.size(); ++i) {
+    ASSERT_NEAR(intensity[i], before[i], 0.05F * before[i]) << "point " << i << " laser " << laser[i];
+  }
 }
 
 }  // namespace

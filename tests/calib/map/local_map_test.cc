@@ -126,5 +126,41 @@ TEST(LocalMap, DeskewingUsesEachPointsOwnTime) {
   EXPECT_NEAR(worst, 0.99, 0.01);  // 99 ms at 10 m/s
 }
 
+
+// Drive 0013 (scans cropped to the rear half): a car follows in the ego lane, and its points,
+// accumulated over the sweeps, hover above the road ahead of every later camera position. At
+// frame 71 the lane 5-25 m ahead of the vehicle, 0.5-1.8 m above the road, holds that trail;
+// removed, what is left there is a few percent of it, and the road under it stays.
+TEST(LocalMap, TheFollowingCarsTrailOnDrive0013IsRemovedAndTheRoadStays) {
+  DriveLoadOptions load;
+  load.lidar_azimuth_deg = AzimuthRange::Parse("90:270");
+  const Drive drive = LoadKittiRawDrive(test::KittiRawDrive("0013"), load);
+  const double t = drive.frames.at(71).timestamp_s;
+  const Eigen::Isometry3d T_vehicle_world = drive.trajectory.T_world_vehicle(t).inverse();
+  // The OXTS unit (KITTI's vehicle frame) sits about 0.93 m above the road.
+  const auto count = [&](const LocalMap& map, double low_m, double high_m) {
+    std::size_t n = 0;
+    for (const Eigen::Vector3f& p : map.points.points_world) {
+      const Eigen::Vector3d q = T_vehicle_world * p.cast<double>();
+      const double height = q.z() + 0.93;
+      if (q.x() > 5.0 && q.x() < 25.0 && std::abs(q.y()) < 1.5 && height > low_m && height < high_m) ++n;
+    }
+    return n;
+  };
+  LocalMapOptions options;
+  options.free_space.enabled = false;
+  const LocalMap kept = BuildLocalMap(drive, {t}, options);
+  options.free_space.enabled = true;
+  const LocalMap removed = BuildLocalMap(drive, {t}, options);
+  const std::size_t trail_before = count(kept, 0.5, 1.8);
+  const std::size_t trail_after = count(removed, 0.5, 1.8);
+  ASSERT_GT(trail_before, 2000u);
+  EXPECT_LT(trail_after, trail_before / 10) << trail_after << " of " << trail_before;
+  const std::size_t road_before = count(kept, -0.3, 0.2);
+  const std::size_t road_after = count(removed, -0.3, 0.2);
+  EXPECT_GT(road_after, road_before * 9 / 10) << road_after << " of " << road_before;
+  EXPECT_EQ(removed.free_space.points_removed, kept.points.size() - removed.points.size());
+}
+
 }  // namespace
 }  // namespace roadcalib
