@@ -67,6 +67,7 @@ target_link_libraries(roadcalib_sim_cost_fixture PUBLIC roadcalib_sim_test_drive
 
 roadcalib_add_test_program(calib_cost_tests
   SOURCES calib/cost/cost_terms_test.cc calib/cost/synthetic_view_cost_test.cc
+    calib/cost/marking_edges_test.cc
   LIBRARIES roadcalib_sim_cost_fixture roadcalib_synthetic_map)
 
 roadcalib_add_test_program(calibrator_tests

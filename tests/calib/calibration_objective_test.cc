@@ -82,9 +82,14 @@ double SpreadOfFsumOverWhereTheSetWasFound(const CalibrationProblem& problem,
 TEST(CalibrationObjective, WhereTheVisibleSetWasFoundMovesFsumLittleWithTheRayCastOversampled) {
   // One ray a render pixel makes the set's own pose special (CalibrationOptions::
   // visibility_oversampling): f_sum at one pose then depends on where the set was found.
-  // Measured on this drive: 0.026 with the default oversampling, 0.13 with one ray a pixel.
+  // Measured on this drive: 0.026 with the default oversampling, 0.13 with one ray a pixel, with
+  // each laser's intensities as the simulator wrote them. The map's laser-gain normalisation
+  // (calib/map/laser_gain.h), which takes out the range and incidence each laser meets the road
+  // at, changes the road's intensities, and with them both spreads rise (0.074 and 0.131): this
+  // test is about the visible set, so it measures the map without it.
   const Drive& drive = sim::test::CalibrationTestDrive().drive;
   CalibrationOptions options;
+  options.map.laser_gain.enabled = false;
   const CalibrationProblem problem(drive, options);
   const Eigen::Isometry3d truth = *drive.ground_truth_T_cam_vehicle;
   const double oversampled = SpreadOfFsumOverWhereTheSetWasFound(problem, truth, options);

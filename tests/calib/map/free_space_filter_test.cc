@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <optional>
 
@@ -45,11 +46,10 @@ struct Sweep {
   std::vector<bool> is_car;      // which returns hit the car
 };
 
-Sweep SimulateSweep(double t_s) {
+// One sweep from `origin`: each beam's return is the nearer of the road and the car.
+Sweep SimulateSweep(const Eigen::Vector3d& origin, const Box& car) {
   Sweep sweep;
-  sweep.origin = Eigen::Vector3d(kSpeed * t_s, 0.0, kHeight);
-  const double car_x = sweep.origin.x() - kFollowM;
-  const Box car{{car_x - 2.0, -0.9, 0.3}, {car_x + 2.0, 0.9, 1.5}};
+  sweep.origin = origin;
   for (int ring = 0; ring < 40; ++ring) {
     const double elevation = (-24.0 + 0.6 * ring) * M_PI / 180.0;
     for (double azimuth_deg = 90.0; azimuth_deg <= 270.0; azimuth_deg += 0.2) {
@@ -58,12 +58,12 @@ Sweep SimulateSweep(double t_s) {
                               std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
       double range = std::numeric_limits<double>::infinity();
       if (d.z() < 0) range = -kHeight / d.z();
-      const std::optional<double> car_range = HitBox(sweep.origin, d, car);
+      const std::optional<double> car_range = HitBox(origin, d, car);
       const bool hit_car = car_range && *car_range < range;
       if (hit_car) range = *car_range;
       if (!(range < 60.0)) continue;
       const Eigen::Vector3d p = range * d;
-      const Eigen::Vector3d world = sweep.origin + p;
+      const Eigen::Vector3d world = origin + p;
       const bool stripe = !hit_car && std::abs(world.y() - 1.5) < 0.075;
       sweep.scan.points_lidar.push_back(p.cast<float>());
       sweep.scan.intensity.push_back(stripe ? 0.9F : 0.2F);
@@ -73,39 +73,54 @@ Sweep SimulateSweep(double t_s) {
   return sweep;
 }
 
-TEST(FreeSpaceFilter, RemovesAFollowingCarsTrailAndKeepsTheRoadAndItsMarking) {
-  const FreeSpaceOptions options;
+// The sweeps' beams and their points in the world, with which hit the car.
+struct SweptRoad {
   std::vector<SweepBeams> beams;
   std::vector<Eigen::Vector3f> points;
   std::vector<bool> is_car;
   std::vector<bool> is_stripe;
-  for (int k = 0; k < 40; ++k) {
-    const Sweep sweep = SimulateSweep(0.1 * k);
-    const Eigen::Vector3d origin = sweep.origin;
+};
+
+SweptRoad DriveWithCar(int sweeps, const std::function<Box(const Eigen::Vector3d&)>& car_at,
+                   const FreeSpaceOptions& options) {
+  SweptRoad drive;
+  for (int k = 0; k < sweeps; ++k) {
+    const Eigen::Vector3d origin(kSpeed * 0.1 * k, 0.0, kHeight);
+    const Sweep sweep = SimulateSweep(origin, car_at(origin));
     const auto pose_at = [&](double) {
       Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
       T.translation() = origin;
       return T;
     };
-    beams.emplace_back(sweep.scan, std::vector<bool>(sweep.scan.size(), true), options, pose_at);
+    drive.beams.emplace_back(sweep.scan, std::vector<bool>(sweep.scan.size(), true), options,
+                             pose_at);
     for (std::size_t i = 0; i < sweep.scan.size(); ++i) {
-      points.push_back((origin + sweep.scan.points_lidar[i].cast<double>()).cast<float>());
-      is_car.push_back(sweep.is_car[i]);
-      is_stripe.push_back(sweep.scan.intensity[i] > 0.5F);
+      drive.points.push_back((origin + sweep.scan.points_lidar[i].cast<double>()).cast<float>());
+      drive.is_car.push_back(sweep.is_car[i]);
+      drive.is_stripe.push_back(sweep.scan.intensity[i] > 0.5F);
     }
   }
-  std::vector<bool> keep(points.size(), true);
-  const FreeSpaceStats stats = FindTransientPoints(points, beams, options, 60.0, &keep);
+  return drive;
+}
+
+TEST(FreeSpaceFilter, RemovesAFollowingCarsTrailAndKeepsTheRoadAndItsMarking) {
+  const FreeSpaceOptions options;
+  const SweptRoad drive = DriveWithCar(40, [](const Eigen::Vector3d& origin) {
+    const double car_x = origin.x() - kFollowM;
+    return Box{{car_x - 2.0, -0.9, 0.3}, {car_x + 2.0, 0.9, 1.5}};
+  }, options);
+  std::vector<bool> keep(drive.points.size(), true);
+  const FreeSpaceStats stats = FindTransientPoints(drive.points, drive.beams, options, 60.0, &keep);
   std::size_t car = 0, car_kept = 0, road = 0, road_removed = 0, stripe = 0, stripe_kept = 0;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    if (is_car[i]) {
+  for (std::size_t i = 0; i < drive.points.size(); ++i) {
+    if (drive.is_car[i]) {
       ++car;
       car_kept += keep[i];
     } else {
       ++road;
       road_removed += !keep[i];
     }
-    if (is_stripe[i]) {
+    if (drive.is_stripe[i]) {
       ++stripe;
       stripe_kept += keep[i];
     }
@@ -121,48 +136,16 @@ TEST(FreeSpaceFilter, RemovesAFollowingCarsTrailAndKeepsTheRoadAndItsMarking) {
 }
 
 TEST(FreeSpaceFilter, KeepsAParkedCar) {
-  // The same sweeps, but the car stands still at x = -5: every sweep sees it where it is.
+  // The car stands still beside the path: every sweep sees it where it is.
   const FreeSpaceOptions options;
-  const Box parked{{-7.0, -3.5, 0.3}, {-3.0, -1.7, 1.5}};
-  std::vector<SweepBeams> beams;
-  std::vector<Eigen::Vector3f> points;
-  std::vector<bool> is_car;
-  for (int k = 0; k < 30; ++k) {
-    const Eigen::Vector3d origin(kSpeed * 0.1 * k, 0.0, kHeight);
-    LidarScan scan;
-    std::vector<bool> car_flags;
-    for (int ring = 0; ring < 40; ++ring) {
-      const double elevation = (-24.0 + 0.6 * ring) * M_PI / 180.0;
-      for (double azimuth_deg = 90.0; azimuth_deg <= 270.0; azimuth_deg += 0.2) {
-        const double azimuth = azimuth_deg * M_PI / 180.0;
-        const Eigen::Vector3d d(std::cos(elevation) * std::cos(azimuth),
-                                std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
-        double range = d.z() < 0 ? -kHeight / d.z() : std::numeric_limits<double>::infinity();
-        const std::optional<double> hit = HitBox(origin, d, parked);
-        const bool on_car = hit && *hit < range;
-        if (on_car) range = *hit;
-        if (!(range < 60.0)) continue;
-        scan.points_lidar.push_back((range * d).cast<float>());
-        scan.intensity.push_back(0.2F);
-        car_flags.push_back(on_car);
-      }
-    }
-    const auto pose_at = [&](double) {
-      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-      T.translation() = origin;
-      return T;
-    };
-    beams.emplace_back(scan, std::vector<bool>(scan.size(), true), options, pose_at);
-    for (std::size_t i = 0; i < scan.size(); ++i) {
-      points.push_back((origin + scan.points_lidar[i].cast<double>()).cast<float>());
-      is_car.push_back(car_flags[i]);
-    }
-  }
-  std::vector<bool> keep(points.size(), true);
-  FindTransientPoints(points, beams, options, 60.0, &keep);
+  const SweptRoad drive = DriveWithCar(30, [](const Eigen::Vector3d&) {
+    return Box{{-7.0, -3.5, 0.3}, {-3.0, -1.7, 1.5}};
+  }, options);
+  std::vector<bool> keep(drive.points.size(), true);
+  FindTransientPoints(drive.points, drive.beams, options, 60.0, &keep);
   std::size_t car = 0, car_kept = 0;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    if (!is_car[i]) continue;
+  for (std::size_t i = 0; i < drive.points.size(); ++i) {
+    if (!drive.is_car[i]) continue;
     ++car;
     car_kept += keep[i];
   }
