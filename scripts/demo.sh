@@ -9,10 +9,11 @@ build_dir=${BUILD_DIR:-$root/build}
 out=${DEMO_OUT:-$root/out/demo}
 
 "$root/scripts/build.sh"
-rm -rf "$out"
 mkdir -p "$out"
+# --overwrite: a demo run again replaces the drive the last one simulated (only roadcalib's own
+# files are replaced; docs/output-rule.md).
 "$build_dir/roadcalib" simulate --scene "$root/assets/scenes/straight_crosswalk.yaml" \
-  --out "$out/drive"
+  --out "$out/drive" --overwrite
 status=0
 "$build_dir/roadcalib" calibrate "$out/drive" --out "$out/calibration" || status=$?
 echo

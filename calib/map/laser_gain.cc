@@ -131,7 +131,9 @@ LaserGainStats NormaliseLaserGains(const LaserGainOptions& options,
     // The gains' median is 1: the lasers agree with each other, their LiDAR's scale unchanged.
     const double scale = all.empty() ? 1.0 : Median(all);
     stats.normalised = all.size();
-    for (double& g : next) g = g == 1.0 ? 1.0 : g / scale;
+    for (double& g : next) {
+      g = g == 1.0 ? 1.0 : std::clamp(g / scale, 1.0 / options.max_gain, options.max_gain);
+    }
     gain = std::move(next);
     if (iteration + 1 == kIterations && !all.empty()) {
       std::sort(all.begin(), all.end());

@@ -22,7 +22,11 @@ struct LaserGainOptions {
   double path_band_m = 5.0;  // points this close (3D) to the path are the road sample
   double cell_m = 0.25;      // lasers are compared where they saw the same cell of this size
   int min_cells = 20;        // lasers seen in fewer shared cells keep their intensities
-  bool Check() const { return path_band_m > 0 && cell_m > 0 && min_cells >= 1; }
+  // Gains are kept within 1/max_gain..max_gain: a far laser meets the road at grazing incidence
+  // and returns little, and a large gain lifts its noise and whatever else it sees (walls,
+  // trees) above the paint of the near lasers once the LiDAR's range is normalised.
+  double max_gain = 1.5;
+  bool Check() const { return path_band_m > 0 && cell_m > 0 && min_cells >= 1 && max_gain >= 1; }
 };
 
 struct LaserGainStats {

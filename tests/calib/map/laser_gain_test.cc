@@ -29,7 +29,7 @@ TEST(LaserGain, RemovesAPerLaserGainPatternAndKeepsTheMarking) {
   std::vector<float> intensity;
   std::vector<bool> stripe;
   for (std::uint16_t l = 0; l < 16; ++l) {
-    const float gain = 0.5F + 0.1F * static_cast<float>(l % 7);
+    const float gain = 0.75F + 0.08F * static_cast<float>(l % 7);
     const float offset = 0.02F * static_cast<float>(l % 5);
     for (int i = 0; i < 2000; ++i) {
       const Eigen::Vector3f p(along(random), across(random), 0.0F);
