@@ -122,24 +122,30 @@ LaserGainStats NormaliseLaserGains(const LaserGainOptions& options,
       a = b;
     }
     std::vector<double> next(laser_index.size(), 1.0);
+    std::vector<bool> measured(laser_index.size(), false);
     std::vector<float> all;
     for (std::size_t l = 0; l < ratios.size(); ++l) {
       if (ratios[l].size() < static_cast<std::size_t>(options.min_cells)) continue;
+      measured[l] = true;
       next[l] = Median(std::move(ratios[l]));
       all.push_back(static_cast<float>(next[l]));
     }
     // The gains' median is 1: the lasers agree with each other, their LiDAR's scale unchanged.
     const double scale = all.empty() ? 1.0 : Median(all);
     stats.normalised = all.size();
-    for (double& g : next) {
-      g = g == 1.0 ? 1.0 : std::clamp(g / scale, 1.0 / options.max_gain, options.max_gain);
+    for (std::size_t l = 0; l < next.size(); ++l) {
+      if (measured[l]) next[l] = std::clamp(next[l] / scale, 1.0 / options.max_gain, options.max_gain);
+    }
+    if (iteration + 1 == kIterations && !all.empty()) {  // the gains as applied
+      std::vector<double> applied;
+      for (std::size_t l = 0; l < next.size(); ++l) {
+        if (measured[l]) applied.push_back(next[l]);
+      }
+      std::sort(applied.begin(), applied.end());
+      stats.gain_low = applied[applied.size() * 5 / 100];
+      stats.gain_high = applied[applied.size() * 95 / 100];
     }
     gain = std::move(next);
-    if (iteration + 1 == kIterations && !all.empty()) {
-      std::sort(all.begin(), all.end());
-      stats.gain_low = all[all.size() * 5 / 100] / scale;
-      stats.gain_high = all[all.size() * 95 / 100] / scale;
-    }
   }
   for (std::size_t i = 0; i < points_world.size(); ++i) {
     (*intensity)[i] = static_cast<float>(gain[laser_index[key(i)]] * (*intensity)[i]);
