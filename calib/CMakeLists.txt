@@ -10,6 +10,7 @@ roadcalib_add_library(roadcalib_calib SOURCES
   cost/edge_alignment_cost.cc
   cost/nid_cost.cc
   cost/plane_fitting_cost.cc
+  cost/geometry_alignment_cost.cc
   io/drive.cc
   io/drive_summary.cc
   io/extrinsic_file.cc
@@ -31,6 +32,7 @@ roadcalib_add_library(roadcalib_calib SOURCES
   map/local_map.cc
   map/plane_fit.cc
   map/road_points.cc
+  map/disc_index.cc
   map/surface_discs.cc
   optim/extrinsic_perturbation.cc
   optim/minimizer.cc
@@ -41,6 +43,7 @@ roadcalib_add_library(roadcalib_calib SOURCES
   stereo/road_profile.cc
   stereo/stereo_analysis.cc
   stereo/stereo_drawing.cc
+  stereo/stereo_points.cc
   stereo/vanishing_point.cc
 )
 target_link_libraries(roadcalib_calib

@@ -110,6 +110,11 @@ nlohmann::json OptionsJson(const CalibrationOptions& o, const std::string& confi
            {{"use_edge", o.costs.use_edge},
             {"use_nid", o.costs.use_nid},
             {"use_plane", o.costs.use_plane},
+            {"use_geometry", o.costs.use_geometry},
+            {"k_geometry", o.costs.k_geometry},
+            {"geometry_truncation_m", o.costs.geometry.truncation_m},
+            {"geometry_max_depth_m", o.costs.geometry.points.max_depth_m},
+            {"geometry_max_height_m", o.costs.geometry.points.max_height_m},
             {"k_edge", o.costs.k_edge},
             {"k_nid", o.costs.k_nid},
             {"k_plane", o.costs.k_plane},
@@ -143,6 +148,7 @@ nlohmann::json OptionsJson(const CalibrationOptions& o, const std::string& confi
             {"keep_marking_relief", o.map.discs.keep_marking_relief},
             {"stretch_road_intensity", o.stretch_road_intensity},
             {"remove_moving_objects", o.map.free_space.enabled},
+            {"moving_seen_span_s", o.map.free_space.max_seen_span_s},
             {"normalise_laser_gains", o.map.laser_gain.enabled},
             {"intensity_radius_m", o.map.intensity_radius_m}}},
           {"sweep",
@@ -245,6 +251,14 @@ CalibrationOptions ReadOptions(const nlohmann::json& c, const Reader& r) {
     o.costs.k_edge = r.GetOr<double>(k, "k_edge", o.costs.k_edge);
     o.costs.k_nid = r.GetOr<double>(k, "k_nid", o.costs.k_nid);
     o.costs.k_plane = r.GetOr<double>(k, "k_plane", o.costs.k_plane);
+    o.costs.use_geometry = r.GetOr<bool>(k, "use_geometry", o.costs.use_geometry);
+    o.costs.k_geometry = r.GetOr<double>(k, "k_geometry", o.costs.k_geometry);
+    o.costs.geometry.truncation_m =
+        r.GetOr<double>(k, "geometry_truncation_m", o.costs.geometry.truncation_m);
+    o.costs.geometry.points.max_depth_m =
+        r.GetOr<double>(k, "geometry_max_depth_m", o.costs.geometry.points.max_depth_m);
+    o.costs.geometry.points.max_height_m =
+        r.GetOr<double>(k, "geometry_max_height_m", o.costs.geometry.points.max_height_m);
     o.costs.edge.border_px = r.GetOr<int>(k, "edge_border_px", o.costs.edge.border_px);
     o.costs.edge.normalise = r.GetOr<bool>(k, "edge_normalise", o.costs.edge.normalise);
     o.costs.edge.camera_marking_edges =
@@ -306,6 +320,8 @@ CalibrationOptions ReadOptions(const nlohmann::json& c, const Reader& r) {
         r.GetOr<bool>(k, "keep_marking_relief", o.map.discs.keep_marking_relief);
     o.stretch_road_intensity = r.GetOr<bool>(k, "stretch_road_intensity", o.stretch_road_intensity);
     o.map.free_space.enabled = r.GetOr<bool>(k, "remove_moving_objects", o.map.free_space.enabled);
+    o.map.free_space.max_seen_span_s =
+        r.GetOr<double>(k, "moving_seen_span_s", o.map.free_space.max_seen_span_s);
     o.map.laser_gain.enabled = r.GetOr<bool>(k, "normalise_laser_gains", o.map.laser_gain.enabled);
     o.map.intensity_radius_m = r.GetOr<double>(k, "intensity_radius_m", o.map.intensity_radius_m);
   }

@@ -10,6 +10,7 @@
 
 #include "calib/map/local_map.h"
 #include "calib/map/road_points.h"
+#include "calib/stereo/stereo_points.h"
 #include "render/visibility.h"
 
 namespace roadcalib {
@@ -73,6 +74,10 @@ CalibrationProblem::CalibrationProblem(const Drive& drive, const CalibrationOpti
     if (analysis.plane.found) {
       image.plane = RoadPlaneModel{analysis.plane.normal, analysis.plane.distance_m};
     }
+    if (options.costs.use_geometry) {
+      image.stereo_points_cam = TriangulateStereoPoints(stereo.disparity, drive.stereo,
+                                                        analysis.plane, options.costs.geometry.points);
+    }
     images_.push_back(std::move(image));
     times.push_back(frame->timestamp_s);
     frames_.push_back(frame->frame_index);
@@ -84,6 +89,11 @@ CalibrationProblem::CalibrationProblem(const Drive& drive, const CalibrationOpti
   start = Clock::now();
   const LocalMap map = BuildLocalMap(drive, times, options.map, progress);
   map_points_ = map.points.size();
+  if (options.costs.use_geometry) {
+    ReportProgress(progress, "indexing the map's surface", 0, 1);
+    disc_index_ = std::make_unique<DiscIndex>(map.points, options.costs.geometry.map);
+    ReportProgress(progress, "indexing the map's surface", 1, 1);
+  }
   marking_relief_m_per_intensity_ = map.surface.relief_m_per_intensity;
   timings_.push_back({"local map", Seconds(start)});
   start = Clock::now();
@@ -109,7 +119,7 @@ CalibrationObjective::CalibrationObjective(const CalibrationProblem& problem,
                                            const CostOptions& costs, const PyramidLevel& level,
                                            const CalibrationOptions& options,
                                            std::vector<std::size_t> image_indices)
-    : problem_(&problem), options_(&options), cost_(costs, problem.road_voxels_world()),
+    : problem_(&problem), options_(&options), cost_(costs, problem.road_voxels_world(), problem.disc_index()),
       renders_(costs.use_edge || costs.use_nid) {
   if (!problem.usable()) throw std::invalid_argument("CalibrationObjective: " + problem.failure());
   if (image_indices.empty()) {

@@ -43,6 +43,8 @@ class CalibrationProblem {
   const PointMap& road_map() const { return road_map_; }
   const std::vector<Eigen::Vector3f>& road_voxels_world() const { return road_voxels_world_; }
   const DiscRaycaster& raycaster() const { return *raycaster_; }
+  // The whole map's surface for the geometry cost; null unless the options use it.
+  const DiscIndex* disc_index() const { return disc_index_.get(); }
   const std::vector<StageTiming>& timings() const { return timings_; }
 
  private:
@@ -57,6 +59,7 @@ class CalibrationProblem {
   std::vector<Eigen::Vector3f> road_voxels_world_;
   std::unique_ptr<EmbreeDevice> device_;
   std::unique_ptr<DiscRaycaster> raycaster_;
+  std::unique_ptr<DiscIndex> disc_index_;
   std::vector<StageTiming> timings_;
 };
 

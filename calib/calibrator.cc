@@ -346,7 +346,7 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
   if (options.plane_first && options.costs.use_plane) {
     // Height, roll and pitch against the stereo road plane (eq. 10) alone; x, y, yaw stay fixed.
     CostOptions plane_only = options.costs;
-    plane_only.use_edge = plane_only.use_nid = false;
+    plane_only.use_edge = plane_only.use_nid = plane_only.use_geometry = false;
     CalibrationObjective plane_objective(problem, plane_only, options.schedule.front(), options);
     MinimizerOptions minimizer = options.minimizer;
     minimizer.max_evaluations = options.plane_first_evaluations;

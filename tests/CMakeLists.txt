@@ -67,11 +67,11 @@ target_link_libraries(roadcalib_sim_cost_fixture PUBLIC roadcalib_sim_test_drive
 
 roadcalib_add_test_program(calib_cost_tests
   SOURCES calib/cost/cost_terms_test.cc calib/cost/synthetic_view_cost_test.cc
-    calib/cost/marking_edges_test.cc
+    calib/cost/marking_edges_test.cc calib/cost/geometry_alignment_test.cc
   LIBRARIES roadcalib_sim_cost_fixture roadcalib_synthetic_map)
 
 roadcalib_add_test_program(calibrator_tests
-  SOURCES calib/calibrator_test.cc calib/calibration_objective_test.cc
+  SOURCES calib/calibrator_test.cc calib/calibration_objective_test.cc calib/real_road_cost_test.cc
   LIBRARIES roadcalib_sim_test_drives)
 
 roadcalib_add_test_program(calib_optim_tests

@@ -14,12 +14,14 @@ CostOptions CostOptions::Paper() {
   options.edge.normalise = false;
   options.edge.edges = EdgeAlignmentOptions::Edges::kCanny;
   options.plane.form = PlaneFittingOptions::Form::kPaperSignedSum;
+  options.use_geometry = false;  // not the paper's
   return options;
 }
 
 bool CostOptions::Check() const {
-  return (use_edge || use_nid || use_plane) && k_edge >= 0 && k_nid >= 0 && k_plane >= 0 &&
-         edge.Check() && nid.Check() && plane.Check();
+  return (use_edge || use_nid || use_plane || use_geometry) && k_edge >= 0 && k_nid >= 0 &&
+         k_plane >= 0 && k_geometry >= 0 && edge.Check() && nid.Check() && plane.Check() &&
+         geometry.Check();
 }
 
 const TermValue* CostBreakdown::Find(const std::string& name) const {
@@ -30,12 +32,20 @@ const TermValue* CostBreakdown::Find(const std::string& name) const {
 }
 
 CostFunction::CostFunction(const CostOptions& options,
-                           const std::vector<Eigen::Vector3f>& road_voxels_world) {
+                           const std::vector<Eigen::Vector3f>& road_voxels_world,
+                           const DiscIndex* disc_index) {
   if (!options.Check()) throw std::invalid_argument("CostFunction: invalid options");
   if (options.use_edge) AddTerm(std::make_unique<EdgeAlignmentCost>(options.edge), options.k_edge);
   if (options.use_nid) AddTerm(std::make_unique<NidCost>(options.nid), options.k_nid);
   if (options.use_plane) {
     AddTerm(std::make_unique<PlaneFittingCost>(road_voxels_world, options.plane), options.k_plane);
+  }
+  if (options.use_geometry) {
+    if (disc_index == nullptr) {
+      throw std::invalid_argument("CostFunction: the geometry cost needs the map's disc index");
+    }
+    AddTerm(std::make_unique<GeometryAlignmentCost>(*disc_index, options.geometry),
+            options.k_geometry);
   }
 }
 

@@ -1,4 +1,5 @@
 // The calibration's objective, the paper's eq. 11: f_sum = k1 f_edge + k2 f_NID + k3 f_plane,
+// plus, beyond the paper, k4 f_geometry (stereo's points on the LiDAR map's surface),
 // each term averaged over the selected images (so that the weights do not depend on how many are
 // chosen). Terms can be switched off, and any CostTerm can be added with its weight.
 #pragma once
@@ -11,6 +12,7 @@
 #include "calib/cost/edge_alignment_cost.h"
 #include "calib/cost/nid_cost.h"
 #include "calib/cost/plane_fitting_cost.h"
+#include "calib/cost/geometry_alignment_cost.h"
 
 namespace roadcalib {
 
@@ -18,21 +20,29 @@ struct CostOptions {
   bool use_edge = true;
   bool use_nid = true;
   bool use_plane = true;
+  bool use_geometry = true;  // beyond the paper: geometry_alignment_cost.h
   // Default weights, chosen so that edge and NID move f_sum by about 1 per typical misalignment
   // near the optimum: edge in level pixels (about 1 px), NID (about 0.01). The plane term (in
   // metres, Huber) weighs a tenth of that. It constrains only height, pitch and roll, which the
   // image terms already fix well, and the stereo plane of a single image is off by up to 0.4 cm
   // and 0.06 degree on the simulated drive; the calibrator's plane-first stage uses it alone to
-  // start. The paper's weights suit its raw forms: CostOptions::Paper().
+  // start. The paper's weights suit its raw forms: CostOptions::Paper(). The geometry term (0..1,
+  // a point's truncated squared distance over tau^2) rises by 0.01-0.03 per 10 cm across the
+  // road or half a degree of heading on drive 0013 and on the simulated drive, and by 0.1-0.3 per
+  // 10 cm in height; at 300 that is about 3-9 and 30-90: it leads where the image terms see
+  // nothing (a real road's worn paint), and the image terms still shape its minimum where they do.
   double k_edge = 1.0;
   double k_nid = 100.0;
   double k_plane = 10.0;
+  double k_geometry = 300.0;
   EdgeAlignmentOptions edge;
   NidOptions nid;
   PlaneFittingOptions plane;
+  GeometryAlignmentOptions geometry;
 
   static CostOptions Default() { return {}; }
-  // The paper's k = (2.0, 500.0, 0.1) with its raw edge sum and signed plane sum.
+  // The paper's k = (2.0, 500.0, 0.1) with its raw edge sum and signed plane sum, and its three
+  // costs only.
   static CostOptions Paper();
   bool Check() const;
 };
@@ -52,8 +62,10 @@ struct CostBreakdown {
 
 class CostFunction {
  public:
-  // road_voxels_world: the plane cost's points (they must outlive the function).
-  CostFunction(const CostOptions& options, const std::vector<Eigen::Vector3f>& road_voxels_world);
+  // road_voxels_world: the plane cost's points; disc_index: the geometry cost's map (needed when
+  // it is used). Both must outlive the function.
+  CostFunction(const CostOptions& options, const std::vector<Eigen::Vector3f>& road_voxels_world,
+               const DiscIndex* disc_index = nullptr);
   // A further cost, without touching the others.
   void AddTerm(std::unique_ptr<CostTerm> term, double weight);
 

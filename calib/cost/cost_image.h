@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <opencv2/core/mat.hpp>
 #include <optional>
+#include <vector>
 
 #include "render/camera/pinhole_camera.h"
 
@@ -22,6 +23,9 @@ struct CostImage {
   cv::Mat grey;       // CV_8U, camera size
   cv::Mat road_mask;  // CV_8U, camera size, 255 on road (stereo road detection)
   std::optional<RoadPlaneModel> plane;  // from stereo; none: the plane cost skips the image
+  // The scene as stereo triangulates it, frame `cam` (TriangulateStereoPoints); empty: the
+  // geometry cost skips the image.
+  std::vector<Eigen::Vector3f> stereo_points_cam;
 };
 
 struct CostLevelOptions {

@@ -117,15 +117,24 @@ FreeSpaceStats FindTransientPoints(const std::vector<Eigen::Vector3f>& points_wo
       const Eigen::Vector3f centroid = sum[v] / static_cast<float>(count[v]);
       int through = 0;
       int there = 0;
+      double first_there_s = 0.0;
+      double last_there_s = 0.0;
       for (const SweepBeams& sweep : sweeps) {
         if ((centroid - sweep.origin_world()).squaredNorm() > reach2) continue;
         switch (sweep.LookAt(centroid, options)) {
           case SweepBeams::Look::kSeenThrough: ++through; break;
-          case SweepBeams::Look::kSeenThere: ++there; break;
+          case SweepBeams::Look::kSeenThere:
+            first_there_s = there == 0 ? sweep.time_s() : std::min(first_there_s, sweep.time_s());
+            last_there_s = there == 0 ? sweep.time_s() : std::max(last_there_s, sweep.time_s());
+            ++there;
+            break;
           default: break;
         }
       }
-      transient[v] = through >= options.min_free_votes && through >= there ? 1 : 0;
+      transient[v] = through >= options.min_free_votes && through >= there &&
+                             last_there_s - first_there_s <= options.max_seen_span_s
+                         ? 1
+                         : 0;
     }
     const std::size_t finished = done += range.size();
     ReportProgress(progress, "removing moving objects", finished, sum.size());

@@ -84,7 +84,7 @@ WorldPoints AccumulateScan(const Drive& drive, const ScanRecord& record,
                                   trajectory.EndTime());
       return trajectory.T_world_vehicle(t) * T_vehicle_lidar;
     };
-    out.beams = SweepBeams(scan, kept, options.free_space, T_world_lidar_at);
+    out.beams = SweepBeams(scan, kept, options.free_space, T_world_lidar_at, record.timestamp_s);
   }
   return out;
 }

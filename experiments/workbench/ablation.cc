@@ -103,11 +103,12 @@ ExperimentOutput RunStudy(const ExperimentInput& input, const Study& study) {
 }
 
 Variant WithCosts(const std::string& name, const CalibrationOptions& base, bool edge, bool nid,
-                  bool plane) {
+                  bool plane, bool geometry) {
   Variant variant{name, base};
   variant.options.costs.use_edge = edge;
   variant.options.costs.use_nid = nid;
   variant.options.costs.use_plane = plane;
+  variant.options.costs.use_geometry = geometry;
   return variant;
 }
 
@@ -122,26 +123,30 @@ Study CostStudy(const ExperimentInput& input) {
   const CalibrationOptions base = BaseOptions(input);
   Study study{"ablation_costs",
               "Ablation: costs, their forms and weights",
-              "Each cost of f_sum (eq. 11) alone and in pairs, the paper's raw edge sum and "
+              "Each cost of f_sum (eq. 11, with the geometry term beyond the paper) alone and "
+              "in pairs, the paper's three without geometry, the paper's raw edge sum and "
               "signed plane sum with its weights k = (2, 500, 0.1) (CostOptions::Paper), and "
               "each default weight divided and multiplied by 5.",
               base,
               {}};
   study.variants = {
-      WithCosts("all (default)", base, true, true, true),
-      WithCosts("edge", base, true, false, false),
-      WithCosts("NID", base, false, true, false),
-      WithCosts("plane", base, false, false, true),
-      WithCosts("edge+NID", base, true, true, false),
-      WithCosts("edge+plane", base, true, false, true),
-      WithCosts("NID+plane", base, false, true, true),
+      WithCosts("all (default)", base, true, true, true, true),
+      WithCosts("edge", base, true, false, false, false),
+      WithCosts("NID", base, false, true, false, false),
+      WithCosts("plane", base, false, false, true, false),
+      WithCosts("geometry", base, false, false, false, true),
+      WithCosts("edge+NID", base, true, true, false, false),
+      WithCosts("edge+plane", base, true, false, true, false),
+      WithCosts("NID+plane", base, false, true, true, false),
+      WithCosts("edge+NID+plane (the paper)", base, true, true, true, false),
   };
   Variant paper{"paper forms", base};
   paper.options.costs = CostOptions::Paper();
   study.variants.push_back(paper);
   for (const auto& [label, k] : {std::pair{"k_edge", &CostOptions::k_edge},
                                  std::pair{"k_nid", &CostOptions::k_nid},
-                                 std::pair{"k_plane", &CostOptions::k_plane}}) {
+                                 std::pair{"k_plane", &CostOptions::k_plane},
+                                 std::pair{"k_geometry", &CostOptions::k_geometry}}) {
     study.variants.push_back(WithWeight(std::string(label) + " /5", base, k, 0.2));
     study.variants.push_back(WithWeight(std::string(label) + " x5", base, k, 5.0));
   }

@@ -105,7 +105,7 @@ TEST(Calibrator, StartedAtTheTruthItStaysNearIt) {
   ASSERT_EQ(result.sweeps.size(), 6u);
   for (const CostSweep& sweep : result.sweeps) {
     ASSERT_EQ(sweep.offsets.size(), 7u);
-    EXPECT_EQ(sweep.names.size(), 3u);
+    EXPECT_EQ(sweep.names.size(), 4u);  // edge, NID, plane, geometry
     if (sweep.axis == 0) continue;
     const auto lowest = std::min_element(sweep.total.begin(), sweep.total.end());
     EXPECT_LE(std::abs(sweep.offsets[static_cast<std::size_t>(lowest - sweep.total.begin())]),

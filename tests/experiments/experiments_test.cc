@@ -247,8 +247,9 @@ TEST(Experiments, StereoWithoutThePartnerDriveIsRefused) {
 }
 
 TEST(Experiments, CostAblationQuick) {
-  // all, 3 alone, 3 pairs, paper forms, 3 weights x 2; one run each.
-  ExpectSaneRuns(RunQuick("ablation-costs", "experiment_ablation_costs"), 14, 14);
+  // all, 4 alone, 3 pairs of the paper's, the paper's three, paper forms, 4 weights x 2; one run
+  // each.
+  ExpectSaneRuns(RunQuick("ablation-costs", "experiment_ablation_costs"), 18, 18);
 }
 
 TEST(Experiments, OptimiserAblationQuick) {

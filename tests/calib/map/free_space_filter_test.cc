@@ -6,6 +6,7 @@
 #include <functional>
 #include <limits>
 #include <optional>
+#include <utility>
 
 namespace roadcalib {
 namespace {
@@ -43,24 +44,52 @@ std::optional<double> HitBox(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
 struct Sweep {
   LidarScan scan;                // LiDAR frame (= world orientation, origin at the LiDAR)
   Eigen::Vector3d origin;        // LiDAR position in the world
-  std::vector<bool> is_car;      // which returns hit the car
+  std::vector<bool> is_car;      // which returns hit the car (or the fence)
 };
 
-// One sweep from `origin`: each beam's return is the nearer of the road and the car.
-Sweep SimulateSweep(const Eigen::Vector3d& origin, const Box& car) {
+// A mesh fence beside the path (the plane y = kFenceY, 0.2-2 m high): it stops a beam with
+// this probability, the same in every sweep, and lets the others through to the ground behind.
+constexpr double kFenceY = -4.0;
+constexpr int kFenceStopPercent = 40;
+
+bool FenceStops(int ring, int column, int sweep) {
+  const unsigned hash = static_cast<unsigned>(ring * 73856093) ^
+                        static_cast<unsigned>(column * 19349663) ^
+                        static_cast<unsigned>(sweep * 83492791);
+  return static_cast<int>((hash * 2654435761U) >> 16) % 100 < kFenceStopPercent;
+}
+
+std::optional<double> HitFence(const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
+  if (d.y() >= -1e-9) return std::nullopt;
+  const double t = (kFenceY - o.y()) / d.y();
+  const Eigen::Vector3d p = o + t * d;
+  if (p.z() < 0.2 || p.z() > 2.0) return std::nullopt;
+  return t;
+}
+
+// One sweep from `origin`: each beam's return is the nearest of the road, the car and (when
+// there is one) the fence, where the fence stops it.
+Sweep SimulateSweep(const Eigen::Vector3d& origin, const Box& car, bool fence = false,
+                    int sweep_index = 0) {
   Sweep sweep;
   sweep.origin = origin;
   for (int ring = 0; ring < 40; ++ring) {
     const double elevation = (-24.0 + 0.6 * ring) * M_PI / 180.0;
-    for (double azimuth_deg = 90.0; azimuth_deg <= 270.0; azimuth_deg += 0.2) {
+    for (int column = 0; column <= 900; ++column) {
+      const double azimuth_deg = 90.0 + 0.2 * column;
       const double azimuth = azimuth_deg * M_PI / 180.0;
       const Eigen::Vector3d d(std::cos(elevation) * std::cos(azimuth),
                               std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
       double range = std::numeric_limits<double>::infinity();
       if (d.z() < 0) range = -kHeight / d.z();
       const std::optional<double> car_range = HitBox(origin, d, car);
-      const bool hit_car = car_range && *car_range < range;
+      bool hit_car = car_range && *car_range < range;
       if (hit_car) range = *car_range;
+      const std::optional<double> fence_range = fence ? HitFence(origin, d) : std::nullopt;
+      if (fence_range && *fence_range < range && FenceStops(ring, column, sweep_index)) {
+        range = *fence_range;
+        hit_car = true;
+      }
       if (!(range < 60.0)) continue;
       const Eigen::Vector3d p = range * d;
       const Eigen::Vector3d world = origin + p;
@@ -82,18 +111,18 @@ struct SweptRoad {
 };
 
 SweptRoad DriveWithCar(int sweeps, const std::function<Box(const Eigen::Vector3d&)>& car_at,
-                   const FreeSpaceOptions& options) {
+                       const FreeSpaceOptions& options, bool fence = false) {
   SweptRoad drive;
   for (int k = 0; k < sweeps; ++k) {
     const Eigen::Vector3d origin(kSpeed * 0.1 * k, 0.0, kHeight);
-    const Sweep sweep = SimulateSweep(origin, car_at(origin));
+    const Sweep sweep = SimulateSweep(origin, car_at(origin), fence, k);
     const auto pose_at = [&](double) {
       Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
       T.translation() = origin;
       return T;
     };
     drive.beams.emplace_back(sweep.scan, std::vector<bool>(sweep.scan.size(), true), options,
-                             pose_at);
+                             pose_at, 0.1 * k);
     for (std::size_t i = 0; i < sweep.scan.size(); ++i) {
       drive.points.push_back((origin + sweep.scan.points_lidar[i].cast<double>()).cast<float>());
       drive.is_car.push_back(sweep.is_car[i]);
@@ -135,23 +164,44 @@ TEST(FreeSpaceFilter, RemovesAFollowingCarsTrailAndKeepsTheRoadAndItsMarking) {
   EXPECT_EQ(stats.points_removed, car - car_kept);
 }
 
+// How many of the points that hit the car (or the fence) the filter keeps, of how many.
+std::pair<std::size_t, std::size_t> ObjectPointsKept(const SweptRoad& drive,
+                                                     const FreeSpaceOptions& options) {
+  std::vector<bool> keep(drive.points.size(), true);
+  FindTransientPoints(drive.points, drive.beams, options, 60.0, &keep);
+  std::size_t object = 0, kept = 0;
+  for (std::size_t i = 0; i < drive.points.size(); ++i) {
+    if (!drive.is_car[i]) continue;
+    ++object;
+    kept += keep[i];
+  }
+  return {kept, object};
+}
+
 TEST(FreeSpaceFilter, KeepsAParkedCar) {
   // The car stands still beside the path: every sweep sees it where it is.
   const FreeSpaceOptions options;
   const SweptRoad drive = DriveWithCar(30, [](const Eigen::Vector3d&) {
     return Box{{-7.0, -3.5, 0.3}, {-3.0, -1.7, 1.5}};
   }, options);
-  std::vector<bool> keep(drive.points.size(), true);
-  FindTransientPoints(drive.points, drive.beams, options, 60.0, &keep);
-  std::size_t car = 0, car_kept = 0;
-  for (std::size_t i = 0; i < drive.points.size(); ++i) {
-    if (!drive.is_car[i]) continue;
-    ++car;
-    car_kept += keep[i];
-  }
+  const auto [car_kept, car] = ObjectPointsKept(drive, options);
   ASSERT_GT(car, 1000u);
   // Only its lower edge, under which beams pass to the road behind it, may go.
   EXPECT_GT(car_kept, 0.8 * car) << car_kept << " of " << car << " parked-car points kept";
+}
+
+TEST(FreeSpaceFilter, KeepsAMeshFenceThatLetsSomeBeamsThrough) {
+  // The fence stops 40 % of the beams that reach it in every sweep: seen through often, but seen
+  // there over all the seconds it is in range, unlike a moving car. It is static structure that
+  // the camera sees too. What may go: voxels that only one or two sweeps close together happened
+  // to see there (the rule without the time span kept 35 % of the fence, this one 77 %).
+  const FreeSpaceOptions options;
+  const SweptRoad drive = DriveWithCar(30, [](const Eigen::Vector3d&) {
+    return Box{{1000.0, 1000.0, 1000.0}, {1001.0, 1001.0, 1001.0}};  // no car
+  }, options, /*fence=*/true);
+  const auto [fence_kept, fence] = ObjectPointsKept(drive, options);
+  ASSERT_GT(fence, 2000u);
+  EXPECT_GT(fence_kept, 0.7 * fence) << fence_kept << " of " << fence << " fence points kept";
 }
 
 }  // namespace
