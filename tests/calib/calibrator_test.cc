@@ -329,6 +329,9 @@ TEST(Calibrator, TheSearchAgainFromTheProbeIsKeptOnlyWhenLowerByTheDrop) {
   // not taken (on KITTI 0009 such a restart took x to the search bound, README).
   const Drive& drive = sim::test::CalibrationTestDrive().drive;
   CalibrationOptions options = StalledProbeOptions();
+  // The premise is set up with the paper's three costs; the geometry term's own fall along x
+  // from this start (about the same as the probe's) leaves it to chance.
+  options.costs.use_geometry = false;
   const CalibrationProblem problem(drive, options);
   const Eigen::Isometry3d start = AlongRoadFromTheTruth(drive, -0.4);
 

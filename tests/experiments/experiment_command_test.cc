@@ -93,7 +93,8 @@ TEST(ExperimentCommand, ListsEachAblationsVariantsWithTheirNumbers) {
   const auto result = RunRoadcalib("experiment --list");
   EXPECT_EQ(result.exit_code, 0) << result.output;
   EXPECT_NE(result.output.find("   3  ray cast\n"), std::string::npos) << result.output;
-  EXPECT_NE(result.output.find("  14  k_plane x5\n"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("  16  k_plane x5\n"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("  18  k_geometry x5\n"), std::string::npos) << result.output;
   EXPECT_NE(result.output.find("  10  1.0 m 10 deg\n"), std::string::npos) << result.output;
 }
 

@@ -68,25 +68,29 @@ TEST_F(CostTerms, EdgeAlignmentOnTheSimulatedDriveIsLowestAtTheTruthAcrossTheRoa
   // along y (lane lines, the crosswalk's stripes), so the edge cost is noisy near the optimum;
   // across the road (z, roll, pitch, yaw) its broad basin shows at 0.3 m and 3 degrees.
   CostOptions only_edge;
-  only_edge.use_nid = only_edge.use_plane = false;
+  only_edge.use_nid = only_edge.use_plane = only_edge.use_geometry = false;
   ExpectMinimumAtTruth(only_edge, "edge", {2, 3, 4, 5}, 0.3, 3.0);
 }
 
 TEST_F(CostTerms, NidIsLowestAtTheTruth) {
   CostOptions only_nid;
-  only_nid.use_edge = only_nid.use_plane = false;
+  only_nid.use_edge = only_nid.use_plane = only_nid.use_geometry = false;
   ExpectMinimumAtTruth(only_nid, "nid", {0, 1, 2, 3, 4, 5});
 }
 
 TEST_F(CostTerms, PlaneFittingIsLowestAtTheTruthAlongTheAxesItObserves) {
   // A road plane constrains height, roll and pitch; sliding along it changes nothing.
   CostOptions only_plane;
-  only_plane.use_edge = only_plane.use_nid = false;
+  only_plane.use_edge = only_plane.use_nid = only_plane.use_geometry = false;
   ExpectMinimumAtTruth(only_plane, "plane", {2, 3, 4});
 }
 
 TEST_F(CostTerms, SumIsLowestAtTheTruth) {
-  const CostFunction f(CostOptions::Default(), scene_->road.voxels_world);
+  // The paper's three terms: this scene's images carry no stereo points (the geometry term has
+  // its own tests, and the 0013 test checks the whole sum on a real road).
+  CostOptions paper_terms;
+  paper_terms.use_geometry = false;
+  const CostFunction f(paper_terms, scene_->road.voxels_world);
   const double truth = At(f, Vector6d::Zero()).total;
   for (int axis = 0; axis < 6; ++axis) {
     Vector6d delta = Vector6d::Zero();

@@ -57,6 +57,7 @@ class SyntheticViewCosts : public testing::Test {
     options.use_edge = term == "edge";
     options.use_nid = term == "nid";
     options.use_plane = term == "plane";
+    options.use_geometry = false;  // the synthetic views have no stereo points
     const CostFunction f(options, road_points_);
     const double truth = TermAt(f, term, Vector6d::Zero());
     for (int axis : axes) {
