@@ -119,7 +119,9 @@ CalibrationObjective::CalibrationObjective(const CalibrationProblem& problem,
                                            const CostOptions& costs, const PyramidLevel& level,
                                            const CalibrationOptions& options,
                                            std::vector<std::size_t> image_indices)
-    : problem_(&problem), options_(&options), cost_(costs, problem.road_voxels_world(), problem.disc_index()),
+    : problem_(&problem),
+      options_(&options),
+      cost_(costs, problem.road_voxels_world(), problem.disc_index()),
       renders_(costs.use_edge || costs.use_nid) {
   if (!problem.usable()) throw std::invalid_argument("CalibrationObjective: " + problem.failure());
   if (image_indices.empty()) {
