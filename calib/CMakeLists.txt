@@ -32,6 +32,7 @@ roadcalib_add_library(roadcalib_calib SOURCES
   map/local_map.cc
   map/plane_fit.cc
   map/road_points.cc
+  map/scan_registration.cc
   map/disc_index.cc
   map/surface_discs.cc
   optim/extrinsic_perturbation.cc
@@ -49,5 +50,5 @@ roadcalib_add_library(roadcalib_calib SOURCES
 target_link_libraries(roadcalib_calib
   PUBLIC roadcalib_render Eigen3::Eigen opencv_core
   PRIVATE opencv_imgcodecs opencv_imgproc opencv_calib3d yaml-cpp pcl_common pcl_io pcl_features
-          pcl_search pcl_kdtree pcl_segmentation TBB::tbb NLopt::nlopt
+          pcl_search pcl_kdtree pcl_segmentation pcl_registration TBB::tbb NLopt::nlopt
   PUBLIC nlohmann_json::nlohmann_json)

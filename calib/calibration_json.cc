@@ -148,8 +148,8 @@ nlohmann::json OptionsJson(const CalibrationOptions& o, const std::string& confi
             {"keep_marking_relief", o.map.discs.keep_marking_relief},
             {"stretch_road_intensity", o.stretch_road_intensity},
             {"remove_moving_objects", o.map.free_space.enabled},
-            {"moving_seen_span_s", o.map.free_space.max_seen_span_s},
             {"normalise_laser_gains", o.map.laser_gain.enabled},
+            {"register_scans", o.map.registration.enabled},
             {"intensity_radius_m", o.map.intensity_radius_m}}},
           {"sweep",
            {{"enabled", o.sweep.enabled},
@@ -320,9 +320,8 @@ CalibrationOptions ReadOptions(const nlohmann::json& c, const Reader& r) {
         r.GetOr<bool>(k, "keep_marking_relief", o.map.discs.keep_marking_relief);
     o.stretch_road_intensity = r.GetOr<bool>(k, "stretch_road_intensity", o.stretch_road_intensity);
     o.map.free_space.enabled = r.GetOr<bool>(k, "remove_moving_objects", o.map.free_space.enabled);
-    o.map.free_space.max_seen_span_s =
-        r.GetOr<double>(k, "moving_seen_span_s", o.map.free_space.max_seen_span_s);
     o.map.laser_gain.enabled = r.GetOr<bool>(k, "normalise_laser_gains", o.map.laser_gain.enabled);
+    o.map.registration.enabled = r.GetOr<bool>(k, "register_scans", o.map.registration.enabled);
     o.map.intensity_radius_m = r.GetOr<double>(k, "intensity_radius_m", o.map.intensity_radius_m);
   }
   if (c.contains("sweep")) {
@@ -392,6 +391,19 @@ nlohmann::json CalibrationToJson(const CalibrationResult& result, const Calibrat
   json["map"] = {{"points", result.map_points},
                  {"road_points", result.road_points},
                  {"marking_relief_m_per_intensity", result.marking_relief_m_per_intensity}};
+  if (result.scan_registration) {
+    const ScanRegistrationReport& r = *result.scan_registration;
+    json["map"]["scan_registration"] = {{"applied", r.applied},
+                                        {"pairs", r.pairs},
+                                        {"pairs_used", r.pairs_used},
+                                        {"correction_deg", r.correction_deg},
+                                        {"heading_deg", r.heading_deg},
+                                        {"pitch_deg", r.pitch_deg},
+                                        {"median_residual_deg", r.median_residual_deg},
+                                        {"spread_before_m", r.spread_before_m},
+                                        {"spread_after_m", r.spread_after_m},
+                                        {"message", r.message}};
+  }
   nlohmann::json timings = nlohmann::json::object();
   double total = 0.0;
   for (const StageTiming& timing : result.timings) {
@@ -504,6 +516,21 @@ CalibrationFile ReadCalibrationJson(const std::filesystem::path& file) {
     result.road_points = r.GetOr<std::size_t>(json["map"], "road_points", 0);
     result.marking_relief_m_per_intensity =
         r.GetOr<double>(json["map"], "marking_relief_m_per_intensity", 0.0);
+    if (json["map"].contains("scan_registration")) {
+      const nlohmann::json& k = json["map"]["scan_registration"];
+      ScanRegistrationReport registration;
+      registration.applied = r.GetOr<bool>(k, "applied", false);
+      registration.pairs = r.GetOr<std::size_t>(k, "pairs", 0);
+      registration.pairs_used = r.GetOr<std::size_t>(k, "pairs_used", 0);
+      registration.correction_deg = r.GetOr<double>(k, "correction_deg", 0.0);
+      registration.heading_deg = r.GetOr<double>(k, "heading_deg", 0.0);
+      registration.pitch_deg = r.GetOr<double>(k, "pitch_deg", 0.0);
+      registration.median_residual_deg = r.GetOr<double>(k, "median_residual_deg", 0.0);
+      registration.spread_before_m = r.GetOr<double>(k, "spread_before_m", 0.0);
+      registration.spread_after_m = r.GetOr<double>(k, "spread_after_m", 0.0);
+      registration.message = r.GetOr<std::string>(k, "message", "");
+      result.scan_registration = registration;
+    }
   }
   result.frames = r.GetOr<std::vector<int>>(json, "frames", {});
   if (json.contains("image_selection")) {

@@ -28,6 +28,18 @@ CalibrationProblem::CalibrationProblem(const Drive& drive, const CalibrationOpti
                                        const ProgressCallback& progress)
     : camera_(drive.stereo.camera) {
   if (!options.Check()) throw std::invalid_argument("CalibrationProblem: invalid options");
+  if (!options.map.registration.enabled || drive.lidars.empty()) {
+    Prepare(drive, options, progress);
+    return;
+  }
+  const auto start = Clock::now();
+  scan_registration_ = RegisterScans(drive, 0, options.map.registration, progress);
+  timings_.push_back({"scan registration", Seconds(start)});
+  Prepare(WithCorrectedTrajectory(drive, *scan_registration_), options, progress);
+}
+
+void CalibrationProblem::Prepare(const Drive& drive, const CalibrationOptions& options,
+                                 const ProgressCallback& progress) {
   // 1. Informative images (paper IV-A), among those with road mapped ahead of them.
   auto start = Clock::now();
   Drive candidates = drive;

@@ -13,6 +13,7 @@
 #include "calib/calibration_options.h"
 #include "calib/cost/cost_function.h"
 #include "calib/io/drive.h"
+#include "calib/map/scan_registration.h"
 #include "render/disc_raycaster.h"
 #include "render/embree/embree_device.h"
 #include "render/splat_renderer.h"
@@ -46,8 +47,16 @@ class CalibrationProblem {
   // The whole map's surface for the geometry cost; null unless the options use it.
   const DiscIndex* disc_index() const { return disc_index_.get(); }
   const std::vector<StageTiming>& timings() const { return timings_; }
+  // The registration of the scans, when the options ask for it (map.registration): the images'
+  // poses and the map then come from the trajectory it corrected.
+  const std::optional<ScanRegistrationReport>& scan_registration() const {
+    return scan_registration_;
+  }
 
  private:
+  void Prepare(const Drive& drive, const CalibrationOptions& options,
+               const ProgressCallback& progress);
+
   std::string failure_;
   PinholeCamera camera_;
   ImageSelection selection_;
@@ -61,6 +70,7 @@ class CalibrationProblem {
   std::unique_ptr<DiscRaycaster> raycaster_;
   std::unique_ptr<DiscIndex> disc_index_;
   std::vector<StageTiming> timings_;
+  std::optional<ScanRegistrationReport> scan_registration_;
 };
 
 // f_sum (eq. 11) at one pyramid level over some of the problem's images: renders the road map

@@ -322,6 +322,7 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
   result.marking_relief_m_per_intensity = problem.marking_relief_m_per_intensity();
   result.road_points = problem.road_map().size();
   result.timings = problem.timings();
+  result.scan_registration = problem.scan_registration();
   if (!problem.usable()) return Failed(result, problem.failure());
 
   // 3. Coarse to fine (eq. 11-12).

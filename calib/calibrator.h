@@ -15,6 +15,7 @@
 
 #include <Eigen/Geometry>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -79,6 +80,7 @@ struct CalibrationResult {
   std::size_t map_points = 0;
   std::size_t road_points = 0;
   double marking_relief_m_per_intensity = 0.0;  // the map's snapping kept (SurfaceDiscStats)
+  std::optional<ScanRegistrationReport> scan_registration;  // when the options asked for it
 
   CostBreakdown initial_costs;  // at the finest level
   CostBreakdown final_costs;

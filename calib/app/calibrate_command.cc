@@ -152,6 +152,14 @@ int RunCalibrate(const CalibrateArguments& arguments) {
     std::string frames;
     for (const int f : result.frames) frames += " " + std::to_string(f);
     fmt::print("images        {}\n", frames);
+    if (result.scan_registration) {
+      const ScanRegistrationReport& r = *result.scan_registration;
+      fmt::print("scans          {} {:.3f} deg heading, {:.3f} deg pitch from {} of {} scan pairs; "
+                 "map spread {:.3f} -> {:.3f} m{}\n",
+                 r.applied ? "registered, odometry turned by" : "registered, not applied:",
+                 r.heading_deg, r.pitch_deg, r.pairs_used, r.pairs, r.spread_before_m,
+                 r.spread_after_m, r.message.empty() ? "" : " (" + r.message + ")");
+    }
     fmt::print("T_vehicle_cam  {}\n", AxesText(ToXyzRpy(result.T_cam_vehicle.inverse())));
     fmt::print("change         {}\n", AxesText(result.delta));
     fmt::print("f_sum          {:.4f} -> {:.4f} in {} evaluations ({})\n", result.initial_costs.total,

@@ -131,10 +131,10 @@ std::vector<Setting> MapSettings(CalibrationOptions* options) {
        [options](const YamlField& f) { options->stretch_road_intensity = f.Flag(); }},
       {"remove_moving_objects",
        [options](const YamlField& f) { options->map.free_space.enabled = f.Flag(); }},
-      {"moving_seen_span_s",
-       [options](const YamlField& f) { options->map.free_space.max_seen_span_s = f.Number(); }},
       {"normalise_laser_gains",
        [options](const YamlField& f) { options->map.laser_gain.enabled = f.Flag(); }},
+      {"register_scans",
+       [options](const YamlField& f) { options->map.registration.enabled = f.Flag(); }},
       {"intensity_radius_m",
        [options](const YamlField& f) {
          const double radius = f.Number();

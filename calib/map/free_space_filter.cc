@@ -60,9 +60,24 @@ SweepBeams::Look SweepBeams::LookAt(const Eigen::Vector3f& p_world,
                                     const FreeSpaceOptions& options) const {
   if (elevation_.empty()) return Look::kNoBeam;
   // The column at the scan's timestamp pose, then again with the pose the sweep had there.
-  int c = Column(T_lidar_world_ * p_world);
-  Eigen::Vector3f q = column_T_lidar_world_[static_cast<std::size_t>(c)] * p_world;
-  c = Column(q);
+  const int c0 = Column(T_lidar_world_ * p_world);
+  const Eigen::Vector3f q = column_T_lidar_world_[static_cast<std::size_t>(c0)] * p_world;
+  const int c = Column(q);
+  // The point's own column and its neighbours: space is free at this sweep only if every one of
+  // them sees through it. A mesh fence or foliage lets a beam through here and stops the one
+  // beside it, in every sweep; a moving car is not there at all once it has gone.
+  Look look = Look::kNoBeam;
+  for (int k = -options.neighbour_columns; k <= options.neighbour_columns; ++k) {
+    const Look column_look = LookInColumn((c + k + columns_) % columns_, q, options);
+    if (column_look == Look::kSeenThere) return Look::kSeenThere;
+    if (column_look == Look::kHidden) look = Look::kHidden;
+    if (column_look == Look::kSeenThrough && look == Look::kNoBeam) look = Look::kSeenThrough;
+  }
+  return look;
+}
+
+SweepBeams::Look SweepBeams::LookInColumn(int c, const Eigen::Vector3f& q,
+                                          const FreeSpaceOptions& options) const {
   const auto begin = elevation_.begin() + column_start_[static_cast<std::size_t>(c)];
   const auto end = elevation_.begin() + column_start_[static_cast<std::size_t>(c) + 1];
   if (begin == end) return Look::kNoBeam;
@@ -70,7 +85,7 @@ SweepBeams::Look SweepBeams::LookAt(const Eigen::Vector3f& p_world,
   if (!(r > 0.0F)) return Look::kNoBeam;
   const float elevation = std::asin(std::clamp(q.z() / r, -1.0F, 1.0F));
   // The highest beam at or below the point.
-  auto above = std::upper_bound(begin, end, elevation);
+  const auto above = std::upper_bound(begin, end, elevation);
   if (above == begin) return Look::kNoBeam;
   const auto below = above - 1;
   const auto max_gap = static_cast<float>(options.max_gap_deg * M_PI / 180.0);
@@ -79,7 +94,22 @@ SweepBeams::Look SweepBeams::LookAt(const Eigen::Vector3f& p_world,
   const float margin = std::max(static_cast<float>(options.margin_m),
                                 static_cast<float>(options.margin_fraction) * r);
   if (range > r + margin) return Look::kSeenThrough;
-  if (range >= r - margin) return Look::kSeenThere;
+  // Seen there: the return of a beam next to the point (below or above it) lies at the point. A
+  // range test alone would count, for a point a little above the ground, the beams that meet
+  // the ground just behind it, in every sweep for seconds, as if they had met the point.
+  const float near = static_cast<float>(options.there_radius_m + options.there_radius_fraction * r);
+  const float horizontal_range = r * std::cos(elevation);
+  const auto returns_at_point = [&](std::vector<float>::const_iterator beam) {
+    const float beam_range = range_[static_cast<std::size_t>(beam - elevation_.begin())];
+    // The beam's return, in the point's azimuth (a column is narrower than the radius).
+    const Eigen::Vector2f offset(beam_range * std::cos(*beam) - horizontal_range,
+                                 beam_range * std::sin(*beam) - q.z());
+    return offset.squaredNorm() <= near * near;
+  };
+  if (returns_at_point(below) ||
+      (above != end && *above - elevation <= max_gap && returns_at_point(above))) {
+    return Look::kSeenThere;
+  }
   return Look::kHidden;
 }
 
@@ -117,24 +147,15 @@ FreeSpaceStats FindTransientPoints(const std::vector<Eigen::Vector3f>& points_wo
       const Eigen::Vector3f centroid = sum[v] / static_cast<float>(count[v]);
       int through = 0;
       int there = 0;
-      double first_there_s = 0.0;
-      double last_there_s = 0.0;
       for (const SweepBeams& sweep : sweeps) {
         if ((centroid - sweep.origin_world()).squaredNorm() > reach2) continue;
         switch (sweep.LookAt(centroid, options)) {
           case SweepBeams::Look::kSeenThrough: ++through; break;
-          case SweepBeams::Look::kSeenThere:
-            first_there_s = there == 0 ? sweep.time_s() : std::min(first_there_s, sweep.time_s());
-            last_there_s = there == 0 ? sweep.time_s() : std::max(last_there_s, sweep.time_s());
-            ++there;
-            break;
+          case SweepBeams::Look::kSeenThere: ++there; break;
           default: break;
         }
       }
-      transient[v] = through >= options.min_free_votes && through >= there &&
-                             last_there_s - first_there_s <= options.max_seen_span_s
-                         ? 1
-                         : 0;
+      transient[v] = through >= options.min_free_votes && through >= there ? 1 : 0;
     }
     const std::size_t finished = done += range.size();
     ReportProgress(progress, "removing moving objects", finished, sum.size());

@@ -14,8 +14,12 @@
 // where beams beside the point run on for metres.
 //
 // The test runs per voxel (its centroid), and a voxel goes when enough sweeps see through it and
-// no more see it where it is, within a second or so of each other. Static things under which beams pass (a parked car's lower edge, a
-// canopy) can go too; they are not road.
+// no more see it where it is. A sweep sees through a voxel only when the beams of the columns
+// beside it see through as well, and sees it there only when a beam's return lies at it: a mesh
+// fence, a hedge or foliage stops some beams and lets others through in every sweep that looks at
+// it, so some column always sees it there, while a moving car, or several one after another, is
+// simply gone from the sweeps before and after it. Static things under which beams pass (a parked
+// car's lower edge, a canopy) can go too; they are not road.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -36,18 +40,17 @@ struct FreeSpaceOptions {
   double max_gap_deg = 0.7;    // the beam below may be this much lower than the point
   double margin_m = 0.4;       // a beam must run on past the point by max(margin_m, ...
   double margin_fraction = 0.03;  // ... margin_fraction * range) to see through it
+  // A sweep sees a point there when a beam next to it returned within
+  // there_radius_m + there_radius_fraction * range of it.
+  double there_radius_m = 0.15;
+  double there_radius_fraction = 0.005;
+  // A sweep sees through a point only if the columns this many either side of it see through too.
+  int neighbour_columns = 1;
   int min_free_votes = 2;      // sweeps that see through a voxel before it goes
-  // ... and the sweeps that see it there were all taken within this span. A moving thing fills a
-  // voxel for as long as it takes to pass it (a car 4.5 m long at 5 m/s: 0.9 s), and is gone in
-  // the sweeps before and after; a mesh fence, a hedge or foliage stops some beams and lets
-  // others through, in every sweep that looks at it, over all the seconds it is in range. Without
-  // this (only "no fewer through than there") the fences beside drive 0013 went, and with them
-  // what fixes the camera's lateral offset against the map's structure.
-  double max_seen_span_s = 1.0;
   bool Check() const {
     return voxel_m > 0 && column_deg > 0 && column_deg <= 10 && max_gap_deg > 0 &&
-           margin_m >= 0 && margin_fraction >= 0 && min_free_votes >= 1 &&
-           max_seen_span_s >= 0.0;
+           margin_m >= 0 && margin_fraction >= 0 && there_radius_m > 0 &&
+           there_radius_fraction >= 0 && neighbour_columns >= 0 && min_free_votes >= 1;
   }
 };
 
@@ -59,26 +62,25 @@ class SweepBeams {
   SweepBeams() = default;
   // scan: the points the map keeps of this sweep (LiDAR frame, with per-point times when known);
   // T_world_lidar_at(t) the LiDAR's pose at the scan's time plus t.
-  // time_s: the sweep's timestamp, which orders the sweeps.
   template <typename PoseAt>
   SweepBeams(const LidarScan& scan, const std::vector<bool>& kept, const FreeSpaceOptions& options,
-             const PoseAt& T_world_lidar_at, double time_s);
+             const PoseAt& T_world_lidar_at);
 
   // What this sweep saw of the world point p.
   Look LookAt(const Eigen::Vector3f& p_world, const FreeSpaceOptions& options) const;
   const Eigen::Vector3f& origin_world() const { return origin_world_; }
-  double time_s() const { return time_s_; }
   bool empty() const { return elevation_.empty(); }
 
  private:
   void Build(const LidarScan& scan, const std::vector<bool>& kept, const FreeSpaceOptions& options,
              const std::vector<Eigen::Isometry3f>& column_T_world_lidar);
   int Column(const Eigen::Vector3f& q) const;
+  // What the beams of column c saw of q (this sweep's LiDAR frame).
+  Look LookInColumn(int c, const Eigen::Vector3f& q, const FreeSpaceOptions& options) const;
 
   float column_per_rad_ = 0.0F;
   int columns_ = 0;
   Eigen::Vector3f origin_world_ = Eigen::Vector3f::Zero();
-  double time_s_ = 0.0;
   Eigen::Isometry3f T_lidar_world_ = Eigen::Isometry3f::Identity();  // at the scan's timestamp
   std::vector<Eigen::Isometry3f> column_T_lidar_world_;  // per column, at its mean time
   std::vector<std::uint32_t> column_start_;              // columns_ + 1 offsets
@@ -93,8 +95,7 @@ struct FreeSpaceStats {
 };
 
 // Marks in `keep` (one per point, all true on entry) the points to remove: those of voxels that
-// at least min_free_votes sweeps see through, no fewer see there, and those that see them there
-// within max_seen_span_s.
+// at least min_free_votes sweeps see through and no fewer see there.
 FreeSpaceStats FindTransientPoints(const std::vector<Eigen::Vector3f>& points_world,
                                    const std::vector<SweepBeams>& sweeps,
                                    const FreeSpaceOptions& options, double max_range_m,
@@ -106,9 +107,7 @@ FreeSpaceStats FindTransientPoints(const std::vector<Eigen::Vector3f>& points_wo
 // The column times come from the points' own times: the mean of each column's.
 template <typename PoseAt>
 SweepBeams::SweepBeams(const LidarScan& scan, const std::vector<bool>& kept,
-                       const FreeSpaceOptions& options, const PoseAt& T_world_lidar_at,
-                       double time_s)
-    : time_s_(time_s) {
+                       const FreeSpaceOptions& options, const PoseAt& T_world_lidar_at) {
   columns_ = static_cast<int>(std::lround(360.0 / options.column_deg));
   column_per_rad_ = static_cast<float>(columns_ / (2.0 * 3.14159265358979323846));
   const Eigen::Isometry3d T0 = T_world_lidar_at(0.0);

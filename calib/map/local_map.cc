@@ -84,7 +84,7 @@ WorldPoints AccumulateScan(const Drive& drive, const ScanRecord& record,
                                   trajectory.EndTime());
       return trajectory.T_world_vehicle(t) * T_vehicle_lidar;
     };
-    out.beams = SweepBeams(scan, kept, options.free_space, T_world_lidar_at, record.timestamp_s);
+    out.beams = SweepBeams(scan, kept, options.free_space, T_world_lidar_at);
   }
   return out;
 }
@@ -144,7 +144,7 @@ void VoxelDownsample(double voxel_m, std::vector<Eigen::Vector3f>* points,
 bool LocalMapOptions::Check() const {
   return window_behind_m >= 0 && window_ahead_m >= 0 && min_range_m >= 0 &&
          max_range_m > min_range_m && voxel_m >= 0 && discs.Check() && free_space.Check() &&
-         laser_gain.Check() && intensity_radius_m >= 0;
+         laser_gain.Check() && registration.Check() && intensity_radius_m >= 0;
 }
 
 LocalMap BuildLocalMap(const Drive& drive, const std::vector<double>& image_times_s,

@@ -9,6 +9,7 @@
 #include "calib/io/drive.h"
 #include "calib/map/free_space_filter.h"
 #include "calib/map/laser_gain.h"
+#include "calib/map/scan_registration.h"
 #include "calib/map/surface_discs.h"
 #include "render/common/progress.h"
 #include "render/map/point_map.h"
@@ -27,6 +28,9 @@ struct LocalMapOptions {
   bool normalise_intensity = true;  // per LiDAR: its 1st..99th percentile to 0..1
   FreeSpaceOptions free_space;    // removes what other sweeps see through (moving objects)
   LaserGainOptions laser_gain;    // per laser: its road intensities onto its LiDAR's
+  // The odometry put into the LiDAR's frame by registering the scans (calib/map/scan_registration.h);
+  // applied to the drive before the map is built, by whoever builds it from a drive.
+  ScanRegistrationOptions registration;
   // > 0: each point's intensity the mean of the points within this radius, over all sweeps
   // (calib/map/intensity_smoothing.h); 0: each point keeps its own return's.
   double intensity_radius_m = 0.0;

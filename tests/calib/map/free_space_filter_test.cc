@@ -122,7 +122,7 @@ SweptRoad DriveWithCar(int sweeps, const std::function<Box(const Eigen::Vector3d
       return T;
     };
     drive.beams.emplace_back(sweep.scan, std::vector<bool>(sweep.scan.size(), true), options,
-                             pose_at, 0.1 * k);
+                             pose_at);
     for (std::size_t i = 0; i < sweep.scan.size(); ++i) {
       drive.points.push_back((origin + sweep.scan.points_lidar[i].cast<double>()).cast<float>());
       drive.is_car.push_back(sweep.is_car[i]);
@@ -191,17 +191,34 @@ TEST(FreeSpaceFilter, KeepsAParkedCar) {
 }
 
 TEST(FreeSpaceFilter, KeepsAMeshFenceThatLetsSomeBeamsThrough) {
-  // The fence stops 40 % of the beams that reach it in every sweep: seen through often, but seen
-  // there over all the seconds it is in range, unlike a moving car. It is static structure that
-  // the camera sees too. What may go: voxels that only one or two sweeps close together happened
-  // to see there (the rule without the time span kept 35 % of the fence, this one 77 %).
+  // The fence stops 40 % of the beams that reach it in every sweep: seen through often, but in
+  // every sweep some beam beside the one that passes stops on it, unlike a moving car. It is
+  // static structure that the camera sees too. (The rule that looked at one column only kept
+  // 35 % of it.)
   const FreeSpaceOptions options;
   const SweptRoad drive = DriveWithCar(30, [](const Eigen::Vector3d&) {
     return Box{{1000.0, 1000.0, 1000.0}, {1001.0, 1001.0, 1001.0}};  // no car
   }, options, /*fence=*/true);
   const auto [fence_kept, fence] = ObjectPointsKept(drive, options);
   ASSERT_GT(fence, 2000u);
-  EXPECT_GT(fence_kept, 0.7 * fence) << fence_kept << " of " << fence << " fence points kept";
+  EXPECT_GT(fence_kept, 0.85 * fence) << fence_kept << " of " << fence << " fence points kept";
+}
+
+TEST(FreeSpaceFilter, RemovesAStreamOfOncomingCars) {
+  // Oncoming cars 30 m apart at 10 m/s in the other lane: every voxel of that lane holds one car
+  // after another, 3 s apart, and is free in between. (A rule that kept voxels seen there over
+  // more than a second, meant for fences, kept such lanes of traffic.)
+  const FreeSpaceOptions options;
+  const SweptRoad drive = DriveWithCar(60, [](const Eigen::Vector3d& origin) {
+    const double t = origin.x() / kSpeed;
+    // The nearest car behind the LiDAR (the rear-looking LiDAR sees no other well).
+    const double queue = std::floor((origin.x() + 10.0 * t) / 30.0);
+    const double car_x = 30.0 * queue - 10.0 * t;
+    return Box{{car_x - 2.2, 2.6, 0.3}, {car_x + 2.2, 4.4, 1.5}};
+  }, options);
+  const auto [car_kept, car] = ObjectPointsKept(drive, options);
+  ASSERT_GT(car, 2000u);
+  EXPECT_LT(car_kept, car / 20) << car_kept << " of " << car << " car points kept";
 }
 
 }  // namespace

@@ -162,5 +162,43 @@ TEST(LocalMap, TheFollowingCarsTrailOnDrive0013IsRemovedAndTheRoadStays) {
   EXPECT_EQ(removed.free_space.points_removed, kept.points.size() - removed.points.size());
 }
 
+TEST(LocalMap, BothLanesOfDrive0013AreFreeOfTrafficAfterFiltering) {
+  // Frame 58: a car follows in the lane, oncoming cars pass in the other. Traffic left in the map
+  // stands above the lanes as dark discs that hide the road from the camera. The lanes: from
+  // 2 m right of the path to 4.5 m left of it (the dashed centre line is about 1.7 m left).
+  DriveLoadOptions load;
+  load.lidar_azimuth_deg = AzimuthRange::Parse("90:270");
+  const Drive drive = LoadKittiRawDrive(test::KittiRawDrive("0013"), load);
+  const double t = drive.frames.at(58).timestamp_s;
+  const Eigen::Isometry3d T_vehicle_world = drive.trajectory.T_world_vehicle(t).inverse();
+  // The road climbs: a point's height is taken above the road under the pose nearest to it.
+  std::vector<Eigen::Isometry3d> T_vehicle_world_along;
+  for (const StereoFrame& frame : drive.frames) {
+    T_vehicle_world_along.push_back(drive.trajectory.T_world_vehicle(frame.timestamp_s).inverse());
+  }
+  const auto raised = [&](const LocalMap& map) {
+    std::size_t n = 0;
+    for (const Eigen::Vector3f& p : map.points.points_world) {
+      const Eigen::Vector3d q = T_vehicle_world * p.cast<double>();
+      if (!(q.x() > 4.0 && q.x() < 25.0 && q.y() > -2.0 && q.y() < 4.5)) continue;
+      const auto nearest = std::min_element(
+          T_vehicle_world_along.begin(), T_vehicle_world_along.end(),
+          [&](const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+            return std::abs((a * p.cast<double>()).x()) < std::abs((b * p.cast<double>()).x());
+          });
+      const double height = (*nearest * p.cast<double>()).z() + 0.93;  // OXTS 0.93 m up
+      if (height > 0.3 && height < 2.0) ++n;
+    }
+    return n;
+  };
+  LocalMapOptions options;
+  options.free_space.enabled = false;
+  const std::size_t before = raised(BuildLocalMap(drive, {t}, options));
+  options.free_space.enabled = true;
+  const std::size_t after = raised(BuildLocalMap(drive, {t}, options));
+  ASSERT_GT(before, 5000u);
+  EXPECT_LT(after, before / 50) << after << " of " << before << " raised points kept";
+}
+
 }  // namespace
 }  // namespace roadcalib
