@@ -1,5 +1,6 @@
 #include "calib/io/kitti_raw.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -64,6 +65,30 @@ double TimeOf(const std::vector<double>& times, std::size_t i, const std::filesy
                                std::to_string(i + 1) + ")");
   }
   return times[i];
+}
+
+// Each frame's exposure: its scan's stamp (the scanner triggers the cameras), or, where the scan
+// lost its stamp, the camera's own less the drive's median delay between the two.
+std::vector<double> ExposureTimes(const std::vector<double>& camera_times,
+                                  const std::vector<double>& scan_times) {
+  std::vector<double> delays;
+  for (std::size_t i = 0; i < camera_times.size() && i < scan_times.size(); ++i) {
+    if (!std::isnan(camera_times[i]) && !std::isnan(scan_times[i])) {
+      delays.push_back(camera_times[i] - scan_times[i]);
+    }
+  }
+  double delay = 0.0;
+  if (!delays.empty()) {
+    std::nth_element(delays.begin(), delays.begin() + static_cast<long>(delays.size() / 2),
+                     delays.end());
+    delay = delays[delays.size() / 2];
+  }
+  std::vector<double> times = camera_times;
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const bool scanned = i < scan_times.size() && !std::isnan(scan_times[i]);
+    times[i] = scanned ? scan_times[i] : camera_times[i] - delay;
+  }
+  return times;
 }
 
 constexpr double kVelodynePeriodS = 0.1;  // the HDL-64E at 10 Hz, when the drive does not say
@@ -185,16 +210,15 @@ Drive LoadKittiRawDrive(const std::filesystem::path& drive_folder,
   const fs::path image_dir = drive_folder / ("image_0" + std::to_string(choice.camera));
   const fs::path partner_dir = drive_folder / ("image_0" + std::to_string(choice.partner));
   // The cameras are triggered together, so one clock serves every camera: image_00's when the
-  // drive has it (the stereo-consistency check then sees the same poses for both cameras).
+  // drive has it (the stereo-consistency check then sees the same poses for both cameras). It
+  // counts the frames; their time is their scan's, below.
   const fs::path clock_file = fs::exists(drive_folder / "image_00" / "timestamps.txt")
                                   ? drive_folder / "image_00" / "timestamps.txt"
                                   : image_dir / "timestamps.txt";
   const std::vector<double> frame_times = ReadTimestamps(clock_file);
   // Each sensor on its own clock (the devkit's readme): OXTS samples at oxts/timestamps.txt;
   // a scan at velodyne_points/timestamps.txt, the instant the spinning head faced forward, its
-  // points spread over the sweep by azimuth (timestamps_start/end give the sweep's period). The
-  // scanner faces forward about 17 ms before image_00's stamp: stamping the scans with the
-  // image's time would move a map built at 10 m/s by 17 cm along the road.
+  // points spread over the sweep by azimuth (timestamps_start/end give the sweep's period).
   const fs::path oxts_times_file = drive_folder / "oxts" / "timestamps.txt";
   const std::vector<double> oxts_times = ReadTimestamps(oxts_times_file);
   const auto check_count = [&](const fs::path& file, const std::vector<double>& times) {
@@ -220,6 +244,14 @@ Drive LoadKittiRawDrive(const std::filesystem::path& drive_folder,
     }
   }
 
+  // The cameras are triggered by the scanner as it faces forward (KITTI's sensor setup), so an
+  // image was taken at its scan's stamp; image_00's own stamps come about 17 ms later, when the
+  // image was received. At 11 m/s that is 19 cm along the road, and a camera posed at the later
+  // time sits that much ahead of where it was, and the calibration moves it back to make up for
+  // it (docs/frames.md). Without the scanner's stamps, image_00's.
+  const std::vector<double> exposure_times = ExposureTimes(frame_times, scan_times);
+  const fs::path& exposure_times_file = clock_file;
+
   std::vector<double> pose_times;
   std::vector<Eigen::Isometry3d> poses;
   double mercator_scale = 0.0;
@@ -242,7 +274,8 @@ Drive LoadKittiRawDrive(const std::filesystem::path& drive_folder,
     if (fs::exists(image)) {
       const fs::path partner = partner_dir / "data" / (name + ".png");
       if (!fs::exists(partner)) throw InputError(partner, "stereo partner image is missing");
-      drive.frames.push_back({number, TimeOf(frame_times, i, clock_file, image), image, partner});
+      drive.frames.push_back(
+          {number, TimeOf(exposure_times, i, exposure_times_file, image), image, partner});
     }
     const fs::path scan = velodyne_dir / "data" / (name + ".bin");
     if (fs::exists(scan)) {

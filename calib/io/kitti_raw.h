@@ -7,10 +7,11 @@
 // calibration files:
 //   T_cam_vehicle = T_cam_rect0 * R_rect_00 * [R|T]_velo_to_cam * [R|T]_imu_to_velo.
 //
-// Time: in a sync drive KITTI has already matched image i, scan i and OXTS sample i. The loader
-// stamps all three with the calibrated camera's timestamp i (the cameras are triggered when the
-// scanner faces forward), so the pose of frame i is OXTS sample i, as in the devkit. The scans
-// have no per-point time.
+// Time: in a sync drive KITTI has already matched image i, scan i and OXTS sample i, each with its
+// own sensor's stamp. Poses take the OXTS stamps, scans the scanner's (the instant it faced
+// forward, each point's time from its azimuth), and images their scan's: the scanner triggers
+// the cameras as it faces forward, and image_00's stamps come about 17 ms later
+// (docs/frames.md).
 #pragma once
 
 #include <filesystem>

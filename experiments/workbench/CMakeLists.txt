@@ -12,6 +12,7 @@ roadcalib_add_library(roadcalib_experiments SOURCES
   run_table.cc
   sensitivity.cc
   stereo_consistency.cc
+  stereo_depth.cc
   workbench.cc
 )
 target_link_libraries(roadcalib_experiments PUBLIC roadcalib_calib roadcalib_render roadcalib_sim

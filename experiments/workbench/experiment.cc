@@ -76,6 +76,10 @@ const std::vector<ExperimentInfo>& Experiments() {
        "left and right cameras calibrated independently, their difference against the baseline "
        "(Table I)",
        true, RunStereoConsistency, nullptr},
+      {"stereo-depth",
+       "stereo's disparity against each frame's own scan at the truth, per band of depth, on the "
+       "road and beside it (a drive whose LiDAR sees what the camera sees)",
+       false, RunStereoDepth, nullptr},
       {"ablation-costs", "each cost alone and in pairs, the paper's raw forms, the weights", false,
        RunCostAblation, CostAblationVariants},
       {"ablation-optimiser", "Nelder-Mead, Sbplx, BOBYQA, and a global DIRECT-L first stage", false,

@@ -9,6 +9,7 @@ ExperimentOutput RunAccuracy(const ExperimentInput& input);            // the ta
 ExperimentOutput RunSensitivity(const ExperimentInput& input);         // Fig. 8
 ExperimentOutput RunRepeatability(const ExperimentInput& input);       // Fig. 9
 ExperimentOutput RunStereoConsistency(const ExperimentInput& input);   // Table I
+ExperimentOutput RunStereoDepth(const ExperimentInput& input);         // stereo against the LiDAR
 ExperimentOutput RunCostAblation(const ExperimentInput& input);        // costs, forms, weights
 ExperimentOutput RunOptimiserAblation(const ExperimentInput& input);   // NLopt algorithms
 ExperimentOutput RunRendererAblation(const ExperimentInput& input);    // splat or ray cast

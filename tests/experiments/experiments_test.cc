@@ -8,6 +8,7 @@
 #include <functional>
 
 #include "calib/io/input_error.h"
+#include "calib/io/kitti_raw.h"
 #include "calib/io/native_drive.h"
 #include "experiments/workbench/experiment.h"
 #include "experiments/workbench/merge_runs.h"
@@ -83,7 +84,7 @@ void ExpectSaneRuns(const ExperimentOutput& output, std::size_t runs, std::size_
 }
 
 TEST(Experiments, EveryNameIsFoundAndUnknownOnesAreNot) {
-  EXPECT_EQ(Experiments().size(), 9u);
+  EXPECT_EQ(Experiments().size(), 10u);
   for (const ExperimentInfo& info : Experiments()) EXPECT_EQ(FindExperiment(info.name), &info);
   EXPECT_EQ(FindExperiment("no-such-experiment"), nullptr);
   EXPECT_THROW(ParseExperimentSize("medium"), std::invalid_argument);
@@ -244,6 +245,40 @@ TEST(Experiments, StereoWithoutThePartnerDriveIsRefused) {
   input.drive = &drive;
   input.out = roadcalib::test::ScratchDir("experiment_stereo_no_partner");
   EXPECT_THROW(FindExperiment("stereo")->run(input), std::invalid_argument);
+}
+
+TEST(Experiments, StereoDepthOnDrive0002AgreesWithTheLidarWithinAFewPerCent) {
+  // Drive 0002's whole LiDAR sees what the camera sees: at KITTI's calibration the stereo depth
+  // of the road and of what stands beside it lies within a few per cent of the scans'.
+  const Drive drive = LoadKittiRawDrive(roadcalib::test::KittiRawDrive("0002"), DriveLoadOptions{});
+  ExperimentInput input;
+  input.drive = &drive;
+  input.size = ExperimentSize::kFull;
+  input.out = roadcalib::test::ScratchDir("experiment_stereo_depth");
+  const ExperimentOutput output = FindExperiment("stereo-depth")->run(input);
+  ASSERT_EQ(output.csv.size(), 1u);
+  const Csv csv = ReadCsv(output.csv[0]);
+  ASSERT_TRUE(NumbersAreFinite(csv, {"depth_m", "points", "median_residual_px",
+                                     "median_residual_percent"}));
+  int road = 0, other = 0;
+  for (const auto& row : csv.rows) {
+    const bool on_road = row[csv.Column("surface")] == "road";
+    (on_road ? road : other) += 1;
+    EXPECT_GT(std::stoi(row[csv.Column("points")]), 1000);
+    EXPECT_LT(std::abs(std::stod(row[csv.Column("median_residual_percent")])), 3.0)
+        << row[csv.Column("surface")] << " at " << row[csv.Column("depth_m")] << " m";
+  }
+  EXPECT_GE(road, 4);
+  EXPECT_GE(other, 4);
+  EXPECT_TRUE(PageShowsOutputs(output));
+}
+
+TEST(Experiments, StereoDepthWithoutGroundTruthIsRefused) {
+  const Drive drive;
+  ExperimentInput input;
+  input.drive = &drive;
+  input.out = roadcalib::test::ScratchDir("experiment_stereo_depth_no_truth");
+  EXPECT_THROW(FindExperiment("stereo-depth")->run(input), std::invalid_argument);
 }
 
 TEST(Experiments, CostAblationQuick) {

@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
+#include <string>
+#include <fstream>
+#include <algorithm>
 #include <opencv2/imgcodecs.hpp>
 
 #include "calib/io/key_value_file.h"
@@ -122,6 +126,39 @@ TEST(KittiRaw, ParsesTimestampsAsUtcSeconds) {
   EXPECT_FALSE(ParseKittiTimestamp("2011-09-26", &t));
   EXPECT_FALSE(ParseKittiTimestamp("2011-13-26 13:02:44.3", &t));
   EXPECT_FALSE(ParseKittiTimestamp("2011-09-26 13:02:44.3 extra", &t));
+}
+
+// The scanner triggers the cameras as it faces forward: an image was taken at its scan's stamp,
+// not at image_00's, which comes about 17 ms later (docs/frames.md).
+TEST(KittiRaw, ImagesTakeTheStampOfTheScanThatTriggeredThem) {
+  for (const char* number : {"0002", "0009", "0013"}) {
+    const auto folder = test::KittiRawDrive(number);
+    const Drive drive = LoadKittiRawDrive(folder, DriveLoadOptions{});
+    std::ifstream camera_file(folder / "image_00" / "timestamps.txt");
+    std::vector<double> camera_times;
+    for (std::string line; std::getline(camera_file, line);) {
+      double t = std::nan("");
+      ParseKittiTimestamp(line, &t);
+      camera_times.push_back(t);
+    }
+    std::size_t matched = 0;
+    for (const StereoFrame& frame : drive.frames) {
+      const auto scan = std::find_if(drive.scans.begin(), drive.scans.end(), [&](const ScanRecord& s) {
+        return s.frame_index == frame.frame_index;
+      });
+      const double delay = camera_times.at(static_cast<std::size_t>(frame.frame_index)) -
+                           frame.timestamp_s;
+      // Where a scan lost its stamp (drive 0009 lost four) the image takes its own less the
+      // drive's usual delay: the same 10-25 ms either way.
+      EXPECT_GT(delay, 0.010) << number << " frame " << frame.frame_index;
+      EXPECT_LT(delay, 0.025) << number << " frame " << frame.frame_index;
+      if (scan != drive.scans.end()) {
+        EXPECT_DOUBLE_EQ(frame.timestamp_s, scan->timestamp_s) << number << " frame " << frame.frame_index;
+        ++matched;
+      }
+    }
+    EXPECT_GT(matched, drive.frames.size() / 2) << number;
+  }
 }
 
 // Mutual information (nats) between LiDAR reflectance and the grey level of the pixel each point

@@ -1,0 +1,193 @@
+// Stereo depth against the LiDAR's: each frame's own scan, projected with the drive's ground truth
+// into the calibrated camera, against the disparity the calibration computes for that frame. The
+// geometry and plane costs take stereo's depth as the truth of the scene's shape, so a bias of
+// the matcher's moves their optimum: a disparity a per cent too large on the road lowers the
+// camera and pitches it, one too small on what stands beside the road moves it back along the
+// road. Needs a drive whose scans see what the camera sees (KITTI 0002 or 0009 with the whole
+// LiDAR), at the moment the image was taken.
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "calib/stereo/stereo_analysis.h"
+#include "experiments/workbench/experiments.h"
+#include "experiments/workbench/output.h"
+#include "experiments/workbench/workbench.h"
+#include "report/plots/line_plot.h"
+
+namespace roadcalib::experiments {
+namespace {
+
+// Bands of the LiDAR's disparity (pixels at full resolution).
+constexpr std::array<double, 7> kBandEdgesPx = {8, 16, 24, 32, 40, 48, 64};
+constexpr std::size_t kBands = kBandEdgesPx.size() - 1;
+constexpr double kMaxScanOffsetS = 0.05;  // the scan must be this close to the image in time
+
+struct Residuals {
+  std::array<std::vector<double>, kBands> road;   // stereo minus LiDAR disparity, pixels
+  std::array<std::vector<double>, kBands> other;
+};
+
+int BandOf(double disparity_px) {
+  for (std::size_t b = 0; b < kBands; ++b) {
+    if (disparity_px >= kBandEdgesPx[b] && disparity_px < kBandEdgesPx[b + 1]) {
+      return static_cast<int>(b);
+    }
+  }
+  return -1;
+}
+
+// A pixel whose 3x3 neighbourhood has a disparity everywhere, within 1 pixel: a smooth surface,
+// not a depth edge (where the matcher and the LiDAR see different sides).
+bool SmoothAt(const cv::Mat& disparity, int u, int v) {
+  float low = 1e9F;
+  float high = -1e9F;
+  for (int dv = -1; dv <= 1; ++dv) {
+    for (int du = -1; du <= 1; ++du) {
+      const float d = disparity.at<float>(v + dv, u + du);
+      if (!(d > 0.0F)) return false;
+      low = std::min(low, d);
+      high = std::max(high, d);
+    }
+  }
+  return high - low <= 1.0F;
+}
+
+const ScanRecord* ScanAt(const Drive& drive, double time_s) {
+  const ScanRecord* nearest = nullptr;
+  for (const ScanRecord& scan : drive.scans) {
+    if (nearest == nullptr ||
+        std::abs(scan.timestamp_s - time_s) < std::abs(nearest->timestamp_s - time_s)) {
+      nearest = &scan;
+    }
+  }
+  if (nearest == nullptr || std::abs(nearest->timestamp_s - time_s) > kMaxScanOffsetS) return nullptr;
+  return nearest;
+}
+
+void AddFrame(const Drive& drive, const StereoFrame& frame, const StereoAnalysisOptions& options,
+              Residuals* residuals) {
+  const ScanRecord* record = ScanAt(drive, frame.timestamp_s);
+  if (record == nullptr) return;
+  StereoImages images;
+  AnalyseImage(drive, frame, options, &images);
+  const LidarScan scan = drive.LoadScan(*record);
+  const Eigen::Isometry3d T_cam_lidar =
+      drive.T_cam_lidar(record->lidar_index, *drive.ground_truth_T_cam_vehicle);
+  const PinholeCamera& camera = drive.stereo.camera;
+  for (const Eigen::Vector3f& q : scan.points_lidar) {
+    const Eigen::Vector3d p = T_cam_lidar * q.cast<double>();
+    if (p.z() < 1.0) continue;
+    const int u = static_cast<int>(std::lround(camera.fx * p.x() / p.z() + camera.cx));
+    const int v = static_cast<int>(std::lround(camera.fy * p.y() / p.z() + camera.cy));
+    if (u < 1 || v < 1 || u >= images.disparity.cols - 1 || v >= images.disparity.rows - 1) continue;
+    const double lidar_px = drive.stereo.DisparityFromDepth(p.z());
+    const int band = BandOf(lidar_px);
+    if (band < 0 || !SmoothAt(images.disparity, u, v)) continue;
+    const double residual = images.disparity.at<float>(v, u) - lidar_px;
+    const bool road = !images.road_mask.empty() && images.road_mask.at<uchar>(v, u) != 0;
+    (road ? residuals->road : residuals->other)[static_cast<std::size_t>(band)].push_back(residual);
+  }
+}
+
+double Quantile(std::vector<double> values, double fraction) {
+  if (values.empty()) return 0.0;
+  const auto k = static_cast<std::size_t>(fraction * static_cast<double>(values.size() - 1));
+  std::nth_element(values.begin(), values.begin() + static_cast<long>(k), values.end());
+  return values[k];
+}
+
+}  // namespace
+
+ExperimentOutput RunStereoDepth(const ExperimentInput& input) {
+  const auto start = std::chrono::steady_clock::now();
+  const Drive& drive = *input.drive;
+  if (!drive.ground_truth_T_cam_vehicle) {
+    throw std::invalid_argument("stereo-depth: drive " + drive.name +
+                                " has no ground truth to project its scans with");
+  }
+  const CalibrationOptions options = BaseOptions(input);
+  // Every frame at full size, every tenth (at most 3) for a quick look.
+  std::vector<const StereoFrame*> frames;
+  const std::size_t step = input.size == ExperimentSize::kFull ? 1 : 10;
+  for (std::size_t k = 0; k < drive.frames.size(); k += step) frames.push_back(&drive.frames[k]);
+  if (input.size == ExperimentSize::kQuick && frames.size() > 3) frames.resize(3);
+  Residuals residuals;
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    AddFrame(drive, *frames[k], options.selection.analysis, &residuals);
+    ReportProgress(input.progress, "stereo-depth: frames", k + 1, frames.size());
+  }
+
+  ExperimentOutput output;
+  std::filesystem::create_directories(input.out);
+  CsvTable table({"surface", "band_low_px", "band_high_px", "depth_m", "points",
+                  "median_residual_px", "q25_px", "q75_px", "median_residual_percent"});
+  std::vector<std::vector<std::string>> rows;
+  plots::LinePlot plot;
+  plot.title = "Stereo disparity minus the LiDAR's, at the truth";
+  plot.x_label = "LiDAR disparity [px]";
+  plot.y_label = "median stereo - LiDAR [px]";
+  plot.legend_position = plots::LegendPosition::kTopLeft;
+  std::size_t points = 0;
+  for (const bool road : {true, false}) {
+    plots::Series series;
+    series.name = road ? "road" : "beside the road";
+    series.markers = true;
+    for (std::size_t b = 0; b < kBands; ++b) {
+      const std::vector<double>& values = road ? residuals.road[b] : residuals.other[b];
+      points += values.size();
+      if (values.size() < 20) continue;  // too few for a median worth a row
+      const double mid = 0.5 * (kBandEdgesPx[b] + kBandEdgesPx[b + 1]);
+      const double median = Quantile(values, 0.5);
+      const std::vector<std::string> row = {
+          road ? "road" : "other", Number(kBandEdgesPx[b]), Number(kBandEdgesPx[b + 1]),
+          Number(drive.stereo.DepthFromDisparity(mid)), std::to_string(values.size()),
+          Number(median), Number(Quantile(values, 0.25)), Number(Quantile(values, 0.75)),
+          Number(100.0 * median / mid)};
+      table.AddRow(row);
+      rows.push_back({series.name, fmt::format("{:.0f}-{:.0f}", kBandEdgesPx[b], kBandEdgesPx[b + 1]),
+                      Fixed(drive.stereo.DepthFromDisparity(mid), 1), std::to_string(values.size()),
+                      Fixed(median, 3), Fixed(100.0 * median / mid, 2)});
+      series.x.push_back(mid);
+      series.y.push_back(median);
+    }
+    if (!series.x.empty()) plot.series.push_back(series);
+  }
+  if (plot.series.empty()) {
+    throw std::invalid_argument("stereo-depth: no scan point of drive " + drive.name +
+                                " lands on a matched pixel (does the LiDAR see what the camera "
+                                "sees, and is each image's scan taken with it?)");
+  }
+  output.csv = {input.out / "stereo_depth.csv"};
+  table.Write(output.csv[0]);
+  output.png = {input.out / "stereo_depth.png"};
+  plots::WriteLinePlot(plot, output.png[0]);
+
+  ExperimentPage page(
+      "Stereo depth against the LiDAR's",
+      fmt::format("Drive {}: {} frames' own scans projected with the ground truth into camera {}, "
+                  "each point against the disparity at its pixel (smooth surfaces only: a 3x3 "
+                  "neighbourhood within 1 pixel). The road is the stereo road mask. A positive "
+                  "residual is a depth that stereo finds too short. Size: {}.",
+                  drive.name, frames.size(), drive.camera_name, ToString(input.size)));
+  NoteTunedOptions(input, &page);
+  page.Section("Residuals per band of disparity");
+  page.Table({"surface", "LiDAR disparity [px]", "depth [m]", "points", "median [px]",
+              "median [% of disparity]"},
+             rows);
+  page.Figure(output.png[0].filename().string(),
+              "Median of stereo's disparity minus the LiDAR's, per band");
+  page.DataFiles(output.csv);
+  output.html = input.out / "stereo_depth.html";
+  page.Write(output.html);
+  output.summary.push_back(fmt::format("{} points compared over {} frames", points, frames.size()));
+  output.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return output;
+}
+
+}  // namespace roadcalib::experiments

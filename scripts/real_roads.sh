@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Measures roadcalib on the real KITTI drives beside the repository (../shared/data/kitti_raw)
+# and writes docs/results.md from what it measured (scripts/write_results.py).
+#
+#   scripts/real_roads.sh [OUT]      OUT defaults to out/real_roads; SEEDS=N seeded starts on 0013
+#                                    (default 5, the issue's measure is 20: about 2.5 min each)
+#
+# Every figure in docs/results.md comes from the files this writes under OUT.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+out=${1:-$root/out/real_roads}
+seeds=${SEEDS:-5}
+bin=$root/build/roadcalib
+kitti=$root/../shared/data/kitti_raw/2011_09_26
+d13=$kitti/2011_09_26_drive_0013_sync
+d09=$kitti/2011_09_26_drive_0009_sync
+d02=$kitti/2011_09_26_drive_0002_sync
+[ -x "$bin" ] || "$root/scripts/build.sh"
+mkdir -p "$out"
+
+# Drive 0002 is 8 m long: every image may be used, though little road is mapped after it.
+printf 'map:\n  min_path_ahead_m: 0\n' > "$out/short_drive.yaml"
+
+run() { echo "== $*" >&2; "$@" > /dev/null; }
+# A calibration that does not converge exits 3; its calibration.json says why, and counts. The
+# terminal's summary (with the report's verdict) is kept beside its folder as FOLDER.txt.
+calibrate() {
+  local dir=${*: -1}
+  echo "== calibrate $*" >&2
+  "$bin" calibrate "$@" 2> /dev/null | grep -v '^\[' > "$dir.txt" || [ "${PIPESTATUS[0]}" -eq 3 ]
+}
+
+calibrate "$d13" --lidar-azimuth 90:270 --init-perturb 0,0 --out "$out/0013_from_truth"
+for s in $(seq 1 "$seeds"); do
+  calibrate "$d13" --lidar-azimuth 90:270 --init-perturb 0.3,3 --seed "$s" --out "$out/0013_seed_$s"
+done
+calibrate "$d09" --lidar-azimuth 90:270 --init-perturb 0,0 --out "$out/0009_from_truth"
+calibrate "$d02" --init-perturb 0,0 --config "$out/short_drive.yaml" --out "$out/0002_from_truth"
+run "$bin" experiment sensitivity --drive "$d13" --lidar-azimuth 90:270 --size full \
+    --out "$out/0013_sensitivity"
+run "$bin" experiment stereo-depth --drive "$d02" --size full --out "$out/0002_stereo_depth"
+run "$bin" experiment stereo-depth --drive "$d09" --size full --out "$out/0009_stereo_depth"
+python3 "$root/scripts/write_results.py" "$out" > "$root/docs/results.md.partial"
+mv "$root/docs/results.md.partial" "$root/docs/results.md"
+echo "wrote $root/docs/results.md" >&2

@@ -1,0 +1,214 @@
+#!/usr/bin/env python3
+"""Writes docs/results.md (to stdout) from what scripts/real_roads.sh measured under OUT.
+
+Every figure on the page is read from OUT: the calibrations' calibration.json and terminal
+summaries, the sensitivity experiment's sensitivity.csv and the stereo-depth experiments' CSVs.
+Nothing is typed by hand, so the page says what the last run measured and nothing else.
+"""
+import csv
+import datetime
+import glob
+import json
+import os
+import re
+import sys
+
+AXES = ["x", "y", "z", "roll", "pitch", "yaw"]
+UNITS = {"x": "m", "y": "m", "z": "m", "roll": "deg", "pitch": "deg", "yaw": "deg"}
+
+
+def load_json(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def verdict_of(summary_txt):
+    """The report's verdict from the terminal summary ("report  PATH (doubtful, 3.1 s)")."""
+    if not os.path.exists(summary_txt):
+        return "?"
+    with open(summary_txt) as f:
+        for line in f:
+            m = re.match(r"report\s+\S+ \((\w+),", line)
+            if m:
+                return m.group(1)
+    return "no report"
+
+
+def calibration_row(out, name):
+    folder = os.path.join(out, name)
+    path = os.path.join(folder, "calibration.json")
+    if not os.path.exists(path):
+        return None
+    j = load_json(path)
+    error = j.get("error")
+    if error is None:
+        return None
+    axes = error["per_axis"]
+    seconds = j.get("timings_s", {}).get("total", 0.0)
+    return {
+        "name": name,
+        "status": j.get("status", "?"),
+        "verdict": verdict_of(folder + ".txt"),
+        "initial_m": error["initial_translation_m"],
+        "initial_deg": error["initial_rotation_deg"],
+        "m": error["translation_m"],
+        "deg": error["rotation_deg"],
+        "axes": [axes[a + ("_m" if UNITS[a] == "m" else "_deg")] for a in AXES],
+        "seconds": seconds,
+        "registration": j.get("map", {}).get("scan_registration"),
+    }
+
+
+def calibration_table(rows):
+    lines = ["| run | status | verdict | start (m, deg) | error (m, deg) | x | y | z (m) | roll | pitch | yaw (deg) | time (s) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        a = r["axes"]
+        lines.append(
+            f"| {r['name']} | {r['status']} | {r['verdict']} | {r['initial_m']:.3f}, {r['initial_deg']:.2f} "
+            f"| {r['m']:.3f}, {r['deg']:.2f} | {a[0]:+.3f} | {a[1]:+.3f} | {a[2]:+.3f} "
+            f"| {a[3]:+.2f} | {a[4]:+.2f} | {a[5]:+.2f} | {r['seconds']:.0f} |")
+    return "\n".join(lines)
+
+
+def median(values):
+    v = sorted(values)
+    n = len(v)
+    if n == 0:
+        return float("nan")
+    return v[n // 2] if n % 2 else 0.5 * (v[n // 2 - 1] + v[n // 2])
+
+
+def sensitivity_minima(path):
+    """Per term and axis: the offset of the lowest sample, refined by a parabola through it and
+    its neighbours; '*' marks a minimum at the end of the sweep."""
+    with open(path) as f:
+        rows = [r for r in csv.DictReader(f) if r["selection"] == "informative"]
+    if not rows:
+        return None, None, []
+    images = max(int(r["images"]) for r in rows)
+    rows = [r for r in rows if int(r["images"]) == images]
+    terms = [t for t in ["f_sum", "edge", "nid", "plane", "geometry"] if t in rows[0]]
+    table = []
+    for term in terms:
+        cells = []
+        for axis in AXES:
+            pts = sorted((float(r["offset"]), float(r[term])) for r in rows if r["axis"] == axis)
+            if not pts:
+                cells.append("")
+                continue
+            i = min(range(len(pts)), key=lambda k: pts[k][1])
+            x = pts[i][0]
+            if 0 < i < len(pts) - 1:
+                (x0, y0), (x1, y1), (x2, y2) = pts[i - 1], pts[i], pts[i + 1]
+                d = y0 - 2 * y1 + y2
+                if d > 0:
+                    x = x1 + 0.5 * (x1 - x0) * (y0 - y2) / d
+            end = "*" if i in (0, len(pts) - 1) else ""
+            cells.append(f"{x:+.3f}{end}" if UNITS[axis] == "m" else f"{x:+.2f}{end}")
+        table.append((term, cells))
+    step = None
+    x_offsets = sorted({float(r["offset"]) for r in rows if r["axis"] == "x"})
+    if len(x_offsets) > 1:
+        step = x_offsets[1] - x_offsets[0]
+    return images, step, table
+
+
+def stereo_depth_table(path):
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    lines = ["| surface | LiDAR disparity (px) | depth (m) | points | median stereo - LiDAR (px) | (% of the disparity) |",
+             "|---|---|---|---|---|---|"]
+    for r in rows:
+        lines.append(f"| {r['surface']} | {float(r['band_low_px']):.0f}-{float(r['band_high_px']):.0f} "
+                     f"| {float(r['depth_m']):.1f} | {r['points']} | {float(r['median_residual_px']):+.3f} "
+                     f"| {float(r['median_residual_percent']):+.2f} |")
+    return "\n".join(lines)
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit("usage: write_results.py OUT (the folder scripts/real_roads.sh wrote)")
+    out = sys.argv[1]
+    if not os.path.isdir(out):
+        sys.exit(f"write_results.py: {out}: no such folder")
+    stamp = datetime.datetime.fromtimestamp(os.path.getmtime(out)).strftime("%Y-%m-%d")
+    p = print
+    p("# Measured results")
+    p()
+    p("Written by `scripts/write_results.py` from what `scripts/real_roads.sh` measured "
+      f"(last run: {stamp}); do not edit by hand. Errors are against KITTI's own calibration, per "
+      "axis of `T_vehicle_cam` in the vehicle frame (x forward, y left, z up), as `calibrate` "
+      "reports them. Drive 0013 is calibrated with its scans cropped to the rear half "
+      "(`--lidar-azimuth 90:270`), so the LiDAR never sees what the camera sees. Why the "
+      "figures are what they are: [real-roads.md](real-roads.md).")
+    p()
+
+    p("## Calibrations of real drives")
+    p()
+    rows = [calibration_row(out, n) for n in ["0013_from_truth", "0009_from_truth", "0002_from_truth"]]
+    rows = [r for r in rows if r]
+    if rows:
+        p("Started at KITTI's calibration (`--init-perturb 0,0`); 0009 with its scans cropped to the "
+          "rear half, 0002 (8 m long) with the whole LiDAR. The issue's targets: 0013 within 3 cm and "
+          "0.2 deg; 0009, which has almost no paint, doubtful or failed.")
+        p()
+        p(calibration_table(rows))
+        p()
+    seeds = sorted(glob.glob(os.path.join(out, "0013_seed_*")),
+                   key=lambda s: int(s.rsplit("_", 1)[1]))
+    seed_rows = [calibration_row(out, os.path.basename(s)) for s in seeds]
+    seed_rows = [r for r in seed_rows if r]
+    if seed_rows:
+        m = [r["m"] for r in seed_rows]
+        d = [r["deg"] for r in seed_rows]
+        p(f"### Drive 0013 from {len(seed_rows)} seeded starts within 0.3 m and 3 deg")
+        p()
+        p(f"Median error {median(m):.3f} m and {median(d):.2f} deg, worst {max(m):.3f} m and "
+          f"{max(d):.2f} deg (the target: all within 5 cm and 0.3 deg, the median within 2 cm and "
+          "0.1 deg, over 20 starts).")
+        p()
+        p(calibration_table(seed_rows))
+        p()
+    registrations = [(r["name"], r["registration"]) for r in rows + seed_rows if r["registration"]]
+    for name, reg in registrations[:1]:
+        p("### Scan registration")
+        p()
+        p(f"{name}: from {reg['pairs_used']} of {reg['pairs']} scan pairs, {reg['heading_deg']:+.3f} deg "
+          f"heading and {reg['pitch_deg']:+.3f} deg pitch; the map's spread {reg['spread_before_m']:.3f} m "
+          f"-> {reg['spread_after_m']:.3f} m; applied: {reg['applied']}.")
+        p()
+
+    sensitivity = os.path.join(out, "0013_sensitivity", "sensitivity.csv")
+    if os.path.exists(sensitivity):
+        images, step, table = sensitivity_minima(sensitivity)
+        p("## Where each cost is lowest around KITTI's calibration (drive 0013)")
+        p()
+        p(f"Each axis swept alone (`experiment sensitivity --size full`, {images} informative images, "
+          f"steps of {step:.2f} m and a tenth of the rotation range), the minimum refined by a "
+          "parabola through its neighbours; * marks a minimum at the end of the sweep (+-0.3 m, "
+          "+-3 deg). 0 everywhere would be the truth. The issue's target: f_sum's within 2 cm and "
+          "0.1 deg on every axis the road constrains.")
+        p()
+        p("| cost | x (m) | y (m) | z (m) | roll (deg) | pitch (deg) | yaw (deg) |")
+        p("|---|---|---|---|---|---|---|")
+        for term, cells in table:
+            p(f"| {term} | " + " | ".join(cells) + " |")
+        p()
+
+    for drive in ["0002", "0009"]:
+        path = os.path.join(out, f"{drive}_stereo_depth", "stereo_depth.csv")
+        if not os.path.exists(path):
+            continue
+        p(f"## Stereo depth against the LiDAR's (drive {drive}, whole LiDAR)")
+        p()
+        p("Each frame's own scan projected with KITTI's calibration, against the disparity "
+          "`calibrate` computes (`experiment stereo-depth --size full`); a positive residual is a "
+          "depth stereo finds too short.")
+        p()
+        p(stereo_depth_table(path))
+        p()
+
+
+if __name__ == "__main__":
+    main()
