@@ -10,7 +10,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:-$root/out/real_roads}
 seeds=${SEEDS:-5}
-bin=$root/build/roadcalib
+bin=${ROADCALIB:-$root/build/roadcalib}  # ROADCALIB: another build of it
 kitti=$root/../shared/data/kitti_raw/2011_09_26
 d13=$kitti/2011_09_26_drive_0013_sync
 d09=$kitti/2011_09_26_drive_0009_sync
