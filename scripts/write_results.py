@@ -208,6 +208,18 @@ def main():
         p()
         p(stereo_depth_table(path))
         p()
+        planes = os.path.join(out, f"{drive}_stereo_depth", "stereo_depth_planes.csv")
+        if os.path.exists(planes):
+            with open(planes) as f:
+                rows = list(csv.DictReader(f))
+            if rows:
+                h = median([float(r["height_difference_m"]) for r in rows])
+                pitch = median([float(r["pitch_difference_deg"]) for r in rows])
+                p(f"The road plane per frame: stereo's (the calibration's) against the plane through the "
+                  f"scan's road points 5-25 m ahead, over {len(rows)} frames: the camera's height above "
+                  f"the road differs by a median {1000 * h:+.1f} mm (stereo minus scan), the planes' pitch "
+                  f"by {pitch:+.3f} deg.")
+                p()
 
 
 if __name__ == "__main__":

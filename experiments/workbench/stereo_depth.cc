@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <utility>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -31,6 +32,34 @@ struct Residuals {
   std::array<std::vector<double>, kBands> road;   // stereo minus LiDAR disparity, pixels
   std::array<std::vector<double>, kBands> other;
 };
+
+// One frame's road plane as stereo finds it (the calibration's plane) and as its scan has it.
+struct PlanePair {
+  int frame = 0;
+  double lidar_height_m = 0.0;   // the camera's height above the plane
+  double stereo_height_m = 0.0;
+  double pitch_deg = 0.0;        // stereo's plane turned from the scan's, about the camera's x
+  double roll_deg = 0.0;         // ... and about its z axis
+};
+
+// The least-squares plane y = a x + b z + c through road points in frame `cam` (y down), as a
+// unit normal n (pointing up, n.y < 0) and the camera's height h with n.p + h = 0.
+std::pair<Eigen::Vector3d, double> FitRoadPlane(const std::vector<Eigen::Vector3d>& points) {
+  Eigen::MatrixXd A(static_cast<Eigen::Index>(points.size()), 3);
+  Eigen::VectorXd y(static_cast<Eigen::Index>(points.size()));
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const auto row = static_cast<Eigen::Index>(k);
+    A(row, 0) = points[k].x();
+    A(row, 1) = points[k].z();
+    A(row, 2) = 1.0;
+    y(row) = points[k].y();
+  }
+  const Eigen::Vector3d c = A.colPivHouseholderQr().solve(y);
+  const Eigen::Vector3d n(c(0), -1.0, c(1));
+  return {n / n.norm(), c(2) / n.norm()};
+}
+
+double Degrees(double radians) { return radians * 180.0 / M_PI; }
 
 int BandOf(double disparity_px) {
   for (std::size_t b = 0; b < kBands; ++b) {
@@ -70,11 +99,12 @@ const ScanRecord* ScanAt(const Drive& drive, double time_s) {
 }
 
 void AddFrame(const Drive& drive, const StereoFrame& frame, const StereoAnalysisOptions& options,
-              Residuals* residuals) {
+              Residuals* residuals, std::vector<PlanePair>* planes) {
   const ScanRecord* record = ScanAt(drive, frame.timestamp_s);
   if (record == nullptr) return;
   StereoImages images;
-  AnalyseImage(drive, frame, options, &images);
+  const ImageAnalysis analysis = AnalyseImage(drive, frame, options, &images);
+  std::vector<Eigen::Vector3d> road_points;  // the scan's, on the road mask, 5-25 m ahead
   const LidarScan scan = drive.LoadScan(*record);
   const Eigen::Isometry3d T_cam_lidar =
       drive.T_cam_lidar(record->lidar_index, *drive.ground_truth_T_cam_vehicle);
@@ -91,7 +121,14 @@ void AddFrame(const Drive& drive, const StereoFrame& frame, const StereoAnalysis
     const double residual = images.disparity.at<float>(v, u) - lidar_px;
     const bool road = !images.road_mask.empty() && images.road_mask.at<uchar>(v, u) != 0;
     (road ? residuals->road : residuals->other)[static_cast<std::size_t>(band)].push_back(residual);
+    if (road && p.z() > 5.0 && p.z() < 25.0) road_points.push_back(p);
   }
+  if (!analysis.plane.found || road_points.size() < 200) return;
+  const auto [normal, height] = FitRoadPlane(road_points);
+  const Eigen::Vector3d& stereo = analysis.plane.normal;
+  planes->push_back({frame.frame_index, height, analysis.plane.distance_m,
+                     Degrees(std::atan2(stereo.z(), -stereo.y()) - std::atan2(normal.z(), -normal.y())),
+                     Degrees(std::atan2(stereo.x(), -stereo.y()) - std::atan2(normal.x(), -normal.y()))});
 }
 
 double Quantile(std::vector<double> values, double fraction) {
@@ -117,8 +154,9 @@ ExperimentOutput RunStereoDepth(const ExperimentInput& input) {
   for (std::size_t k = 0; k < drive.frames.size(); k += step) frames.push_back(&drive.frames[k]);
   if (input.size == ExperimentSize::kQuick && frames.size() > 3) frames.resize(3);
   Residuals residuals;
+  std::vector<PlanePair> planes;
   for (std::size_t k = 0; k < frames.size(); ++k) {
-    AddFrame(drive, *frames[k], options.selection.analysis, &residuals);
+    AddFrame(drive, *frames[k], options.selection.analysis, &residuals, &planes);
     ReportProgress(input.progress, "stereo-depth: frames", k + 1, frames.size());
   }
 
@@ -162,8 +200,19 @@ ExperimentOutput RunStereoDepth(const ExperimentInput& input) {
                                 " lands on a matched pixel (does the LiDAR see what the camera "
                                 "sees, and is each image's scan taken with it?)");
   }
-  output.csv = {input.out / "stereo_depth.csv"};
+  CsvTable plane_table({"frame", "lidar_height_m", "stereo_height_m", "height_difference_m",
+                        "pitch_difference_deg", "roll_difference_deg"});
+  std::vector<double> height_differences, pitch_differences;
+  for (const PlanePair& pair : planes) {
+    plane_table.AddRow({std::to_string(pair.frame), Number(pair.lidar_height_m),
+                        Number(pair.stereo_height_m), Number(pair.stereo_height_m - pair.lidar_height_m),
+                        Number(pair.pitch_deg), Number(pair.roll_deg)});
+    height_differences.push_back(pair.stereo_height_m - pair.lidar_height_m);
+    pitch_differences.push_back(pair.pitch_deg);
+  }
+  output.csv = {input.out / "stereo_depth.csv", input.out / "stereo_depth_planes.csv"};
   table.Write(output.csv[0]);
+  plane_table.Write(output.csv[1]);
   output.png = {input.out / "stereo_depth.png"};
   plots::WriteLinePlot(plot, output.png[0]);
 
@@ -181,10 +230,23 @@ ExperimentOutput RunStereoDepth(const ExperimentInput& input) {
              rows);
   page.Figure(output.png[0].filename().string(),
               "Median of stereo's disparity minus the LiDAR's, per band");
+  const double median_height = Quantile(height_differences, 0.5);
+  page.Section("The road plane");
+  page.Paragraph(fmt::format(
+      "Per frame, the road plane the calibration finds from stereo against the plane through the "
+      "scan's road points 5-25 m ahead: over {} frames stereo puts the camera a median {:.1f} mm "
+      "{} above the road than the scan does, and its plane is turned by a median {:+.3f} deg "
+      "about the camera's x axis (stereo_depth_planes.csv).",
+      planes.size(), 1000.0 * std::abs(median_height), median_height < 0.0 ? "lower" : "higher",
+      Quantile(pitch_differences, 0.5)));
   page.DataFiles(output.csv);
   output.html = input.out / "stereo_depth.html";
   page.Write(output.html);
   output.summary.push_back(fmt::format("{} points compared over {} frames", points, frames.size()));
+  output.summary.push_back(fmt::format("stereo puts the camera {:.1f} mm {} above the road than "
+                                       "the scan does (median over {} frames)",
+                                       1000.0 * std::abs(median_height),
+                                       median_height < 0.0 ? "lower" : "higher", planes.size()));
   output.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return output;

@@ -256,7 +256,15 @@ TEST(Experiments, StereoDepthOnDrive0002AgreesWithTheLidarWithinAFewPerCent) {
   input.size = ExperimentSize::kFull;
   input.out = roadcalib::test::ScratchDir("experiment_stereo_depth");
   const ExperimentOutput output = FindExperiment("stereo-depth")->run(input);
-  ASSERT_EQ(output.csv.size(), 1u);
+  ASSERT_EQ(output.csv.size(), 2u);
+  // Every frame's road plane: stereo's and the scan's within 5 cm and half a degree.
+  const Csv planes = ReadCsv(output.csv[1]);
+  EXPECT_EQ(planes.rows.size(), drive.frames.size());
+  ASSERT_TRUE(NumbersAreFinite(planes, {"height_difference_m", "pitch_difference_deg"}));
+  for (const auto& row : planes.rows) {
+    EXPECT_LT(std::abs(std::stod(row[planes.Column("height_difference_m")])), 0.05);
+    EXPECT_LT(std::abs(std::stod(row[planes.Column("pitch_difference_deg")])), 0.5);
+  }
   const Csv csv = ReadCsv(output.csv[0]);
   ASSERT_TRUE(NumbersAreFinite(csv, {"depth_m", "points", "median_residual_px",
                                      "median_residual_percent"}));
