@@ -40,6 +40,8 @@ run "$bin" experiment sensitivity --drive "$d13" --lidar-azimuth 90:270 --size f
     --out "$out/0013_sensitivity"
 run "$bin" experiment stereo-depth --drive "$d02" --size full --out "$out/0002_stereo_depth"
 run "$bin" experiment stereo-depth --drive "$d09" --size full --out "$out/0009_stereo_depth"
-python3 "$root/scripts/write_results.py" "$out" > "$root/docs/results.md.partial"
-mv "$root/docs/results.md.partial" "$root/docs/results.md"
+partial=$root/docs/results.md.partial
+trap 'rm -f "$partial"' EXIT
+python3 "$root/scripts/write_results.py" "$out" > "$partial"
+mv "$partial" "$root/docs/results.md"
 echo "wrote $root/docs/results.md" >&2

@@ -155,7 +155,7 @@ def main():
         p()
         p(calibration_table(rows))
         p()
-    seeds = sorted(glob.glob(os.path.join(out, "0013_seed_*")),
+    seeds = sorted((s for s in glob.glob(os.path.join(out, "0013_seed_*")) if os.path.isdir(s)),
                    key=lambda s: int(s.rsplit("_", 1)[1]))
     seed_rows = [calibration_row(out, os.path.basename(s)) for s in seeds]
     seed_rows = [r for r in seed_rows if r]
@@ -215,10 +215,11 @@ def main():
             if rows:
                 h = median([float(r["height_difference_m"]) for r in rows])
                 pitch = median([float(r["pitch_difference_deg"]) for r in rows])
+                roll = median([float(r["roll_difference_deg"]) for r in rows])
                 p(f"The road plane per frame: stereo's (the calibration's) against the plane through the "
                   f"scan's road points 5-25 m ahead, over {len(rows)} frames: the camera's height above "
                   f"the road differs by a median {1000 * h:+.1f} mm (stereo minus scan), the planes' pitch "
-                  f"by {pitch:+.3f} deg.")
+                  f"by {pitch:+.3f} deg and their roll by {roll:+.3f} deg (about the camera's x and z axes).")
                 p()
 
 
