@@ -164,7 +164,12 @@ int RunCalibrate(const CalibrateArguments& arguments) {
     fmt::print("change         {}\n", AxesText(result.delta));
     fmt::print("f_sum          {:.4f} -> {:.4f} in {} evaluations ({})\n", result.initial_costs.total,
                result.final_costs.total, result.evaluations, result.termination);
-    fmt::print("uncertainty    {}\n", AxesText(result.uncertainty));
+    // Without cost curves nothing was measured: zeros would read as a perfect result.
+    if (result.sweeps.empty()) {
+      fmt::print("uncertainty    not measured (no cost curves: --no-sweep)\n");
+    } else {
+      fmt::print("uncertainty    {}\n", AxesText(result.uncertainty));
+    }
     if (drive.ground_truth_T_cam_vehicle) {
       const ExtrinsicError error = ErrorAgainst(*drive.ground_truth_T_cam_vehicle, result.T_cam_vehicle);
       const ExtrinsicError before = ErrorAgainst(*drive.ground_truth_T_cam_vehicle, initial);

@@ -83,6 +83,8 @@ TEST(CalibrateCommand, CalibratesASimulatedDriveAndWritesTheResult) {
   ASSERT_TRUE(result.exit_code == 0 || result.exit_code == 3) << result.output;
   EXPECT_NE(result.output.find("optimising, level 3 of 3"), std::string::npos) << result.output;
   EXPECT_NE(result.output.find("error          "), std::string::npos) << result.output;
+  // Without the cost curves the uncertainty is not measured, and says so instead of 0.0000.
+  EXPECT_NE(result.output.find("uncertainty    not measured"), std::string::npos) << result.output;
   const nlohmann::json json = ReadJson(out / "calibration.json");
   EXPECT_EQ(json["T_vehicle_cam"]["xyz_m"].size(), 3u);
   EXPECT_TRUE(json["T_cam_lidar"].contains("lidar_left"));
