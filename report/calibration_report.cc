@@ -67,11 +67,13 @@ void WriteSweepRises(const CalibrationResult& result, std::ostream& html) {
 }
 
 // The report's own styles, on top of HtmlHead's: the verdict banner, figure grids, tables.
+// The verdicts' backgrounds keep white text at WCAG AA contrast (4.5:1 and more: green 5.1,
+// amber 5.4, red 6.5).
 constexpr const char* kStyle = R"(<style>
 .verdict { padding: 0.8em 1.2em; border-radius: 6px; margin: 1em 0; color: #fff; }
 .verdict h2 { margin: 0 0 0.3em 0; border: none; font-size: 1.4em; }
 .verdict ul { margin: 0.2em 0; } .verdict p { margin: 0.3em 0; }
-.verdict-usable { background: #1b7f3b; } .verdict-doubtful { background: #b36b00; }
+.verdict-usable { background: #1b7f3b; } .verdict-doubtful { background: #9a5b00; }
 .verdict-failed { background: #b3261e; }
 nav { font-size: 0.95em; } nav a { margin-right: 1em; }
 .grid2 { display: grid; grid-template-columns: repeat(auto-fit, minmax(420px, 1fr)); gap: 0.8em; }

@@ -38,9 +38,9 @@ TEST(CalibrationReportBrowser, LoadsWithoutErrorsAndEveryImageResolves) {
   EXPECT_EQ(shot.cols, 1366);
   EXPECT_EQ(shot.rows, 900);
   // The verdict banner is on the first screen, in its colour (usable green, doubtful amber,
-  // failed red: #1b7f3b, #b36b00, #b3261e).
+  // failed red: #1b7f3b, #9a5b00, #b3261e).
   const cv::Vec3b colour = summary.verdict.level == Verdict::Level::kUsable     ? cv::Vec3b(0x3b, 0x7f, 0x1b)
-                           : summary.verdict.level == Verdict::Level::kDoubtful ? cv::Vec3b(0x00, 0x6b, 0xb3)
+                           : summary.verdict.level == Verdict::Level::kDoubtful ? cv::Vec3b(0x00, 0x5b, 0x9a)
                                                                                 : cv::Vec3b(0x1e, 0x26, 0xb3);
   int banner = 0;
   for (int y = 0; y < shot.rows; ++y)
