@@ -110,29 +110,39 @@ Eigen::Matrix3d FitRotation(const std::vector<PairMotion>& pairs) {
   return svd.matrixV() * D * svd.matrixU().transpose();
 }
 
+// A scan's surface: its points in a k-d tree, with a normal each (from its 10 nearest).
+struct Surface {
+  explicit Surface(const Cloud::Ptr& cloud) : points(cloud) {
+    tree.setInputCloud(cloud);
+    pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> estimate;
+    estimate.setInputCloud(cloud);
+    estimate.setSearchMethod(std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());
+    estimate.setKSearch(10);
+    estimate.compute(normals);
+  }
+  Cloud::Ptr points;
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+  pcl::PointCloud<pcl::Normal> normals;
+};
+
 // How far scan j's points lie from scan k's surface (the median of the point-to-plane distances
 // of the points within reach), with scan j placed in scan k's frame by T_k_j.
-double PairSpreadM(const Cloud::Ptr& target, const Cloud::Ptr& source, const Eigen::Isometry3d& T_k_j,
+double PairSpreadM(const Surface& target, const Cloud& source, const Eigen::Isometry3d& T_k_j,
                    double reach_m) {
-  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
-  tree.setInputCloud(target);
-  pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> estimate;
-  estimate.setInputCloud(target);
-  estimate.setSearchMethod(std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());
-  estimate.setKSearch(10);
-  pcl::PointCloud<pcl::Normal> normals;
-  estimate.compute(normals);
   std::vector<double> distance;
   std::vector<int> index(1);
   std::vector<float> squared(1);
-  for (const pcl::PointXYZ& point : *source) {
+  for (const pcl::PointXYZ& point : source) {
     const Eigen::Vector3f p = (T_k_j * point.getVector3fMap().cast<double>()).cast<float>();
-    if (tree.nearestKSearch(pcl::PointXYZ(p.x(), p.y(), p.z()), 1, index, squared) < 1) continue;
+    if (target.tree.nearestKSearch(pcl::PointXYZ(p.x(), p.y(), p.z()), 1, index, squared) < 1) {
+      continue;
+    }
     if (squared[0] > reach_m * reach_m) continue;
-    const pcl::Normal& n = normals[static_cast<std::size_t>(index[0])];
+    const auto nearest = static_cast<std::size_t>(index[0]);
+    const pcl::Normal& n = target.normals[nearest];
     if (!std::isfinite(n.normal_x)) continue;
     const Eigen::Vector3f normal(n.normal_x, n.normal_y, n.normal_z);
-    distance.push_back(std::abs(normal.dot(p - (*target)[static_cast<std::size_t>(index[0])].getVector3fMap())));
+    distance.push_back(std::abs(normal.dot(p - (*target.points)[nearest].getVector3fMap())));
   }
   if (distance.empty()) return 0.0;
   std::nth_element(distance.begin(), distance.begin() + static_cast<long>(distance.size() / 2),
@@ -232,8 +242,9 @@ ScanRegistrationReport RegisterScans(const Drive& drive, std::size_t lidar_index
       const Eigen::Isometry3d odometry =
           LidarPose(drive, lidar_index, scans[k]->timestamp_s).inverse() *
           LidarPose(drive, lidar_index, scans[k + far]->timestamp_s);
-      before[i] = PairSpreadM(clouds[k], clouds[k + far], odometry, 2.0 * options.voxel_m);
-      after[i] = PairSpreadM(clouds[k], clouds[k + far], E * odometry * E.inverse(),
+      const Surface surface(clouds[k]);
+      before[i] = PairSpreadM(surface, *clouds[k + far], odometry, 2.0 * options.voxel_m);
+      after[i] = PairSpreadM(surface, *clouds[k + far], E * odometry * E.inverse(),
                              2.0 * options.voxel_m);
     }
   });
