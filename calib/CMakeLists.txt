@@ -41,6 +41,7 @@ roadcalib_add_library(roadcalib_calib SOURCES
   stereo/disparity.cc
   stereo/image_selection.cc
   stereo/road_plane.cc
+  stereo/photometric_plane.cc
   stereo/road_profile.cc
   stereo/stereo_analysis.cc
   stereo/stereo_drawing.cc

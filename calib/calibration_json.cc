@@ -150,6 +150,7 @@ nlohmann::json OptionsJson(const CalibrationOptions& o, const std::string& confi
             {"remove_moving_objects", o.map.free_space.enabled},
             {"normalise_laser_gains", o.map.laser_gain.enabled},
             {"register_scans", o.map.registration.enabled},
+            {"register_scans_heading", o.map.registration.correct_heading},
             {"intensity_radius_m", o.map.intensity_radius_m}}},
           {"sweep",
            {{"enabled", o.sweep.enabled},
@@ -322,6 +323,8 @@ CalibrationOptions ReadOptions(const nlohmann::json& c, const Reader& r) {
     o.map.free_space.enabled = r.GetOr<bool>(k, "remove_moving_objects", o.map.free_space.enabled);
     o.map.laser_gain.enabled = r.GetOr<bool>(k, "normalise_laser_gains", o.map.laser_gain.enabled);
     o.map.registration.enabled = r.GetOr<bool>(k, "register_scans", o.map.registration.enabled);
+    o.map.registration.correct_heading =
+        r.GetOr<bool>(k, "register_scans_heading", o.map.registration.correct_heading);
     o.map.intensity_radius_m = r.GetOr<double>(k, "intensity_radius_m", o.map.intensity_radius_m);
   }
   if (c.contains("sweep")) {
@@ -398,6 +401,7 @@ nlohmann::json CalibrationToJson(const CalibrationResult& result, const Calibrat
                                         {"pairs_used", r.pairs_used},
                                         {"correction_deg", r.correction_deg},
                                         {"heading_deg", r.heading_deg},
+                                        {"heading_applied", r.heading_applied},
                                         {"pitch_deg", r.pitch_deg},
                                         {"median_residual_deg", r.median_residual_deg},
                                         {"spread_before_m", r.spread_before_m},
@@ -417,7 +421,9 @@ nlohmann::json CalibrationToJson(const CalibrationResult& result, const Calibrat
                              {"camera", record.loader.camera},
                              {"frames", record.loader.frames},
                              {"lidar_azimuth", record.loader.lidar_azimuth},
-                             {"poses", record.loader.poses}};
+                             {"poses", record.loader.poses},
+                             {"kitti_elevation_correction_deg",
+                              record.loader.kitti_elevation_correction_deg}};
   nlohmann::json lidar_mounts = nlohmann::json::array();
   for (const auto& [name, T_vehicle_lidar] : record.T_vehicle_lidar) {
     lidar_mounts.push_back({{"name", name}, {"T_vehicle_lidar", TransformJson(T_vehicle_lidar)}});
@@ -476,6 +482,8 @@ CalibrationFile ReadCalibrationJson(const std::filesystem::path& file) {
     record.loader.frames = r.GetOr<std::string>(loader, "frames", "");
     record.loader.lidar_azimuth = r.GetOr<std::string>(loader, "lidar_azimuth", "");
     record.loader.poses = r.GetOr<std::string>(loader, "poses", "");
+    record.loader.kitti_elevation_correction_deg =
+        r.GetOr<double>(loader, "kitti_elevation_correction_deg", 0.0);
   }
   if (drive.contains("lidars")) {
     for (const nlohmann::json& lidar : drive["lidars"]) {
@@ -524,6 +532,7 @@ CalibrationFile ReadCalibrationJson(const std::filesystem::path& file) {
       registration.pairs_used = r.GetOr<std::size_t>(k, "pairs_used", 0);
       registration.correction_deg = r.GetOr<double>(k, "correction_deg", 0.0);
       registration.heading_deg = r.GetOr<double>(k, "heading_deg", 0.0);
+      registration.heading_applied = r.GetOr<bool>(k, "heading_applied", true);
       registration.pitch_deg = r.GetOr<double>(k, "pitch_deg", 0.0);
       registration.median_residual_deg = r.GetOr<double>(k, "median_residual_deg", 0.0);
       registration.spread_before_m = r.GetOr<double>(k, "spread_before_m", 0.0);

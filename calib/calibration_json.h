@@ -21,6 +21,7 @@ struct DriveLoaderRecord {
   std::string frames;         // "A:B", empty for all
   std::string lidar_azimuth;  // "MIN:MAX", empty for no crop
   std::string poses;          // KITTI odometry poses file, empty for the default
+  double kitti_elevation_correction_deg = 0.0;
 };
 
 struct CalibrationRecord {  // what calibration.json holds beyond the result itself

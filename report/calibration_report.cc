@@ -403,7 +403,9 @@ void WriteProvenance(const CalibrationResult& result, const CalibrationRecord& r
        << " cm or " << Fixed(verdict_options.max_error_deg, 2) << " deg; or the cost is flat along an "
           "axis (it never rises by " << Fixed(options.sweep.rise, 2) << " within the sweep); or "
           "an axis' uncertainty exceeds " << Fixed(100.0 * verdict_options.max_uncertainty_m, 1) << " cm or "
-       << Fixed(verdict_options.max_uncertainty_deg, 2) << " deg; or the estimate lies at the search bounds.</li>\n"
+       << Fixed(verdict_options.max_uncertainty_deg, 2) << " deg; or the estimate lies at the search bounds; "
+          "or the cost terms disagree (along a cost curve one term alone, weighted as in f_sum, is lower "
+          "away from the optimum by more than " << Fixed(verdict_options.max_term_drop, 2) << ").</li>\n"
        << "<li><b>usable</b>: it converged and none of these holds.</li>\n</ul>\n";
 }
 

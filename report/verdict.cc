@@ -1,5 +1,6 @@
 #include "report/verdict.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -26,7 +27,30 @@ double SweepRange(const CalibrationResult& result, int axis) {
   return range;
 }
 
+const char* Unit(int axis) { return axis >= 3 ? "deg" : "m"; }
+
 }  // namespace
+
+std::vector<TermDisagreement> TermDisagreements(const CalibrationResult& result) {
+  std::vector<TermDisagreement> found;
+  for (const CostSweep& sweep : result.sweeps) {
+    if (sweep.offsets.empty()) continue;
+    std::size_t at_optimum = 0;
+    for (std::size_t i = 1; i < sweep.offsets.size(); ++i) {
+      if (std::abs(sweep.offsets[i]) < std::abs(sweep.offsets[at_optimum])) at_optimum = i;
+    }
+    for (std::size_t t = 0; t < sweep.names.size() && t < sweep.terms.size(); ++t) {
+      const TermValue* term = result.final_costs.Find(sweep.names[t]);
+      const std::vector<double>& values = sweep.terms[t];
+      if (term == nullptr || values.size() != sweep.offsets.size()) continue;
+      const auto lowest = static_cast<std::size_t>(
+          std::min_element(values.begin(), values.end()) - values.begin());
+      const double drop = term->weight * (values[at_optimum] - values[lowest]);
+      if (drop > 0.0) found.push_back({sweep.names[t], sweep.axis, sweep.offsets[lowest], drop});
+    }
+  }
+  return found;
+}
 
 std::string ToString(Verdict::Level level) {
   switch (level) {
@@ -85,6 +109,26 @@ Verdict JudgeCalibration(const CalibrationResult& result,
       }
     }
   }
+  // One line per term that would rather be elsewhere, naming every axis where it would.
+  std::vector<std::string> term_names;
+  std::vector<std::string> term_axes;
+  for (const TermDisagreement& d : TermDisagreements(result)) {
+    if (d.drop <= verdict_options.max_term_drop) continue;
+    std::size_t k = 0;
+    while (k < term_names.size() && term_names[k] != d.term) ++k;
+    if (k == term_names.size()) {
+      term_names.push_back(d.term);
+      term_axes.emplace_back();
+    }
+    const double scale = d.axis >= 3 ? kRadToDeg : 1.0;
+    term_axes[k] += std::string(term_axes[k].empty() ? "" : ", ") + kXyzRpyNames[d.axis] +
+                    Format(" %+.3g ", d.offset * scale) + Unit(d.axis) + Format(" (%.2f lower)", d.drop);
+  }
+  for (std::size_t k = 0; k < term_names.size(); ++k) {
+    doubts.push_back("the cost terms disagree: " + term_names[k] + " alone is lowest away from the "
+                     "optimum, along " + term_axes[k] +
+                     Format(" (weighted; more than %.2f counts)", verdict_options.max_term_drop));
+  }
   if (options) {
     const Vector6d margin =
         (options->minimizer.upper - result.delta).cwiseMin(result.delta - options->minimizer.lower);
@@ -99,7 +143,11 @@ Verdict JudgeCalibration(const CalibrationResult& result,
   if (doubts.empty()) {
     verdict.level = Verdict::Level::kUsable;
     verdict.reasons.push_back("the optimiser converged inside its bounds");
-    if (!result.sweeps.empty()) verdict.reasons.push_back("the cost rises along every axis");
+    if (!result.sweeps.empty()) {
+      verdict.reasons.push_back("the cost rises along every axis");
+      verdict.reasons.push_back("every cost term is lowest at the optimum, or within " +
+                                Format("%.2f", verdict_options.max_term_drop) + " of it");
+    }
     if (truth) {
       verdict.reasons.push_back(Format("the error against the ground truth is within %.3f m and %.2f deg",
                                        verdict_options.max_error_m, verdict_options.max_error_deg));

@@ -10,7 +10,13 @@
 //     * the cost is flat along an axis: its uncertainty reaches the sweep's range, the curve
 //       never rose by SweepOptions::rise within it (poorly constrained),
 //     * an axis' uncertainty exceeds max_uncertainty_m or max_uncertainty_deg,
-//     * the estimate lies within bounds_margin of the optimiser's search bounds;
+//     * the estimate lies within bounds_margin of the optimiser's search bounds,
+//     * the cost terms disagree: along some cost curve a term alone (weighted as in f_sum) is
+//       lower away from the optimum by more than max_term_drop. Each term measures the same
+//       extrinsic; where one would rather be elsewhere, f_sum's optimum is a compromise between
+//       terms of which at least one is not lowest at the truth (on the simulator every term is
+//       lowest at the optimum; on real roads NID and the edges pull aside when the map does not
+//       look like the image);
 // - usable: it converged and none of the above holds.
 // Without cost curves (--no-sweep) the uncertainty is unknown: a note, not a doubt.
 #pragma once
@@ -30,9 +36,10 @@ struct VerdictOptions {
   double max_uncertainty_m = 0.10;    // per translation axis
   double max_uncertainty_deg = 1.0;   // per rotation axis
   double bounds_margin = 1e-3;        // m or rad from the optimiser's bounds
+  double max_term_drop = 0.25;        // f_sum units: half the default significant rise
   bool Check() const {
     return max_error_m > 0 && max_error_deg > 0 && max_uncertainty_m > 0 &&
-           max_uncertainty_deg > 0 && bounds_margin >= 0;
+           max_uncertainty_deg > 0 && bounds_margin >= 0 && max_term_drop > 0;
   }
 };
 
@@ -44,6 +51,17 @@ struct Verdict {
 };
 
 std::string ToString(Verdict::Level level);  // "usable", "doubtful", "failed"
+
+// Along a cost curve, a term that is lower away from the optimum than at it.
+struct TermDisagreement {
+  std::string term;
+  int axis = 0;         // 0..5: x, y, z, roll, pitch, yaw
+  double offset = 0.0;  // of the term's lowest sample from the optimum, metres or radians
+  double drop = 0.0;    // the term's weighted value at the optimum less at that sample (> 0)
+};
+
+// Every (term, axis) of the result's cost curves whose term is lowest away from the optimum.
+std::vector<TermDisagreement> TermDisagreements(const CalibrationResult& result);
 
 // `truth`: the ground truth T_cam_vehicle when known. `options`: the calibration's options when
 // known (the search bounds); otherwise the bounds check is skipped.

@@ -34,12 +34,21 @@ calibrate "$d13" --lidar-azimuth 90:270 --init-perturb 0,0 --out "$out/0013_from
 for s in $(seq 1 "$seeds"); do
   calibrate "$d13" --lidar-azimuth 90:270 --init-perturb 0.3,3 --seed "$s" --out "$out/0013_seed_$s"
 done
+printf 'map:\n  register_scans: true\n  register_scans_heading: false\n' > "$out/pitch_registration.yaml"
+calibrate "$d13" --lidar-azimuth 90:270 --init-perturb 0,0 --kitti-elevation-correction 0.205 \
+    --out "$out/0013_from_truth_elevation"
+calibrate "$d13" --lidar-azimuth 90:270 --init-perturb 0,0 --kitti-elevation-correction 0.205 \
+    --config "$out/pitch_registration.yaml" --out "$out/0013_from_truth_elevation_pitch_registration"
 calibrate "$d09" --lidar-azimuth 90:270 --init-perturb 0,0 --out "$out/0009_from_truth"
 calibrate "$d02" --init-perturb 0,0 --config "$out/short_drive.yaml" --out "$out/0002_from_truth"
 run "$bin" experiment sensitivity --drive "$d13" --lidar-azimuth 90:270 --size full \
     --out "$out/0013_sensitivity"
 run "$bin" experiment stereo-depth --drive "$d02" --size full --out "$out/0002_stereo_depth"
 run "$bin" experiment stereo-depth --drive "$d09" --size full --out "$out/0009_stereo_depth"
+for d in 0002 0009; do
+  run "$bin" experiment stereo-depth --drive "$kitti/2011_09_26_drive_${d}_sync" --size full \
+      --kitti-elevation-correction 0.205 --out "$out/${d}_stereo_depth_elevation"
+done
 partial=$root/docs/results.md.partial
 trap 'rm -f "$partial"' EXIT
 python3 "$root/scripts/write_results.py" "$out" > "$partial"

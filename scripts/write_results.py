@@ -126,6 +126,19 @@ def stereo_depth_table(path):
     return "\n".join(lines)
 
 
+def readings(out, drive, name):
+    """(how the scans were read, the CSV's rows) of the stereo-depth runs of a drive that wrote NAME."""
+    found = []
+    for variant, reading in [("", "as published"), ("_elevation", "elevations raised by 0.205 deg")]:
+        path = os.path.join(out, f"{drive}_stereo_depth{variant}", name)
+        if os.path.exists(path):
+            with open(path) as f:
+                rows = list(csv.DictReader(f))
+            if rows:
+                found.append((reading, rows))
+    return found
+
+
 def main():
     if len(sys.argv) != 2:
         sys.exit("usage: write_results.py OUT (the folder scripts/real_roads.sh wrote)")
@@ -170,6 +183,21 @@ def main():
         p()
         p(calibration_table(seed_rows))
         p()
+    variants = [calibration_row(out, n) for n in
+                ["0013_from_truth", "0013_from_truth_elevation", "0013_from_truth_elevation_pitch_registration"]]
+    variants = [r for r in variants if r]
+    if len(variants) > 1:
+        p("### Drive 0013 from KITTI's calibration, the scans read three ways")
+        p()
+        p("As published; with every point's elevation raised by 0.205 deg "
+          "(`--kitti-elevation-correction 0.205`, the HDL-64E's error the LiDAR-odometry literature "
+          "finds); and so corrected with the scans registered to each other, the pitch of the "
+          "correction applied and not its heading (`map: {register_scans: true, "
+          "register_scans_heading: false}`).")
+        p()
+        p(calibration_table(variants))
+        p()
+        rows = rows + variants[1:]
     registrations = [(r["name"], r["registration"]) for r in rows + seed_rows if r["registration"]]
     for name, reg in registrations[:1]:
         p("### Scan registration")
@@ -208,19 +236,39 @@ def main():
         p()
         p(stereo_depth_table(path))
         p()
-        planes = os.path.join(out, f"{drive}_stereo_depth", "stereo_depth_planes.csv")
-        if os.path.exists(planes):
-            with open(planes) as f:
-                rows = list(csv.DictReader(f))
-            if rows:
-                h = median([float(r["height_difference_m"]) for r in rows])
-                pitch = median([float(r["pitch_difference_deg"]) for r in rows])
-                roll = median([float(r["roll_difference_deg"]) for r in rows])
-                p(f"The road plane per frame: stereo's (the calibration's) against the plane through the "
-                  f"scan's road points 5-25 m ahead, over {len(rows)} frames: the camera's height above "
-                  f"the road differs by a median {1000 * h:+.1f} mm (stereo minus scan), the planes' pitch "
-                  f"by {pitch:+.3f} deg and their roll by {roll:+.3f} deg (about the camera's x and z axes).")
-                p()
+        plane_rows = [(reading, r) for reading, rs in readings(out, drive, "stereo_depth_planes.csv") for r in rs]
+        if plane_rows:
+            p("The road plane per frame, from stereo, against the plane through the scan's road "
+              "points 5-25 m ahead: 'disparity' fitted to SGBM's disparity, 'photometric' the same "
+              "refined on the pair's intensities (what the calibration uses); medians over the frames, "
+              "the height the camera's above the road (stereo minus scan), pitch and roll of stereo's "
+              "plane against the scan's (about the camera's x and z axes).")
+            p()
+            p("| scans | plane | frames | height (mm) | pitch (deg) | roll (deg) |")
+            p("|---|---|---|---|---|---|")
+            for reading in dict.fromkeys(r for r, _ in plane_rows):
+                for method in dict.fromkeys(row.get("method", "disparity") for _, row in plane_rows):
+                    rs = [row for r, row in plane_rows if r == reading and row.get("method", "disparity") == method]
+                    if not rs:
+                        continue
+                    h = median([float(r["height_difference_m"]) for r in rs])
+                    pitch = median([float(r["pitch_difference_deg"]) for r in rs])
+                    roll = median([float(r["roll_difference_deg"]) for r in rs])
+                    p(f"| {reading} | {method} | {len(rs)} | {1000 * h:+.1f} | {pitch:+.3f} | {roll:+.3f} |")
+            p()
+        slope_rows = readings(out, drive, "stereo_depth_road_slopes.csv")
+        if slope_rows:
+            p("The road in each scan, 5-25 m ahead of the LiDAR against 5-25 m behind it (within 4 m of "
+              "its path), as a median over the scans; a scanner whose elevations are all off by one "
+              "angle makes the two slopes differ by twice that angle.")
+            p()
+            p("| scans | scans compared | slope ahead (deg) | slope behind (deg) | ahead - behind (deg) |")
+            p("|---|---|---|---|---|")
+            for reading, rs in slope_rows:
+                p(f"| {reading} | {len(rs)} | {median([float(r['slope_ahead_deg']) for r in rs]):+.3f} "
+                  f"| {median([float(r['slope_behind_deg']) for r in rs]):+.3f} "
+                  f"| {median([float(r['difference_deg']) for r in rs]):+.3f} |")
+            p()
 
 
 if __name__ == "__main__":

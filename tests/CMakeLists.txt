@@ -116,6 +116,7 @@ roadcalib_add_test_program(stereo_tests
     calib/stereo/vanishing_point_test.cc
     calib/stereo/image_selection_test.cc
     calib/stereo/road_plane_test.cc
+    calib/stereo/photometric_plane_test.cc
     calib/stereo/stereo_analysis_test.cc
     calib/stereo/select_command_test.cc
     calib/stereo/stereo_fixtures.cc

@@ -125,7 +125,8 @@ int RunCalibrate(const CalibrateArguments& arguments) {
   for (const LidarSensor& lidar : drive.lidars) record.T_vehicle_lidar.emplace_back(lidar.name, lidar.T_vehicle_lidar);
   record.version = kVersion;
   record.loader = {arguments.drive.format, arguments.drive.camera, arguments.drive.frames,
-                   arguments.drive.lidar_azimuth, arguments.drive.poses};
+                   arguments.drive.lidar_azimuth, arguments.drive.poses,
+                   arguments.drive.kitti_elevation_correction_deg};
   record.config_file = arguments.config;
   record.options = options;
   // A run that failed or did not converge does not replace a calibration that converged: its
@@ -154,11 +155,12 @@ int RunCalibrate(const CalibrateArguments& arguments) {
     fmt::print("images        {}\n", frames);
     if (result.scan_registration) {
       const ScanRegistrationReport& r = *result.scan_registration;
-      fmt::print("scans          {} {:.3f} deg heading, {:.3f} deg pitch from {} of {} scan pairs; "
-                 "map spread {:.3f} -> {:.3f} m{}\n",
+      fmt::print("scans          {} {:.3f} deg heading{}, {:.3f} deg pitch from {} of {} scan "
+                 "pairs; map spread {:.3f} -> {:.3f} m{}\n",
                  r.applied ? "registered, odometry turned by" : "registered, not applied:",
-                 r.heading_deg, r.pitch_deg, r.pairs_used, r.pairs, r.spread_before_m,
-                 r.spread_after_m, r.message.empty() ? "" : " (" + r.message + ")");
+                 r.heading_deg, r.heading_applied ? "" : " (found, not applied)", r.pitch_deg,
+                 r.pairs_used, r.pairs, r.spread_before_m, r.spread_after_m,
+                 r.message.empty() ? "" : " (" + r.message + ")");
     }
     fmt::print("T_vehicle_cam  {}\n", AxesText(ToXyzRpy(result.T_cam_vehicle.inverse())));
     fmt::print("change         {}\n", AxesText(result.delta));

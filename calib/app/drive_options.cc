@@ -20,6 +20,14 @@ void AddDriveArguments(CLI::App* command, DriveArguments* arguments) {
                       "keep LiDAR points whose azimuth (degrees, LiDAR frame) runs counter-"
                       "clockwise from MIN to MAX, e.g. 90:270 for the rear half");
   command->add_option("--poses", arguments->poses, "KITTI odometry: the poses file (poses/NN.txt)");
+  AddElevationCorrectionArgument(command, &arguments->kitti_elevation_correction_deg);
+}
+
+void AddElevationCorrectionArgument(CLI::App* command, double* degrees) {
+  command->add_option("--kitti-elevation-correction", *degrees,
+                      "KITTI: degrees added to every scan point's elevation (0: the files as they "
+                      "are; the literature finds its HDL-64E reads them 0.205 low)")
+      ->capture_default_str();
 }
 
 Drive LoadDriveFromArguments(const DriveArguments& arguments) {
@@ -30,6 +38,7 @@ Drive LoadDriveFromArguments(const DriveArguments& arguments) {
     options.lidar_azimuth_deg = AzimuthRange::Parse(arguments.lidar_azimuth);
   }
   options.poses_file = arguments.poses;
+  options.kitti_elevation_correction_deg = arguments.kitti_elevation_correction_deg;
   return LoadDrive(arguments.folder, options, ParseDriveFormat(arguments.format));
 }
 

@@ -15,10 +15,15 @@ struct DriveArguments {
   std::string frames;         // "A:B", empty for all
   std::string lidar_azimuth;  // "MIN:MAX", empty for no crop
   std::string poses;          // KITTI odometry poses file
+  double kitti_elevation_correction_deg = 0.0;
 };
 
-// Adds DRIVE and --format, --camera, --frames, --lidar-azimuth, --poses to `command`.
+// Adds DRIVE and --format, --camera, --frames, --lidar-azimuth, --poses and
+// --kitti-elevation-correction to `command`.
 void AddDriveArguments(CLI::App* command, DriveArguments* arguments);
+
+// Adds --kitti-elevation-correction alone (for commands that name the drive another way).
+void AddElevationCorrectionArgument(CLI::App* command, double* degrees);
 
 // Loads the drive the arguments describe; throws InputError or std::invalid_argument.
 Drive LoadDriveFromArguments(const DriveArguments& arguments);

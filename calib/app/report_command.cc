@@ -58,6 +58,7 @@ void RunReport(const ReportArguments& arguments) {
     loader.frames = file.record.loader.frames;
     loader.lidar_azimuth = file.record.loader.lidar_azimuth;
     loader.poses = file.record.loader.poses;
+    loader.kitti_elevation_correction_deg = file.record.loader.kitti_elevation_correction_deg;
     try {
       drive = LoadDriveFromArguments(loader);
     } catch (const std::exception& error) {

@@ -44,6 +44,9 @@ LidarScan Drive::LoadScan(const ScanRecord& record) const {
   if (!scan.HasPointTime() && record.sweep_period_s > 0) {
     SynthesiseSweepTime(record.sweep_period_s, &scan);
   }
+  if (record.elevation_correction_deg != 0.0) {
+    CorrectElevation(record.elevation_correction_deg, &scan);
+  }
   if (!scan.HasLaser()) AssignLasers(&scan);
   if (lidar_azimuth_deg) CropAzimuth(*lidar_azimuth_deg, &scan);
   return scan;

@@ -36,6 +36,8 @@ struct ScanRecord {
   // > 0 when the file has no per-point time but the sensor spun once in this period around the
   // timestamp (KITTI): LoadScan then gives each point its time from its azimuth.
   double sweep_period_s = 0.0;
+  // Added to every point's elevation angle as LoadScan reads it (CorrectElevation).
+  double elevation_correction_deg = 0.0;
 };
 
 // One rectified stereo pair.

@@ -125,7 +125,8 @@ Drive LoadKittiOdometrySequence(const std::filesystem::path& sequence_folder,
       drive.frames.push_back({number, times[i], image, partner});
     }
     const fs::path scan = sequence_folder / "velodyne" / (name + ".bin");
-    if (fs::exists(scan)) drive.scans.push_back({number, 0, times[i], scan, ScanFileFormat::kBinXyzi});
+    if (fs::exists(scan)) drive.scans.push_back({number, 0, times[i], scan, ScanFileFormat::kBinXyzi, 0.0,
+                                               options.kitti_elevation_correction_deg});
   }
   drive.trajectory = Trajectory(times, std::move(T_world_vehicle));
   if (drive.frames.empty()) throw InputError(image_dir, "no images of camera " + std::to_string(camera));

@@ -281,7 +281,7 @@ Drive LoadKittiRawDrive(const std::filesystem::path& drive_folder,
     if (fs::exists(scan)) {
       drive.scans.push_back(
           {number, 0, TimeOf(scan_times, i, scan_times_file, scan), scan, ScanFileFormat::kBinXyzi,
-           sweep_period_s});
+           sweep_period_s, options.kitti_elevation_correction_deg});
     }
   }
   drive.trajectory_file = drive_folder / "oxts" / "data";

@@ -176,6 +176,19 @@ void CropAzimuth(const AzimuthRange& range, LidarScan* scan) {
   scan->Filter(keep);
 }
 
+void CorrectElevation(double degrees, LidarScan* scan) {
+  const double angle = degrees * M_PI / 180.0;
+  for (Eigen::Vector3f& point : scan->points_lidar) {
+    const Eigen::Vector3d p = point.cast<double>();
+    const double horizontal = std::hypot(p.x(), p.y());
+    const double range = p.norm();
+    if (horizontal < 1e-9) continue;  // straight up or down: no azimuth to keep
+    const double elevation = std::atan2(p.z(), horizontal) + angle;
+    const double scale = range * std::cos(elevation) / horizontal;
+    point = Eigen::Vector3d(p.x() * scale, p.y() * scale, range * std::sin(elevation)).cast<float>();
+  }
+}
+
 void SynthesiseSweepTime(double period_s, LidarScan* scan) {
   scan->time_offset_s.resize(scan->size());
   for (std::size_t i = 0; i < scan->size(); ++i) {

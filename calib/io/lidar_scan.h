@@ -50,6 +50,13 @@ void CropAzimuth(const AzimuthRange& range, LidarScan* scan);
 // of the sweep) through 0 (ahead) to +period/2 (behind again).
 void SynthesiseSweepTime(double period_s, LidarScan* scan);
 
+// Raises every point's elevation angle by `degrees`, keeping its range and azimuth: the
+// correction of a scanner whose published elevations are off by a common angle. The
+// LiDAR-odometry literature (IMLS-SLAM, CT-ICP; KISS-ICP's KITTI reader applies it) finds 0.205
+// degree in KITTI's HDL-64E scans: the road would bend down like a cone, 3.6 cm low at 10 m.
+// Whether it helps a calibration measured against KITTI's own: docs/real-roads.md.
+void CorrectElevation(double degrees, LidarScan* scan);
+
 // Laser ids for a scan file that has none, so that each laser's intensity gain can be
 // normalised. First the rings: a file that stores its points ring after ring (KITTI's velodyne
 // .bin) gives them by its order (within a ring the azimuth turns one way, and a ring ends where

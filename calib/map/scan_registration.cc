@@ -227,6 +227,11 @@ ScanRegistrationReport RegisterScans(const Drive& drive, std::size_t lidar_index
   const Eigen::Vector3d rotation_vector = angle_axis.angle() * angle_axis.axis();
   report.heading_deg = Degrees(rotation_vector.z());
   report.pitch_deg = Degrees(rotation_vector.y());
+  report.heading_applied = options.correct_heading;
+  if (!options.correct_heading) {
+    report.R_lidar_correction =
+        Eigen::AngleAxisd(rotation_vector.y(), Eigen::Vector3d::UnitY()).toRotationMatrix();
+  }
   // The map's spread, before and after: scans far apart in time (the road a camera sees in one
   // and the LiDAR maps in another), each against the other's surface.
   Eigen::Isometry3d E = Eigen::Isometry3d::Identity();

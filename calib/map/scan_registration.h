@@ -32,6 +32,10 @@ namespace roadcalib {
 
 struct ScanRegistrationOptions {
   bool enabled = false;
+  // The heading of the direction of travel rests on what fixes a scan across the road (verges,
+  // kerbs, walls), its pitch on the road itself; false applies only the pitch part of the
+  // correction (the heading found is still reported).
+  bool correct_heading = true;
   double voxel_m = 0.3;        // scans are down-sampled to one point per voxel before GICP
   double min_range_m = 3.0;    // the vehicle itself
   double max_range_m = 40.0;
@@ -63,6 +67,7 @@ struct ScanRegistrationReport {
   Eigen::Matrix3d R_lidar_correction = Eigen::Matrix3d::Identity();
   double correction_deg = 0.0;       // its angle
   double heading_deg = 0.0;          // its part about the LiDAR's z axis (+: to the left)
+  bool heading_applied = true;       // false: the correction keeps only its pitch
   double pitch_deg = 0.0;            // ... about its y axis
   double median_residual_deg = 0.0;  // the pairs' directions about the estimate
   // The map's spread: the median distance of a scan's points to the surface of a scan

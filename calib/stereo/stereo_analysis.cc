@@ -31,7 +31,7 @@ class Stopwatch {
 
 bool StereoAnalysisOptions::Check() const {
   return disparity.Check() && road.Check() && segments.Check() && vanishing.Check() &&
-         utility.Check() && plane.Check();
+         utility.Check() && plane.Check() && photometric_plane.Check();
 }
 
 bool SelectionOptions::Check() const {
@@ -89,6 +89,11 @@ ImageAnalysis AnalyseStereoPair(const cv::Mat& image, const cv::Mat& partner,
   // 5. The road plane.
   if (options.fit_plane) {
     result.plane = FitRoadPlane(disparity, road_mask, rig, options.plane);
+    if (result.plane.found && options.photometric_plane.enabled) {
+      result.plane = RefineRoadPlanePhotometric(image, partner, road_mask, rig, result.plane,
+                                                options.photometric_plane)
+                         .plane;
+    }
     if (!result.plane.found && result.message.empty()) result.message = result.plane.message;
   }
   result.timings.plane_ms = clock.LapMs();

@@ -7,6 +7,7 @@
 //   3. LSD segments on the road mask; vanishing point by voting (eq. 4-6)   (vanishing_point.h)
 //   4. utility U_I (eq. 7)                                                  (image_selection.h)
 //   5. road plane M = (n, d) from the road mask's disparity (RANSAC)        (road_plane.h)
+//      refined on the pair's intensities                                   (photometric_plane.h)
 // SelectImages runs it over the frames and chooses the K best.
 #pragma once
 
@@ -17,6 +18,7 @@
 #include "calib/io/drive.h"
 #include "calib/stereo/disparity.h"
 #include "calib/stereo/image_selection.h"
+#include "calib/stereo/photometric_plane.h"
 #include "calib/stereo/road_plane.h"
 #include "calib/stereo/road_profile.h"
 #include "calib/stereo/vanishing_point.h"
@@ -31,6 +33,7 @@ struct StereoAnalysisOptions {
   VanishingPointOptions vanishing;
   UtilityOptions utility;
   RoadPlaneOptions plane;
+  PhotometricPlaneOptions photometric_plane;
   bool fit_plane = true;  // step 5 (only the selected images need it; it is cheap)
   bool Check() const;
 };

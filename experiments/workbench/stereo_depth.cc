@@ -12,8 +12,12 @@
 #include <utility>
 #include <chrono>
 #include <cmath>
+#include <map>
+#include <optional>
 #include <stdexcept>
+#include <string>
 
+#include "calib/stereo/photometric_plane.h"
 #include "calib/stereo/stereo_analysis.h"
 #include "experiments/workbench/experiments.h"
 #include "experiments/workbench/output.h"
@@ -33,9 +37,10 @@ struct Residuals {
   std::array<std::vector<double>, kBands> other;
 };
 
-// One frame's road plane as stereo finds it (the calibration's plane) and as its scan has it.
+// One frame's road plane as stereo finds it, by one method, against the plane through its scan.
 struct PlanePair {
   int frame = 0;
+  std::string method;            // "disparity" (RANSAC on SGBM's) or "photometric" (refined)
   double lidar_height_m = 0.0;   // the camera's height above the plane
   double stereo_height_m = 0.0;
   double pitch_deg = 0.0;        // stereo's plane turned from the scan's, about the camera's x
@@ -60,6 +65,37 @@ std::pair<Eigen::Vector3d, double> FitRoadPlane(const std::vector<Eigen::Vector3
 }
 
 double Degrees(double radians) { return radians * 180.0 / M_PI; }
+
+// The slope (degrees, + rising along the LiDAR's x) of the road in one scan between x_min and
+// x_max, within 4 m of the LiDAR's path: z = a + b x + c y fitted to the points 1.3-2.2 m below
+// the LiDAR, then three times to those within 5 cm of the fit. A scanner whose elevations are all
+// off by one angle bends the road into a cone, and the road ahead and behind then slope apart
+// by twice that angle.
+std::optional<double> RoadSlopeDeg(const LidarScan& scan, double x_min, double x_max) {
+  std::vector<Eigen::Vector3d> points;
+  for (const Eigen::Vector3f& q : scan.points_lidar) {
+    if (q.x() >= x_min && q.x() <= x_max && std::abs(q.y()) < 4.0F && q.z() > -2.2F && q.z() < -1.3F) {
+      points.push_back(q.cast<double>());
+    }
+  }
+  Eigen::Vector3d c(-1.73, 0.0, 0.0);
+  double tolerance = 0.3;
+  for (int pass = 0; pass < 4; ++pass, tolerance = 0.05) {
+    Eigen::Matrix3d AtA = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d Atz = Eigen::Vector3d::Zero();
+    int used = 0;
+    for (const Eigen::Vector3d& p : points) {
+      const Eigen::Vector3d row(1.0, p.x(), p.y());
+      if (std::abs(p.z() - row.dot(c)) > tolerance) continue;
+      AtA += row * row.transpose();
+      Atz += row * p.z();
+      ++used;
+    }
+    if (used < 200) return std::nullopt;
+    c = AtA.ldlt().solve(Atz);
+  }
+  return Degrees(std::atan(c(1)));
+}
 
 int BandOf(double disparity_px) {
   for (std::size_t b = 0; b < kBands; ++b) {
@@ -98,14 +134,24 @@ const ScanRecord* ScanAt(const Drive& drive, double time_s) {
   return nearest;
 }
 
+struct RoadSlopes {  // one scan's road ahead of the LiDAR and behind it
+  int frame = 0;
+  double ahead_deg = 0.0;
+  double behind_deg = 0.0;
+};
+
 void AddFrame(const Drive& drive, const StereoFrame& frame, const StereoAnalysisOptions& options,
-              Residuals* residuals, std::vector<PlanePair>* planes) {
+              Residuals* residuals, std::vector<PlanePair>* planes,
+              std::vector<RoadSlopes>* slopes) {
   const ScanRecord* record = ScanAt(drive, frame.timestamp_s);
   if (record == nullptr) return;
   StereoImages images;
   const ImageAnalysis analysis = AnalyseImage(drive, frame, options, &images);
   std::vector<Eigen::Vector3d> road_points;  // the scan's, on the road mask, 5-25 m ahead
   const LidarScan scan = drive.LoadScan(*record);
+  const std::optional<double> ahead = RoadSlopeDeg(scan, 5.0, 25.0);
+  const std::optional<double> behind = RoadSlopeDeg(scan, -25.0, -5.0);
+  if (ahead && behind) slopes->push_back({frame.frame_index, *ahead, *behind});
   const Eigen::Isometry3d T_cam_lidar =
       drive.T_cam_lidar(record->lidar_index, *drive.ground_truth_T_cam_vehicle);
   const PinholeCamera& camera = drive.stereo.camera;
@@ -125,10 +171,19 @@ void AddFrame(const Drive& drive, const StereoFrame& frame, const StereoAnalysis
   }
   if (!analysis.plane.found || road_points.size() < 200) return;
   const auto [normal, height] = FitRoadPlane(road_points);
-  const Eigen::Vector3d& stereo = analysis.plane.normal;
-  planes->push_back({frame.frame_index, height, analysis.plane.distance_m,
-                     Degrees(std::atan2(stereo.z(), -stereo.y()) - std::atan2(normal.z(), -normal.y())),
-                     Degrees(std::atan2(stereo.x(), -stereo.y()) - std::atan2(normal.x(), -normal.y()))});
+  auto add = [&](const std::string& method, const RoadPlane& plane) {
+    const Eigen::Vector3d& n = plane.normal;
+    planes->push_back({frame.frame_index, method, height, plane.distance_m,
+                       Degrees(std::atan2(n.z(), -n.y()) - std::atan2(normal.z(), -normal.y())),
+                       Degrees(std::atan2(n.x(), -n.y()) - std::atan2(normal.x(), -normal.y()))});
+  };
+  add("disparity", analysis.plane);
+  const cv::Mat partner = drive.LoadImage(frame, true);
+  const PhotometricPlaneResult refined =
+      RefineRoadPlanePhotometric(images.image, partner, images.road_mask, drive.stereo,
+                                 analysis.plane, options.photometric_plane);
+  if (refined.refined) add("photometric", refined.plane);
+
 }
 
 double Quantile(std::vector<double> values, double fraction) {
@@ -147,7 +202,9 @@ ExperimentOutput RunStereoDepth(const ExperimentInput& input) {
     throw std::invalid_argument("stereo-depth: drive " + drive.name +
                                 " has no ground truth to project its scans with");
   }
-  const CalibrationOptions options = BaseOptions(input);
+  CalibrationOptions options = BaseOptions(input);
+  // The analysis's plane is SGBM's; the photometric refinement is applied here, beside it.
+  options.selection.analysis.photometric_plane.enabled = false;
   // Every frame at full size, every tenth (at most 3) for a quick look.
   std::vector<const StereoFrame*> frames;
   const std::size_t step = input.size == ExperimentSize::kFull ? 1 : 10;
@@ -155,8 +212,9 @@ ExperimentOutput RunStereoDepth(const ExperimentInput& input) {
   if (input.size == ExperimentSize::kQuick && frames.size() > 3) frames.resize(3);
   Residuals residuals;
   std::vector<PlanePair> planes;
+  std::vector<RoadSlopes> slopes;
   for (std::size_t k = 0; k < frames.size(); ++k) {
-    AddFrame(drive, *frames[k], options.selection.analysis, &residuals, &planes);
+    AddFrame(drive, *frames[k], options.selection.analysis, &residuals, &planes, &slopes);
     ReportProgress(input.progress, "stereo-depth: frames", k + 1, frames.size());
   }
 
@@ -200,19 +258,30 @@ ExperimentOutput RunStereoDepth(const ExperimentInput& input) {
                                 " lands on a matched pixel (does the LiDAR see what the camera "
                                 "sees, and is each image's scan taken with it?)");
   }
-  CsvTable plane_table({"frame", "lidar_height_m", "stereo_height_m", "height_difference_m",
-                        "pitch_difference_deg", "roll_difference_deg"});
-  std::vector<double> height_differences, pitch_differences;
+  CsvTable plane_table({"frame", "method", "lidar_height_m", "stereo_height_m",
+                        "height_difference_m", "pitch_difference_deg", "roll_difference_deg"});
+  std::map<std::string, std::vector<double>> height_differences, pitch_differences,
+      roll_differences;
   for (const PlanePair& pair : planes) {
-    plane_table.AddRow({std::to_string(pair.frame), Number(pair.lidar_height_m),
+    plane_table.AddRow({std::to_string(pair.frame), pair.method, Number(pair.lidar_height_m),
                         Number(pair.stereo_height_m), Number(pair.stereo_height_m - pair.lidar_height_m),
                         Number(pair.pitch_deg), Number(pair.roll_deg)});
-    height_differences.push_back(pair.stereo_height_m - pair.lidar_height_m);
-    pitch_differences.push_back(pair.pitch_deg);
+    height_differences[pair.method].push_back(pair.stereo_height_m - pair.lidar_height_m);
+    pitch_differences[pair.method].push_back(pair.pitch_deg);
+    roll_differences[pair.method].push_back(pair.roll_deg);
   }
-  output.csv = {input.out / "stereo_depth.csv", input.out / "stereo_depth_planes.csv"};
+  CsvTable slope_table({"frame", "slope_ahead_deg", "slope_behind_deg", "difference_deg"});
+  std::vector<double> slope_differences;
+  for (const RoadSlopes& slope : slopes) {
+    slope_table.AddRow({std::to_string(slope.frame), Number(slope.ahead_deg),
+                        Number(slope.behind_deg), Number(slope.ahead_deg - slope.behind_deg)});
+    slope_differences.push_back(slope.ahead_deg - slope.behind_deg);
+  }
+  output.csv = {input.out / "stereo_depth.csv", input.out / "stereo_depth_planes.csv",
+                input.out / "stereo_depth_road_slopes.csv"};
   table.Write(output.csv[0]);
   plane_table.Write(output.csv[1]);
+  slope_table.Write(output.csv[2]);
   output.png = {input.out / "stereo_depth.png"};
   plots::WriteLinePlot(plot, output.png[0]);
 
@@ -230,23 +299,40 @@ ExperimentOutput RunStereoDepth(const ExperimentInput& input) {
              rows);
   page.Figure(output.png[0].filename().string(),
               "Median of stereo's disparity minus the LiDAR's, per band");
-  const double median_height = Quantile(height_differences, 0.5);
   page.Section("The road plane");
+  page.Paragraph(
+      "Per frame, the road plane from stereo against the plane through the scan's road points "
+      "5-25 m ahead (medians over the frames; stereo_depth_planes.csv). 'disparity' is the plane "
+      "fitted to SGBM's disparity, 'photometric' the same plane refined on the pair's "
+      "intensities, as the calibration uses it (calib/stereo/photometric_plane.h).");
+  std::vector<std::vector<std::string>> plane_rows;
+  for (const auto& [method, heights] : height_differences) {
+    plane_rows.push_back({method, std::to_string(heights.size()),
+                          Fixed(1000.0 * Quantile(heights, 0.5), 1),
+                          Fixed(Quantile(pitch_differences[method], 0.5), 3),
+                          Fixed(Quantile(roll_differences[method], 0.5), 3)});
+    output.summary.push_back(fmt::format(
+        "{} plane: the camera {:+.1f} mm above the road against the scan's, pitch {:+.3f} deg, "
+        "roll {:+.3f} deg (medians over {} frames)",
+        method, 1000.0 * Quantile(heights, 0.5), Quantile(pitch_differences[method], 0.5),
+        Quantile(roll_differences[method], 0.5), heights.size()));
+  }
+  page.Table({"plane", "frames", "height, stereo - scan [mm]", "pitch [deg]", "roll [deg]"},
+             plane_rows);
+  page.Section("The road ahead of the LiDAR and behind it");
   page.Paragraph(fmt::format(
-      "Per frame, the road plane the calibration finds from stereo against the plane through the "
-      "scan's road points 5-25 m ahead: over {} frames stereo puts the camera a median {:.1f} mm "
-      "{} above the road than the scan does, and its plane is turned by a median {:+.3f} deg "
-      "about the camera's x axis (stereo_depth_planes.csv).",
-      planes.size(), 1000.0 * std::abs(median_height), median_height < 0.0 ? "lower" : "higher",
-      Quantile(pitch_differences, 0.5)));
+      "Per scan, the road's slope 5-25 m ahead of the LiDAR minus its slope 5-25 m behind (within "
+      "4 m of its path): a median {:+.3f} deg over {} scans (stereo_depth_road_slopes.csv). A "
+      "scanner whose elevations are all off by one angle bends the road into a cone, and the two "
+      "slopes then differ by twice that angle.",
+      Quantile(slope_differences, 0.5), slope_differences.size()));
+  output.summary.push_back(fmt::format(
+      "the road's slope ahead of the LiDAR minus behind it: {:+.3f} deg (median over {} scans)",
+      Quantile(slope_differences, 0.5), slope_differences.size()));
   page.DataFiles(output.csv);
   output.html = input.out / "stereo_depth.html";
   page.Write(output.html);
   output.summary.push_back(fmt::format("{} points compared over {} frames", points, frames.size()));
-  output.summary.push_back(fmt::format("stereo puts the camera {:.1f} mm {} above the road than "
-                                       "the scan does (median over {} frames)",
-                                       1000.0 * std::abs(median_height),
-                                       median_height < 0.0 ? "lower" : "higher", planes.size()));
   output.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return output;

@@ -3,6 +3,8 @@
 // say is the full size's business (docs/experiments.md), not a test's.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -256,14 +258,36 @@ TEST(Experiments, StereoDepthOnDrive0002AgreesWithTheLidarWithinAFewPerCent) {
   input.size = ExperimentSize::kFull;
   input.out = roadcalib::test::ScratchDir("experiment_stereo_depth");
   const ExperimentOutput output = FindExperiment("stereo-depth")->run(input);
-  ASSERT_EQ(output.csv.size(), 2u);
-  // Every frame's road plane: stereo's and the scan's within 5 cm and half a degree.
+  ASSERT_EQ(output.csv.size(), 3u);
+  // Every frame's road plane, fitted to SGBM's disparity and refined on the intensities:
+  // stereo's and the scan's within 5 cm and half a degree, and the two methods within 2 cm
+  // (a median within 5 mm).
   const Csv planes = ReadCsv(output.csv[1]);
-  EXPECT_EQ(planes.rows.size(), drive.frames.size());
+  EXPECT_EQ(planes.rows.size(), 2 * drive.frames.size());
   ASSERT_TRUE(NumbersAreFinite(planes, {"height_difference_m", "pitch_difference_deg"}));
+  std::map<std::string, std::map<std::string, double>> heights;  // [frame][method]
   for (const auto& row : planes.rows) {
     EXPECT_LT(std::abs(std::stod(row[planes.Column("height_difference_m")])), 0.05);
     EXPECT_LT(std::abs(std::stod(row[planes.Column("pitch_difference_deg")])), 0.5);
+    heights[row[planes.Column("frame")]][row[planes.Column("method")]] =
+        std::stod(row[planes.Column("stereo_height_m")]);
+  }
+  std::vector<double> method_differences;
+  for (const auto& [frame, by_method] : heights) {
+    ASSERT_EQ(by_method.size(), 2u) << "frame " << frame;
+    method_differences.push_back(by_method.at("photometric") - by_method.at("disparity"));
+    EXPECT_LT(std::abs(method_differences.back()), 0.02) << "frame " << frame;
+  }
+  std::nth_element(method_differences.begin(),
+                   method_differences.begin() + static_cast<long>(method_differences.size() / 2),
+                   method_differences.end());
+  EXPECT_LT(std::abs(method_differences[method_differences.size() / 2]), 0.005);
+  // The road in each scan ahead of the LiDAR and behind it: both found, within a degree.
+  const Csv slopes = ReadCsv(output.csv[2]);
+  EXPECT_FALSE(slopes.rows.empty());
+  ASSERT_TRUE(NumbersAreFinite(slopes, {"slope_ahead_deg", "slope_behind_deg", "difference_deg"}));
+  for (const auto& row : slopes.rows) {
+    EXPECT_LT(std::abs(std::stod(row[slopes.Column("difference_deg")])), 1.0);
   }
   const Csv csv = ReadCsv(output.csv[0]);
   ASSERT_TRUE(NumbersAreFinite(csv, {"depth_m", "points", "median_residual_px",

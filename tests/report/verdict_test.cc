@@ -100,5 +100,37 @@ TEST(Verdict, WithoutSweepsTheUncertaintyIsANoteNotADoubt) {
   EXPECT_NE(verdict.notes[0].find("uncertainty is unknown"), std::string::npos);
 }
 
+// Two terms on every curve: the edges lowest at the optimum, NID (weight 100) falling towards the
+// sweep's end along `nid_axis` by `nid_fall` unweighted.
+CalibrationResult WithTerms(int nid_axis, double nid_fall) {
+  CalibrationResult result = Converged();
+  result.final_costs.terms = {{"edge", 1.0, 1.0}, {"nid", 0.99, 100.0}};
+  for (CostSweep& sweep : result.sweeps) {
+    sweep.names = {"edge", "nid"};
+    const double fall = sweep.axis == nid_axis ? nid_fall : 0.0;
+    sweep.terms = {{1.5, 1.0, 1.5}, {0.995, 0.99, 0.99 - fall}};
+  }
+  return result;
+}
+
+TEST(Verdict, ATermLowerAwayFromTheOptimumIsDoubtfulAndNamed) {
+  const CalibrationResult result = WithTerms(4, 0.005);  // pitch: NID 0.5 lower at +3 deg
+  const Verdict verdict = JudgeCalibration(result, std::nullopt, CalibrationOptions{});
+  EXPECT_EQ(verdict.level, Verdict::Level::kDoubtful);
+  EXPECT_TRUE(Mentions(verdict, "the cost terms disagree: nid alone"));
+  EXPECT_TRUE(Mentions(verdict, "pitch +3 deg (0.50 lower)"));
+  const std::vector<TermDisagreement> found = TermDisagreements(result);
+  ASSERT_EQ(found.size(), 1U);
+  EXPECT_EQ(found[0].axis, 4);
+  EXPECT_NEAR(found[0].drop, 0.5, 1e-9);
+}
+
+TEST(Verdict, TermsThatAgreeWithinTheToleranceStayUsable) {
+  // NID 0.2 lower at the end of the pitch curve: below the 0.25 that counts.
+  const Verdict verdict = JudgeCalibration(WithTerms(4, 0.002), std::nullopt, CalibrationOptions{});
+  EXPECT_EQ(verdict.level, Verdict::Level::kUsable);
+  EXPECT_TRUE(Mentions(verdict, "every cost term is lowest at the optimum"));
+}
+
 }  // namespace
 }  // namespace roadcalib

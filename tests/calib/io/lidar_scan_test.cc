@@ -138,3 +138,27 @@ TEST(AssignLasers, LeavesAScanWithoutRingsAlone) {
 
 }  // namespace
 }  // namespace roadcalib
+
+namespace roadcalib {
+namespace {
+
+TEST(CorrectElevation, RaisesEachPointsElevationKeepingRangeAndAzimuth) {
+  LidarScan scan = RingScan(36);
+  const LidarScan before = scan;
+  CorrectElevation(0.205, &scan);
+  ASSERT_EQ(scan.size(), before.size());
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    const Eigen::Vector3d p = before.points_lidar[i].cast<double>();
+    const Eigen::Vector3d q = scan.points_lidar[i].cast<double>();
+    EXPECT_NEAR(q.norm(), p.norm(), 1e-5);
+    EXPECT_NEAR(std::atan2(q.y(), q.x()), std::atan2(p.y(), p.x()), 1e-6);
+    const double elevation_before = std::atan2(p.z(), std::hypot(p.x(), p.y()));
+    const double elevation_after = std::atan2(q.z(), std::hypot(q.x(), q.y()));
+    EXPECT_NEAR((elevation_after - elevation_before) * 180.0 / M_PI, 0.205, 1e-4);
+    // The road 10 m away rises by range * sin(0.205 deg), about 3.6 cm.
+    EXPECT_NEAR(q.z() - p.z(), 0.036, 0.002);
+  }
+}
+
+}  // namespace
+}  // namespace roadcalib
