@@ -30,6 +30,7 @@ roadcalib_add_library(roadcalib_calib SOURCES
   map/intensity_smoothing.cc
   map/laser_gain.cc
   map/local_map.cc
+  map/voxel_grid.cc
   map/plane_fit.cc
   map/road_points.cc
   map/scan_registration.cc

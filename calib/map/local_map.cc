@@ -12,7 +12,7 @@
 #include "calib/map/free_space_filter.h"
 #include "calib/map/intensity_smoothing.h"
 #include "calib/map/laser_gain.h"
-#include "calib/map/voxel_key.h"
+#include "calib/map/voxel_grid.h"
 
 namespace roadcalib {
 namespace {
@@ -111,31 +111,11 @@ float Percentile(std::vector<float> values, double fraction) {
 // One averaged point per voxel, in order of first appearance (deterministic).
 void VoxelDownsample(double voxel_m, std::vector<Eigen::Vector3f>* points,
                      std::vector<float>* intensity, std::vector<std::uint8_t>* lidar) {
-  const float inverse = static_cast<float>(1.0 / voxel_m);
-  std::unordered_map<std::uint64_t, std::size_t> slot;
-  std::vector<Eigen::Vector3d> sum;
-  std::vector<double> intensity_sum;
-  std::vector<int> count;
-  std::vector<std::uint8_t> first_lidar;
-  for (std::size_t i = 0; i < points->size(); ++i) {
-    const auto [it, inserted] =
-        slot.emplace(VoxelKey(VoxelCell((*points)[i], inverse)), sum.size());
-    if (inserted) {
-      sum.emplace_back(Eigen::Vector3d::Zero());
-      intensity_sum.push_back(0.0);
-      count.push_back(0);
-      first_lidar.push_back((*lidar)[i]);
-    }
-    sum[it->second] += (*points)[i].cast<double>();
-    intensity_sum[it->second] += (*intensity)[i];
-    ++count[it->second];
-  }
-  points->resize(sum.size());
-  intensity->resize(sum.size());
-  for (std::size_t k = 0; k < sum.size(); ++k) {
-    (*points)[k] = (sum[k] / count[k]).cast<float>();
-    (*intensity)[k] = static_cast<float>(intensity_sum[k] / count[k]);
-  }
+  const VoxelAssignment voxels = AssignVoxels(*points, voxel_m);
+  std::vector<std::uint8_t> first_lidar(voxels.voxels);
+  for (std::size_t i = points->size(); i-- > 0;) first_lidar[voxels.voxel_of[i]] = (*lidar)[i];
+  *points = VoxelMeans(*points, voxels);
+  *intensity = VoxelMeans(*intensity, voxels);
   *lidar = std::move(first_lidar);
 }
 

@@ -12,9 +12,8 @@
 #include <atomic>
 #include <cmath>
 #include <stdexcept>
-#include <unordered_map>
 
-#include "calib/map/voxel_key.h"
+#include "calib/map/voxel_grid.h"
 
 namespace roadcalib {
 namespace {
@@ -35,10 +34,8 @@ Cloud::Ptr ScanCloud(const Drive& drive, const ScanRecord& record,
   const LidarScan scan = drive.LoadScan(record);
   const Eigen::Isometry3d T_lidar_world =
       LidarPose(drive, record.lidar_index, record.timestamp_s).inverse();
-  const auto inverse = static_cast<float>(1.0 / options.voxel_m);
-  std::unordered_map<std::uint64_t, std::size_t> slot;
-  std::vector<Eigen::Vector3f> sum;
-  std::vector<int> count;
+  std::vector<Eigen::Vector3f> points;
+  points.reserve(scan.size());
   const float min2 = static_cast<float>(options.min_range_m * options.min_range_m);
   const float max2 = static_cast<float>(options.max_range_m * options.max_range_m);
   for (std::size_t i = 0; i < scan.size(); ++i) {
@@ -50,18 +47,10 @@ Cloud::Ptr ScanCloud(const Drive& drive, const ScanRecord& record,
           LidarPose(drive, record.lidar_index, record.timestamp_s + scan.time_offset_s[i]);
       p = (T * p.cast<double>()).cast<float>();
     }
-    const auto [it, inserted] = slot.emplace(VoxelKey(VoxelCell(p, inverse)), sum.size());
-    if (inserted) {
-      sum.emplace_back(Eigen::Vector3f::Zero());
-      count.push_back(0);
-    }
-    sum[it->second] += p;
-    ++count[it->second];
+    points.push_back(p);
   }
   auto cloud = std::make_shared<Cloud>();
-  cloud->reserve(sum.size());
-  for (std::size_t k = 0; k < sum.size(); ++k) {
-    const Eigen::Vector3f m = sum[k] / static_cast<float>(count[k]);
+  for (const Eigen::Vector3f& m : VoxelMeans(points, AssignVoxels(points, options.voxel_m))) {
     cloud->push_back(pcl::PointXYZ(m.x(), m.y(), m.z()));
   }
   return cloud;

@@ -1,35 +1,12 @@
 #include "calib/stereo/stereo_points.h"
 
 #include <algorithm>
-#include <map>
 #include <stdexcept>
 
-#include "calib/map/voxel_key.h"
+#include "calib/map/voxel_grid.h"
 #include "calib/stereo/disparity.h"
 
 namespace roadcalib {
-namespace {
-
-// The mean of each occupied voxel's points, in the order of their voxels' keys.
-std::vector<Eigen::Vector3f> VoxelMeans(const std::vector<Eigen::Vector3f>& points,
-                                        double voxel_m) {
-  const float inverse = static_cast<float>(1.0 / voxel_m);
-  std::map<std::uint64_t, std::pair<Eigen::Vector3d, int>> voxels;
-  for (const Eigen::Vector3f& p : points) {
-    auto [it, inserted] = voxels.try_emplace(VoxelKey(VoxelCell(p, inverse)),
-                                             Eigen::Vector3d::Zero(), 0);
-    it->second.first += p.cast<double>();
-    ++it->second.second;
-  }
-  std::vector<Eigen::Vector3f> means;
-  means.reserve(voxels.size());
-  for (const auto& [key, value] : voxels) {
-    means.push_back((value.first / value.second).cast<float>());
-  }
-  return means;
-}
-
-}  // namespace
 
 std::vector<Eigen::Vector3f> TriangulateStereoPoints(const cv::Mat& disparity,
                                                      const StereoRig& rig, const RoadPlane& plane,
@@ -54,7 +31,7 @@ std::vector<Eigen::Vector3f> TriangulateStereoPoints(const cv::Mat& disparity,
       points.push_back(p.cast<float>());
     }
   }
-  if (options.voxel_m > 0.0) points = VoxelMeans(points, options.voxel_m);
+  if (options.voxel_m > 0.0) points = VoxelMeans(points, AssignVoxels(points, options.voxel_m));
   if (static_cast<int>(points.size()) < options.min_points) points.clear();
   return points;
 }

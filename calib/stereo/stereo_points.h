@@ -31,7 +31,7 @@ struct StereoPointOptions {
   }
 };
 
-// The points of one image, frame `cam` (voxel means, in a fixed order); empty when fewer than
+// The points of one image, frame `cam` (voxel means, in a fixed order: the voxels' first points'); empty when fewer than
 // min_points remain. No selection by
 // what a point is (road or not): a threshold on height above the road would keep only the upper
 // tail of the noise on every ground near it, and that tail would pull the camera down onto it.
