@@ -2,6 +2,7 @@
 # stereo analysis, costs, optimiser and the Calibrator pipeline.
 roadcalib_add_library(roadcalib_calib SOURCES
   calibration_json.cc
+  verdict.cc
   calibration_options.cc
   calibration_problem.cc
   calibrator.cc

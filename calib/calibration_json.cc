@@ -6,6 +6,7 @@
 #include "calib/io/input_error.h"
 #include "calib/io/output_folder.h"
 #include "calib/optim/extrinsic_perturbation.h"
+#include "calib/verdict.h"
 #include "render/common/angles.h"
 
 namespace roadcalib {
@@ -356,6 +357,12 @@ nlohmann::json CalibrationToJson(const CalibrationResult& result, const Calibrat
   json["roadcalib_version"] = record.version;
   json["status"] = ToString(result.status);
   json["message"] = result.message;
+  // The verdict the report shows at its top (calib/verdict.h), with its default thresholds.
+  const Verdict verdict =
+      JudgeCalibration(result, record.ground_truth_T_cam_vehicle, record.options);
+  json["verdict"] = {{"level", ToString(verdict.level)},
+                     {"reasons", verdict.reasons},
+                     {"notes", verdict.notes}};
   json["drive"] = {{"name", record.drive_name},
                    {"source", record.drive_source.string()},
                    {"format", record.format},

@@ -8,7 +8,6 @@ roadcalib_add_library(roadcalib_report SOURCES
   qa_report.cc
   result_plots.cc
   transform_table.cc
-  verdict.cc
 )
 target_link_libraries(roadcalib_report PUBLIC roadcalib_calib roadcalib_render opencv_core
                       PRIVATE opencv_imgproc opencv_imgcodecs roadcalib_plots)

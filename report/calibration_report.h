@@ -1,5 +1,5 @@
 // The calibration report (DIR/report.html), how a person judges a calibration in a minute: the
-// verdict (report/verdict.h) in colour at the top, the result (transforms, costs, uncertainty,
+// verdict (calib/verdict.h) in colour at the top, the result (transforms, costs, uncertainty,
 // error against a known ground truth), the image selection, overlays per chosen image, the cost
 // curves around the optimum (the paper's Fig. 8), the convergence, a 3D view of the map and the
 // provenance. Every figure is a PNG in DIR/report_files/ (charts and the 3D view drawn by VTK
@@ -22,7 +22,7 @@
 #include "calib/io/output_folder.h"
 #include "render/common/progress.h"
 #include "report/drive_figures.h"
-#include "report/verdict.h"
+#include "calib/verdict.h"
 
 namespace roadcalib {
 

@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "calib/io/input_error.h"
+#include "calib/verdict.h"
 #include "render/geometry/rigid_transform.h"
 #include "tests/test_support.h"
 
@@ -82,6 +84,13 @@ TEST(CalibrationJsonRead, TheReportsInputsSurviveTheRoundTrip) {
   record.config_file = "cfg.yaml";
   const std::filesystem::path file = test::ScratchDir("json_round_trip") / "calibration.json";
   WriteJsonFile(CalibrationToJson(result, record), file);
+
+  // The verdict is in the file, as the report judges it.
+  std::ifstream in(file);
+  const nlohmann::json written = nlohmann::json::parse(in);
+  const Verdict verdict = JudgeCalibration(result, record.ground_truth_T_cam_vehicle, options);
+  EXPECT_EQ(written.at("verdict").at("level").get<std::string>(), ToString(verdict.level));
+  EXPECT_EQ(written.at("verdict").at("reasons").get<std::vector<std::string>>(), verdict.reasons);
 
   const CalibrationFile back = ReadCalibrationJson(file);
   EXPECT_EQ(back.result.status, result.status);

@@ -1,5 +1,5 @@
 // The verdict rule on hand-made results.
-#include "report/verdict.h"
+#include "calib/verdict.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "report/verdict.h"
+#include "calib/verdict.h"
 
 #include <algorithm>
 #include <cmath>
