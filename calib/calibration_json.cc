@@ -362,7 +362,8 @@ nlohmann::json CalibrationToJson(const CalibrationResult& result, const Calibrat
       JudgeCalibration(result, record.ground_truth_T_cam_vehicle, record.options);
   json["verdict"] = {{"level", ToString(verdict.level)},
                      {"reasons", verdict.reasons},
-                     {"notes", verdict.notes}};
+                     {"notes", verdict.notes},
+                     {"next_step", verdict.next_step}};
   json["drive"] = {{"name", record.drive_name},
                    {"source", record.drive_source.string()},
                    {"format", record.format},

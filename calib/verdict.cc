@@ -68,6 +68,11 @@ Verdict JudgeCalibration(const CalibrationResult& result,
   Verdict verdict;
   if (result.status != CalibrationResult::Status::kConverged) {
     verdict.level = Verdict::Level::kFailed;
+    verdict.next_step = result.status == CalibrationResult::Status::kFailed
+                            ? "fix what the reason names (the drive, its images, its length) and "
+                              "calibrate again"
+                            : "keep the initial guess; calibrate again from a closer start or with "
+                              "wider search bounds";
     verdict.reasons.push_back(
         (result.status == CalibrationResult::Status::kFailed ? "the calibration failed: "
                                                              : "it did not converge: ") +
@@ -75,7 +80,11 @@ Verdict JudgeCalibration(const CalibrationResult& result,
     return verdict;
   }
   std::vector<std::string> doubts;
+  const auto advise = [&verdict](const std::string& step) {
+    if (verdict.next_step.empty()) verdict.next_step = step;
+  };
   if (result.selection.few_markings) {
+    advise("record a drive with lane markings, dash ends or stop lines in view");
     doubts.push_back("few road markings in the chosen images" +
                      (result.selection.message.empty() ? std::string() : ": " + result.selection.message));
   }
@@ -83,6 +92,7 @@ Verdict JudgeCalibration(const CalibrationResult& result,
     const ExtrinsicError error = ErrorAgainst(*truth, result.T_cam_vehicle);
     if (error.translation_m > verdict_options.max_error_m ||
         error.rotation_rad * kRadToDeg > verdict_options.max_error_deg) {
+      advise("compare the overlays at the estimate and at the truth; the other reasons say why");
       doubts.push_back(Format("the error against the ground truth, %.3f m and %.3f deg, exceeds "
                               "%.3f m or %.2f deg",
                               error.translation_m, error.rotation_rad * kRadToDeg,
@@ -99,11 +109,17 @@ Verdict JudgeCalibration(const CalibrationResult& result,
       const double scale = rotation ? kRadToDeg : 1.0;
       const char* unit = rotation ? "deg" : "m";
       if (range > 0 && u >= 0.999 * range) {
+        advise(axis == 0 ? "x is not observed: record a drive with dash ends, stop lines or "
+                           "crossings, or keep the initial guess's x"
+                         : "keep the initial guess along the flat axis");
         doubts.push_back(std::string("the cost is flat along ") + kXyzRpyNames[axis] +
                          Format(": it does not rise within +-%.3g ", range * scale) + unit +
                          " (poorly constrained)");
       } else if (u * scale > (rotation ? verdict_options.max_uncertainty_deg
                                        : verdict_options.max_uncertainty_m)) {
+        advise(axis == 0 ? "x is weakly observed: record a drive with dash ends, stop lines or "
+                           "crossings"
+                         : "record a longer drive with markings on both sides of the lane");
         doubts.push_back(std::string("a large uncertainty along ") + kXyzRpyNames[axis] +
                          Format(": %.3g ", u * scale) + unit);
       }
@@ -125,6 +141,8 @@ Verdict JudgeCalibration(const CalibrationResult& result,
                     Format(" %+.3g ", d.offset * scale) + Unit(d.axis) + Format(" (%.2f lower)", d.drop);
   }
   for (std::size_t k = 0; k < term_names.size(); ++k) {
+    advise("look at the overlays and at `roadcalib qa` of the estimate: the map does not look like "
+           "the image (moving objects, shadows, worn paint, the odometry)");
     doubts.push_back("the cost terms disagree: " + term_names[k] + " alone is lowest away from the "
                      "optimum, along " + term_axes[k] +
                      Format(" (weighted; more than %.2f counts)", verdict_options.max_term_drop));
@@ -134,6 +152,7 @@ Verdict JudgeCalibration(const CalibrationResult& result,
         (options->minimizer.upper - result.delta).cwiseMin(result.delta - options->minimizer.lower);
     for (int axis = 0; axis < 6; ++axis) {
       if (margin[axis] < verdict_options.bounds_margin) {
+        advise("start closer or widen optimizer.translation_bound_m / rotation_bound_deg");
         doubts.push_back(std::string("the estimate lies at the search bounds along ") +
                          kXyzRpyNames[axis]);
       }

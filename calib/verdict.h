@@ -48,6 +48,7 @@ struct Verdict {
   Level level = Level::kFailed;
   std::vector<std::string> reasons;  // why doubtful or failed; for usable, what was checked
   std::vector<std::string> notes;    // worth knowing, not changing the level
+  std::string next_step;             // what to do about the first reason; empty when usable
 };
 
 std::string ToString(Verdict::Level level);  // "usable", "doubtful", "failed"

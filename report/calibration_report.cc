@@ -125,6 +125,9 @@ void WriteVerdict(const Verdict& verdict, std::ostringstream& html) {
        << "\"><h2>Verdict: " << headline << "</h2>\n<ul>\n";
   for (const std::string& reason : verdict.reasons) html << "<li>" << HtmlEscape(reason) << "</li>\n";
   html << "</ul>\n";
+  if (!verdict.next_step.empty()) {
+    html << "<p id=\"next-step\"><b>Next step:</b> " << HtmlEscape(verdict.next_step) << "</p>\n";
+  }
   for (const std::string& note : verdict.notes) html << "<p>Note: " << HtmlEscape(note) << "</p>\n";
   html << "<p><a href=\"#verdict-rule\" style=\"color:#fff\">How the verdict is decided</a></p></div>\n";
 }

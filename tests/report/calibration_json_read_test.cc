@@ -91,6 +91,7 @@ TEST(CalibrationJsonRead, TheReportsInputsSurviveTheRoundTrip) {
   const Verdict verdict = JudgeCalibration(result, record.ground_truth_T_cam_vehicle, options);
   EXPECT_EQ(written.at("verdict").at("level").get<std::string>(), ToString(verdict.level));
   EXPECT_EQ(written.at("verdict").at("reasons").get<std::vector<std::string>>(), verdict.reasons);
+  EXPECT_EQ(written.at("verdict").at("next_step").get<std::string>(), verdict.next_step);
 
   const CalibrationFile back = ReadCalibrationJson(file);
   EXPECT_EQ(back.result.status, result.status);

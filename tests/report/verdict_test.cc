@@ -119,6 +119,7 @@ TEST(Verdict, ATermLowerAwayFromTheOptimumIsDoubtfulAndNamed) {
   EXPECT_EQ(verdict.level, Verdict::Level::kDoubtful);
   EXPECT_TRUE(Mentions(verdict, "the cost terms disagree: nid alone"));
   EXPECT_TRUE(Mentions(verdict, "pitch +3 deg (0.50 lower)"));
+  EXPECT_NE(verdict.next_step.find("the map does not look like the image"), std::string::npos);
   const std::vector<TermDisagreement> found = TermDisagreements(result);
   ASSERT_EQ(found.size(), 1U);
   EXPECT_EQ(found[0].axis, 4);
@@ -130,6 +131,7 @@ TEST(Verdict, TermsThatAgreeWithinTheToleranceStayUsable) {
   const Verdict verdict = JudgeCalibration(WithTerms(4, 0.002), std::nullopt, CalibrationOptions{});
   EXPECT_EQ(verdict.level, Verdict::Level::kUsable);
   EXPECT_TRUE(Mentions(verdict, "every cost term is lowest at the optimum"));
+  EXPECT_TRUE(verdict.next_step.empty());
 }
 
 }  // namespace
