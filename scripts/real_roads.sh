@@ -41,6 +41,8 @@ calibrate "$d13" --lidar-azimuth 90:270 --init-perturb 0,0 --kitti-elevation-cor
     --config "$out/pitch_registration.yaml" --out "$out/0013_from_truth_elevation_pitch_registration"
 calibrate "$d09" --lidar-azimuth 90:270 --init-perturb 0,0 --out "$out/0009_from_truth"
 calibrate "$d02" --init-perturb 0,0 --config "$out/short_drive.yaml" --out "$out/0002_from_truth"
+calibrate "$d02" --init-perturb 0,0 --config "$out/short_drive.yaml" --kitti-elevation-correction 0.205 \
+    --out "$out/0002_from_truth_elevation"
 run "$bin" experiment sensitivity --drive "$d13" --lidar-azimuth 90:270 --size full \
     --out "$out/0013_sensitivity"
 run "$bin" experiment stereo-depth --drive "$d02" --size full --out "$out/0002_stereo_depth"

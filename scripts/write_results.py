@@ -184,20 +184,21 @@ def main():
         p(calibration_table(seed_rows))
         p()
     variants = [calibration_row(out, n) for n in
-                ["0013_from_truth", "0013_from_truth_elevation", "0013_from_truth_elevation_pitch_registration"]]
+                ["0013_from_truth", "0013_from_truth_elevation", "0013_from_truth_elevation_pitch_registration",
+                 "0002_from_truth", "0002_from_truth_elevation"]]
     variants = [r for r in variants if r]
-    if len(variants) > 1:
-        p("### Drive 0013 from KITTI's calibration, the scans read three ways")
+    if any(r["name"].endswith("_elevation") for r in variants):
+        p("### From KITTI's calibration, the scans read as published and corrected")
         p()
         p("As published; with every point's elevation raised by 0.205 deg "
           "(`--kitti-elevation-correction 0.205`, the HDL-64E's error the LiDAR-odometry literature "
-          "finds); and so corrected with the scans registered to each other, the pitch of the "
-          "correction applied and not its heading (`map: {register_scans: true, "
+          "finds); and, on 0013, so corrected with the scans registered to each other, the pitch of "
+          "the correction applied and not its heading (`map: {register_scans: true, "
           "register_scans_heading: false}`).")
         p()
         p(calibration_table(variants))
         p()
-        rows = rows + variants[1:]
+        rows = rows + [r for r in variants if r["name"] not in ("0013_from_truth", "0002_from_truth")]
     registrations = [(r["name"], r["registration"]) for r in rows + seed_rows if r["registration"]]
     for name, reg in registrations[:1]:
         p("### Scan registration")
