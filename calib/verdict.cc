@@ -92,7 +92,6 @@ Verdict JudgeCalibration(const CalibrationResult& result,
     const ExtrinsicError error = ErrorAgainst(*truth, result.T_cam_vehicle);
     if (error.translation_m > verdict_options.max_error_m ||
         error.rotation_rad * kRadToDeg > verdict_options.max_error_deg) {
-      advise("compare the overlays at the estimate and at the truth; the other reasons say why");
       doubts.push_back(Format("the error against the ground truth, %.3f m and %.3f deg, exceeds "
                               "%.3f m or %.2f deg",
                               error.translation_m, error.rotation_rad * kRadToDeg,
@@ -157,6 +156,11 @@ Verdict JudgeCalibration(const CalibrationResult& result,
                          kXyzRpyNames[axis]);
       }
     }
+  }
+  // The truth's own doubt is the last to advise on: the other reasons say why.
+  if (truth && !doubts.empty()) {
+    advise("compare the overlays at the estimate and at the ground truth; the other reasons say "
+           "why they differ");
   }
   if (!result.message.empty() && doubts.empty()) verdict.notes.push_back(result.message);
   if (doubts.empty()) {

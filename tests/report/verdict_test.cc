@@ -62,6 +62,12 @@ TEST(Verdict, AnErrorAboveTheToleranceIsDoubtful) {
   const Verdict verdict = JudgeCalibration(result, truth, std::nullopt);
   EXPECT_EQ(verdict.level, Verdict::Level::kDoubtful);
   EXPECT_TRUE(Mentions(verdict, "error against the ground truth"));
+  EXPECT_NE(verdict.next_step.find("at the ground truth"), std::string::npos);
+  // Another reason beside it advises first: it says why.
+  CalibrationResult flat_x = result;
+  flat_x.uncertainty[0] = 0.3;
+  const Verdict both = JudgeCalibration(flat_x, truth, std::nullopt);
+  EXPECT_NE(both.next_step.find("dash ends"), std::string::npos);
 }
 
 TEST(Verdict, AFlatAxisFewMarkingsALargeUncertaintyOrTheBoundsAreDoubtful) {
