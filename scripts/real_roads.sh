@@ -45,6 +45,8 @@ calibrate "$d02" --init-perturb 0,0 --config "$out/short_drive.yaml" --kitti-ele
     --out "$out/0002_from_truth_elevation"
 run "$bin" experiment sensitivity --drive "$d13" --lidar-azimuth 90:270 --size full \
     --out "$out/0013_sensitivity"
+run "$bin" experiment stereo --drive "$d13" --lidar-azimuth 90:270 --camera 0 --size full \
+    --out "$out/0013_stereo"
 run "$bin" experiment stereo-depth --drive "$d02" --size full --out "$out/0002_stereo_depth"
 run "$bin" experiment stereo-depth --drive "$d09" --size full --out "$out/0009_stereo_depth"
 for d in 0002 0009; do

@@ -225,6 +225,34 @@ def main():
             p(f"| {term} | " + " | ".join(cells) + " |")
         p()
 
+    stereo = os.path.join(out, "0013_stereo")
+    if os.path.exists(os.path.join(stereo, "stereo_relative.csv")):
+        with open(os.path.join(stereo, "stereo_table.csv")) as f:
+            table = list(csv.DictReader(f))
+        with open(os.path.join(stereo, "stereo_summary.csv")) as f:
+            cameras = list(csv.DictReader(f))
+        with open(os.path.join(stereo, "stereo_relative.csv")) as f:
+            relative = list(csv.DictReader(f))[0]
+        p("## Left and right camera calibrated independently (drive 0013)")
+        p()
+        p("`experiment stereo --size full --camera 0 --lidar-azimuth 90:270`: each camera of the grey "
+          "pair calibrated on its own from KITTI's calibration; their difference in `T_vehicle_cam` "
+          "against the known baseline (the paper's Table I). The issue's target: within 2 cm and 0.1 deg.")
+        p()
+        p("| row | x (m) | y (m) | z (m) | roll (deg) | pitch (deg) | yaw (deg) |")
+        p("|---|---|---|---|---|---|---|")
+        for r in table:
+            p(f"| {r['row']} | {float(r['x_m']):+.4f} | {float(r['y_m']):+.4f} | {float(r['z_m']):+.4f} "
+              f"| {float(r['roll_deg']):+.3f} | {float(r['pitch_deg']):+.3f} | {float(r['yaw_deg']):+.3f} |")
+        p()
+        errors = "; ".join(f"{c['camera']} {float(c['translation_error_vs_truth_m']):.3f} m and "
+                           f"{float(c['rotation_error_vs_truth_deg']):.2f} deg"
+                           for c in cameras if c.get("translation_error_vs_truth_m"))
+        p(f"As one rigid transform between the two cameras, off the baseline by "
+          f"{float(relative['translation_error_m']):.4f} m and {float(relative['rotation_error_deg']):.3f} deg. "
+          f"Each against KITTI's calibration: {errors}.")
+        p()
+
     for drive in ["0002", "0009"]:
         path = os.path.join(out, f"{drive}_stereo_depth", "stereo_depth.csv")
         if not os.path.exists(path):
