@@ -60,7 +60,7 @@ ImageAnalysis AnalyseStereoPair(const cv::Mat& image, const cv::Mat& partner,
   result.road_fraction = static_cast<double>(cv::countNonZero(road_mask)) / road_mask.total();
   result.road_found = result.profile.found && result.road_fraction >= options.road.min_road_fraction;
   result.timings.road_ms = clock.LapMs();
-  if (images) *images = StereoImages{image, disparity, v_disparity, road_mask};
+  if (images) *images = StereoImages{image, disparity, v_disparity, road_mask, partner};
   if (!result.road_found) {
     result.message = !result.profile.message.empty()
                          ? result.profile.message

@@ -75,6 +75,7 @@ struct StereoImages {
   cv::Mat disparity;    // CV_32F, see ComputeDisparity
   cv::Mat v_disparity;  // CV_32S, see ComputeVDisparity
   cv::Mat road_mask;    // CV_8U, 255 on road
+  cv::Mat partner;      // the partner camera's grey image
 };
 
 // Steps 1-5 on images already loaded (no I/O). Throws std::invalid_argument for options that

@@ -178,9 +178,8 @@ void AddFrame(const Drive& drive, const StereoFrame& frame, const StereoAnalysis
                        Degrees(std::atan2(n.x(), -n.y()) - std::atan2(normal.x(), -normal.y()))});
   };
   add("disparity", analysis.plane);
-  const cv::Mat partner = drive.LoadImage(frame, true);
   const PhotometricPlaneResult refined =
-      RefineRoadPlanePhotometric(images.image, partner, images.road_mask, drive.stereo,
+      RefineRoadPlanePhotometric(images.image, images.partner, images.road_mask, drive.stereo,
                                  analysis.plane, options.photometric_plane);
   if (refined.refined) add("photometric", refined.plane);
 
