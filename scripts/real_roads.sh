@@ -55,6 +55,11 @@ for d in 0002 0009; do
 done
 partial=$root/docs/results.md.partial
 trap 'rm -f "$partial"' EXIT
-python3 "$root/scripts/write_results.py" "$out" > "$partial"
+sim=${SIM_OUT:-$root/out/simulator}  # what scripts/simulator_accuracy.sh measured, if it ran
+if [ -d "$sim" ]; then
+  python3 "$root/scripts/write_results.py" "$out" "$sim" > "$partial"
+else
+  python3 "$root/scripts/write_results.py" "$out" > "$partial"
+fi
 mv "$partial" "$root/docs/results.md"
 echo "wrote $root/docs/results.md" >&2

@@ -139,12 +139,49 @@ def readings(out, drive, name):
     return found
 
 
+def simulator_section(sim_out):
+    """The accuracy experiment on the simulator's default drive, realistic and ideal."""
+    parts = [("accuracy_default", "as hard as a real drive (the default: traffic, per-laser gains, "
+              "an INS's odometry error, auto-exposure, vignetting)"),
+             ("accuracy_ideal", "the same drive with ideal sensors (`simulate --ideal`)")]
+    found = [(name, text) for name, text in parts
+             if os.path.exists(os.path.join(sim_out, name, "accuracy_summary.csv"))]
+    if not found:
+        return
+    p = print
+    p("## Simulated drives")
+    p()
+    p("`scripts/simulator_accuracy.sh`: the accuracy experiment (`experiment accuracy --size full`) "
+      "on the default drive (`straight_crosswalk`, seed 1), 20 calibrations from seeded offsets "
+      "within 0.3 m and 3 deg per axis, errors against the simulator's truth. What the simulator "
+      "models: [simulator.md](simulator.md). The target: every run within 2 cm and 0.1 deg, the "
+      "median within 1 cm and 0.05 deg.")
+    p()
+    p("| drive | runs | worst (cm, deg) | median (cm, deg) | median per axis x, y, z (cm) | roll, pitch, yaw (deg) | target |")
+    p("|---|---|---|---|---|---|---|")
+    for name, text in found:
+        with open(os.path.join(sim_out, name, "accuracy_summary.csv")) as f:
+            summary = list(csv.DictReader(f))[0]
+        with open(os.path.join(sim_out, name, "accuracy_runs.csv")) as f:
+            runs = list(csv.DictReader(f))
+        axes = [median([abs(float(r[f"error_{a}"])) for r in runs])
+                for a in ("x_m", "y_m", "z_m", "roll_deg", "pitch_deg", "yaw_deg")]
+        p(f"| {text} | {summary['runs']} "
+          f"| {100 * float(summary['worst_translation_m']):.2f}, {float(summary['worst_rotation_deg']):.3f} "
+          f"| {100 * float(summary['median_translation_m']):.2f}, {float(summary['median_rotation_deg']):.3f} "
+          f"| {100 * axes[0]:.2f}, {100 * axes[1]:.2f}, {100 * axes[2]:.2f} "
+          f"| {axes[3]:.3f}, {axes[4]:.3f}, {axes[5]:.3f} | {'met' if summary['target_met'] == 'yes' else 'not met'} |")
+    p()
+
+
 def main():
-    if len(sys.argv) != 2:
-        sys.exit("usage: write_results.py OUT (the folder scripts/real_roads.sh wrote)")
+    if len(sys.argv) not in (2, 3):
+        sys.exit("usage: write_results.py OUT [SIM_OUT] (the folders scripts/real_roads.sh and "
+                 "scripts/simulator_accuracy.sh wrote)")
     out = sys.argv[1]
     if not os.path.isdir(out):
         sys.exit(f"write_results.py: {out}: no such folder")
+    sim_out = sys.argv[2] if len(sys.argv) == 3 else None
     stamp = datetime.datetime.fromtimestamp(os.path.getmtime(out)).strftime("%Y-%m-%d")
     p = print
     p("# Measured results")
@@ -298,6 +335,9 @@ def main():
                   f"| {median([float(r['slope_behind_deg']) for r in rs]):+.3f} "
                   f"| {median([float(r['difference_deg']) for r in rs]):+.3f} |")
             p()
+
+    if sim_out:
+        simulator_section(sim_out)
 
 
 if __name__ == "__main__":

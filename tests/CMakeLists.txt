@@ -100,6 +100,7 @@ roadcalib_add_test_program(sim_tests
     render/sim/materials_test.cc
     render/sim/road_markings_test.cc
     render/sim/lidar_model_test.cc
+    render/sim/traffic_test.cc
     render/sim/vehicle_path_test.cc
     render/sim/simulate_test.cc
     render/sim/simulate_command_test.cc

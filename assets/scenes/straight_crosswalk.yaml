@@ -39,4 +39,12 @@ parked:
   - {at_m: 48, side: left}
   - {at_m: 88, side: right}
   - {at_m: 100, side: left, length_m: 4.0}
+# Traffic (the drive starts at 5 m at 10 m/s): a car follows 18 m behind in the lane, another
+# drives 28 m ahead, one comes the other way, and one catches up from behind, pulls out once the
+# oncoming car has passed and overtakes (render/sim/scene_description.h, MovingCar).
+traffic:
+  - {at_m: -13, offset_m: -1.75, speed_mps: 10.0}
+  - {at_m: 33, offset_m: -1.75, speed_mps: 10.5, height_m: 1.6}
+  - {at_m: 40, offset_m: 1.75, speed_mps: -14.0, length_m: 4.8}
+  - {at_m: -45, offset_m: -1.75, speed_mps: 18.0, height_m: 1.4, change_at_s: 2.9, change_to_m: 1.75}
 sun: {azimuth_deg: 125, elevation_deg: 35}

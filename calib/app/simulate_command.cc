@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "calib/app/terminal_progress.h"
@@ -13,8 +14,32 @@
 
 namespace roadcalib::app {
 
+namespace {
+
+// What the command line says of the odometry and the sensors, applied once it is parsed.
+struct SensorArguments {
+  std::optional<std::string> odometry;  // unset: ins, or none with --ideal
+  std::optional<double> odometry_noise_m;
+  std::optional<double> odometry_drift_deg_per_s;
+  bool ideal = false;
+};
+
+void ApplySensorArguments(const SensorArguments& a, sim::SimulationOptions* options) {
+  if (a.ideal) sim::MakeIdeal(options);
+  if (a.odometry == "none") options->odometry_noise = sim::OdometryNoise();
+  if (a.odometry == "ins") options->odometry_noise = sim::OdometryNoise::Ins();
+  if (a.odometry == "lidar-odometry") options->odometry_noise = sim::OdometryNoise::LidarOdometry();
+  if (a.odometry_noise_m) options->odometry_noise.translation_sigma_m = *a.odometry_noise_m;
+  if (a.odometry_drift_deg_per_s) {
+    options->odometry_noise.yaw_drift_deg_per_s = *a.odometry_drift_deg_per_s;
+  }
+}
+
+}  // namespace
+
 void AddSimulateCommand(CLI::App* app) {
   auto options = std::make_shared<sim::SimulationOptions>();
+  auto sensors = std::make_shared<SensorArguments>();
   CLI::App* command = app->add_subcommand(
       "simulate", "Write a synthetic drive (stereo images, side LiDARs, odometry, ground truth)");
   command
@@ -36,15 +61,25 @@ void AddSimulateCommand(CLI::App* app) {
       ->each([options](const std::string&) { options->motion_distortion = false; });
   command->add_flag("--rear-2d-lidar", options->rear_2d_lidar,
                     "Add a backward-facing 2D LiDAR on the rear bumper");
-  command->add_option("--odometry-noise", options->odometry_noise.translation_sigma_m,
-                      "Odometry position noise per sample, metres");
-  command->add_option("--odometry-drift", options->odometry_noise.yaw_drift_deg_per_s,
-                      "Odometry heading drift, degrees per second");
+  command
+      ->add_option("--odometry", sensors->odometry,
+                   "The recorded odometry's error: none, ins (GNSS/INS: 1-2 cm and 0.02 deg "
+                   "locally; the default unless --ideal) or lidar-odometry (the same plus 0.5 % "
+                   "drift)")
+      ->check(CLI::IsMember({"none", "ins", "lidar-odometry"}));
+  command->add_option("--odometry-noise", sensors->odometry_noise_m,
+                      "Odometry white position noise per sample, metres (on top of --odometry)");
+  command->add_option("--odometry-drift", sensors->odometry_drift_deg_per_s,
+                      "Odometry heading drift, degrees per second (on top of --odometry)");
+  command->add_flag("--ideal", sensors->ideal,
+                    "No traffic, every laser with the same gain, exact odometry (unless "
+                    "--odometry says otherwise), fixed exposure, no vignetting");
   command->add_flag("--overwrite", options->overwrite,
                     "Write into an --out that holds a drive or files roadcalib did not write (the "
                     "drive's files are replaced, those of a drive roadcalib wrote there before "
                     "removed, nothing else)");
-  command->callback([options]() {
+  command->callback([options, sensors]() {
+    ApplySensorArguments(*sensors, options.get());
     {
       // The output folder checked before any work (docs/output-rule.md): refused, unwritable or
       // in use, the command stops here. The drive writer opens it again, and locks it, to write.

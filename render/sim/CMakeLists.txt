@@ -10,6 +10,7 @@ roadcalib_add_library(roadcalib_sim SOURCES
   road_markings.cc
   scene_builder.cc
   triangle_scene.cc
+  traffic.cc
   sim_scene.cc
   camera_renderer.cc
   lidar_model.cc

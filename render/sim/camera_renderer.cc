@@ -12,8 +12,9 @@
 namespace roadcalib::sim {
 
 bool CameraLookOptions::Check() const {
-  return sun_irradiance >= 0 && ambient >= 0 && exposure > 0 && gamma > 0 && blur_sigma_px >= 0 &&
-         noise_sigma >= 0 && max_distance_m > 0;
+  return sun_irradiance >= 0 && ambient >= 0 && exposure > 0 && exposure_variation >= 0 &&
+         exposure_variation < 0.5 && vignetting >= 0 && vignetting < 1 && gamma > 0 &&
+         blur_sigma_px >= 0 && noise_sigma >= 0 && max_distance_m > 0;
 }
 
 namespace {
@@ -25,10 +26,11 @@ struct Sample {
   bool paint = false;
 };
 
-Sample Shade(const SimScene& scene, const Eigen::Vector3d& origin, const Eigen::Vector3d& ray,
-             const Eigen::Vector3d& sun, const CameraLookOptions& options) {
+Sample Shade(const SimScene& scene, double time_s, const Eigen::Vector3d& origin,
+             const Eigen::Vector3d& ray, const Eigen::Vector3d& sun,
+             const CameraLookOptions& options) {
   Sample sample;
-  const auto traced = scene.Trace(origin, ray, 0.05, options.max_distance_m);
+  const auto traced = scene.TraceAt(time_s, origin, ray, 0.05, options.max_distance_m);
   if (!traced) {
     const double up = std::clamp(ray.z(), 0.0, 1.0);
     sample.radiance = options.sky_horizon + (options.sky_top - options.sky_horizon) * up;
@@ -42,7 +44,7 @@ Sample Shade(const SimScene& scene, const Eigen::Vector3d& origin, const Eigen::
   double direct = 0.0;
   if (cos_sun > 0.0) {
     const Eigen::Vector3d lifted = surface.p_world + 0.01 * traced->normal;
-    if (!scene.Occluded(lifted, sun, 0.0, 1000.0)) direct = options.sun_irradiance * cos_sun;
+    if (!scene.OccludedAt(time_s, lifted, sun, 0.0, 1000.0)) direct = options.sun_irradiance * cos_sun;
   }
   // Ambient sky light, a little less on vertical faces (they see half the sky).
   const double sky_view = 0.5 + 0.5 * std::max(0.0, traced->normal.z());
@@ -53,10 +55,36 @@ Sample Shade(const SimScene& scene, const Eigen::Vector3d& origin, const Eigen::
   return sample;
 }
 
+// The share of light a lens passes at pixel (u, v): 1 at the principal point, 1 - vignetting in
+// the farthest corner, falling as cos^4 of the angle off the axis would, scaled to that corner.
+double Vignette(const PinholeCamera& camera, double vignetting, int u, int v) {
+  if (vignetting <= 0.0) return 1.0;
+  auto cos4 = [&](double x, double y) {
+    const double tan2 = std::pow((x - camera.cx) / camera.fx, 2) + std::pow((y - camera.cy) / camera.fy, 2);
+    return 1.0 / std::pow(1.0 + tan2, 2);
+  };
+  double corner = 1.0;
+  for (const double x : {0.0, static_cast<double>(camera.width)}) {
+    for (const double y : {0.0, static_cast<double>(camera.height)}) corner = std::min(corner, cos4(x, y));
+  }
+  if (corner >= 1.0) return 1.0;
+  return 1.0 - vignetting * (1.0 - cos4(u, v)) / (1.0 - corner);
+}
+
 }  // namespace
 
+double ExposureFactor(const CameraLookOptions& options, std::uint64_t seed, int frame, int camera) {
+  const auto f = static_cast<std::uint64_t>(frame);
+  const double frame_factor = 1.0 + options.exposure_variation * UniformIn(HashKey(seed, 0xE4, f), -1.0, 1.0);
+  const double camera_factor =
+      1.0 + 0.1 * options.exposure_variation *
+                UniformIn(HashKey(seed, 0xE5, f, static_cast<std::uint64_t>(camera)), -1.0, 1.0);
+  return frame_factor * camera_factor;
+}
+
 CameraImages RenderCamera(const SimScene& scene, const PinholeCamera& camera,
-                          const Eigen::Isometry3d& T_world_cam, const CameraLookOptions& options,
+                          const Eigen::Isometry3d& T_world_cam, double time_s,
+                          const CameraLookOptions& options, double exposure_factor,
                           std::uint64_t noise_key) {
   const int width = camera.width;
   const int height = camera.height;
@@ -75,7 +103,7 @@ CameraImages RenderCamera(const SimScene& scene, const PinholeCamera& camera,
       auto* paint = out.paint_mask.ptr<std::uint8_t>(v);
       for (int u = 0; u < width; ++u) {
         const Eigen::Vector3d ray = R_world_cam * camera.Ray(Eigen::Vector2d(u, v));
-        const Sample sample = Shade(scene, origin, ray, sun, options);
+        const Sample sample = Shade(scene, time_s, origin, ray, sun, options);
         out_radiance[u] = static_cast<float>(sample.radiance);
         road[u] = sample.road ? 255 : 0;
         paint[u] = sample.paint ? 255 : 0;
@@ -91,7 +119,8 @@ CameraImages RenderCamera(const SimScene& scene, const PinholeCamera& camera,
     const float* in = radiance.ptr<float>(v);
     auto* grey = out.image.ptr<std::uint8_t>(v);
     for (int u = 0; u < width; ++u) {
-      const double exposed = std::clamp(options.exposure * in[u], 0.0, 1.0);
+      const double light = exposure_factor * Vignette(camera, options.vignetting, u, v);
+      const double exposed = std::clamp(options.exposure * light * in[u], 0.0, 1.0);
       const double toned = 255.0 * std::pow(exposed, 1.0 / options.gamma);
       const std::uint64_t pixel =
           static_cast<std::uint64_t>(v) * static_cast<std::uint64_t>(width) +

@@ -5,32 +5,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <string>
 
 #include "render/common/angles.h"
+#include "render/sim/ray_box.h"
 #include "render/sim/sim_random.h"
 
 namespace roadcalib::sim {
 namespace {
-
-// Slab test: whether the ray from `origin` along `direction` enters the box.
-bool RayHitsBox(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
-                const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
-  double t0 = 0.0;
-  double t1 = 1e9;
-  for (int k = 0; k < 3; ++k) {
-    if (std::abs(direction[k]) < 1e-12) {
-      if (origin[k] < lo[k] || origin[k] > hi[k]) return false;
-      continue;
-    }
-    double a = (lo[k] - origin[k]) / direction[k];
-    double b = (hi[k] - origin[k]) / direction[k];
-    if (a > b) std::swap(a, b);
-    t0 = std::max(t0, a);
-    t1 = std::min(t1, b);
-    if (t0 > t1) return false;
-  }
-  return true;
-}
 
 struct Return {
   bool valid = false;
@@ -53,6 +36,9 @@ std::string LidarSpec::Problem() const {
   if (range_noise_m < 0 || intensity_noise < 0 || dropout < 0 || dropout >= 1) {
     return "LiDAR " + name + ": noise must be >= 0 and dropout in [0, 1)";
   }
+  if (!(laser_gain_spread >= 0.0 && laser_gain_spread < 1.0 && laser_offset_spread >= 0.0)) {
+    return "LiDAR " + name + ": laser gain spread must lie in [0, 1), offset spread >= 0";
+  }
   return {};
 }
 
@@ -72,17 +58,35 @@ bool BeamBlocked(const LidarSpec& spec, const VehicleBody& body,
   const Eigen::Vector3d d_vehicle = spec.T_vehicle_lidar.linear() * direction_lidar;
   const double azimuth_deg = std::atan2(d_vehicle.y(), d_vehicle.x()) / kDegToRad;
   if (std::abs(azimuth_deg) < spec.blocked_half_angle_deg) return true;
-  return RayHitsBox(spec.T_vehicle_lidar.translation(), d_vehicle, body.min_vehicle,
-                    body.max_vehicle);
+  return RayBoxEntry(spec.T_vehicle_lidar.translation(), d_vehicle, body.min_vehicle,
+                     body.max_vehicle, 0.0, 1e9)
+      .has_value();
+}
+
+namespace {
+
+std::uint64_t LaserKey(const LidarSpec& spec, std::size_t beam) {
+  return HashKey(std::hash<std::string>{}(spec.name), 0x1A5, beam);
+}
+
+}  // namespace
+
+double LaserGain(const LidarSpec& spec, std::size_t beam) {
+  return 1.0 + spec.laser_gain_spread * UniformIn(HashKey(LaserKey(spec, beam), 1), -1.0, 1.0);
+}
+
+double LaserOffset(const LidarSpec& spec, std::size_t beam) {
+  return spec.laser_offset_spread * UniformIn(HashKey(LaserKey(spec, beam), 2), -1.0, 1.0);
 }
 
 double ReturnIntensity(const SurfacePoint& surface, double cos_incidence, double range_m,
                        const LidarSpec& spec) {
   const double reflectivity = LidarReflectivity(surface);
   const double c = std::clamp(cos_incidence, 0.0, 1.0);
-  // Retro-reflective paint sends light back along the beam whatever the incidence; diffuse
-  // surfaces follow Lambert's cosine.
-  const double angular = IsRetroReflective(surface.material) ? 0.7 + 0.3 * c : c;
+  // Retro-reflective paint sends light back along the beam whatever the incidence; rough
+  // surfaces fall off with it, but far less than Lambert's cosine would (a KITTI road reads about
+  // the same from 3 m to 25 m, where the incidence goes from 60 to 86 degrees).
+  const double angular = IsRetroReflective(surface.material) ? 0.9 + 0.1 * c : 0.75 + 0.25 * c;
   const double range = 1.0 / (1.0 + std::pow(range_m / spec.range_falloff_m, 2.0));
   return reflectivity * angular * range;
 }
@@ -94,6 +98,11 @@ LidarScan SimulateScan(const SimScene& scene, const LidarSpec& spec, const Vehic
   const auto steps = static_cast<std::size_t>(std::lround(360.0 / spec.azimuth_step_deg));
   const double period_s = 1.0 / spec.rate_hz;
   std::vector<Return> returns(beams * steps);
+  std::vector<double> gain(beams), offset(beams);
+  for (std::size_t beam = 0; beam < beams; ++beam) {
+    gain[beam] = LaserGain(spec, beam);
+    offset[beam] = LaserOffset(spec, beam);
+  }
   tbb::parallel_for(
       tbb::blocked_range<std::size_t>(0, steps, 64), [&](const tbb::blocked_range<std::size_t>& r) {
         EnableEmbreeFloatMode();
@@ -101,14 +110,14 @@ LidarScan SimulateScan(const SimScene& scene, const LidarSpec& spec, const Vehic
           const double dt = motion_distortion
                                 ? period_s * static_cast<double>(step) / static_cast<double>(steps)
                                 : 0.0;
-          const Eigen::Isometry3d T_world_lidar =
-              T_world_vehicle(t_start_s + dt) * spec.T_vehicle_lidar;
+          const double t_fire = t_start_s + dt;
+          const Eigen::Isometry3d T_world_lidar = T_world_vehicle(t_fire) * spec.T_vehicle_lidar;
           for (std::size_t beam = 0; beam < beams; ++beam) {
             const Eigen::Vector3d d_lidar = BeamDirection(spec, beam, step);
             if (BeamBlocked(spec, body, d_lidar)) continue;
             const Eigen::Vector3d d_world = T_world_lidar.linear() * d_lidar;
-            const auto traced = scene.Trace(T_world_lidar.translation(), d_world, spec.min_range_m,
-                                            spec.max_range_m);
+            const auto traced = scene.TraceAt(t_fire, T_world_lidar.translation(), d_world,
+                                              spec.min_range_m, spec.max_range_m);
             if (!traced) continue;
             const std::uint64_t ray = HashKey(key, step, beam);
             const double cos_incidence = std::abs(traced->normal.dot(d_world));
@@ -118,8 +127,9 @@ LidarScan SimulateScan(const SimScene& scene, const LidarSpec& spec, const Vehic
                 traced->distance_m + spec.range_noise_m * Gaussian(HashKey(ray, 2));
             if (range < spec.min_range_m || range > spec.max_range_m) continue;
             const double intensity =
-                ReturnIntensity(traced->surface, cos_incidence, traced->distance_m, spec) +
-                spec.intensity_noise * Gaussian(HashKey(ray, 3));
+                gain[beam] * ReturnIntensity(traced->surface, cos_incidence, traced->distance_m,
+                                             spec) +
+                offset[beam] + spec.intensity_noise * Gaussian(HashKey(ray, 3));
             Return& out = returns[step * beams + beam];
             out.valid = true;
             out.p_lidar = (range * d_lidar).cast<float>();

@@ -2,7 +2,9 @@
 // 0.2 degree azimuth steps, 10 Hz) ray-cast into the simulated world while the vehicle moves.
 //
 // Returns carry range noise, random dropouts (more at grazing incidence) and an intensity from
-// the surface's LiDAR reflectivity with incidence-angle and range falloff plus noise. Points are
+// the surface's LiDAR reflectivity with incidence-angle and range falloff plus noise, through
+// each laser's own gain and offset (as no two lasers of a real multi-beam LiDAR agree). Every
+// beam is traced at the instant it fires, so the traffic is where it was then. Points are
 // in the LiDAR's own frame at the instant each was fired, with per-point time, so a moving
 // vehicle distorts the scan as a real one does (unless motion distortion is turned off).
 //
@@ -39,6 +41,11 @@ struct LidarSpec {
   double intensity_noise = 0.02;         // standard deviation, intensity units (0..1)
   double range_falloff_m = 60.0;         // intensity *= 1 / (1 + (range / this)^2)
   double blocked_half_angle_deg = 60.0;  // the mount's forward shield (see above)
+  // Per-laser response: laser b returns gain_b * intensity + offset_b, gain_b drawn within
+  // 1 +- laser_gain_spread and offset_b within +-laser_offset_spread (from the LiDAR's name and
+  // the laser: the same sensor in every drive).
+  double laser_gain_spread = 0.25;
+  double laser_offset_spread = 0.01;
 
   // Empty when usable, else what is wrong.
   std::string Problem() const;
@@ -65,6 +72,10 @@ using PoseAt = std::function<Eigen::Isometry3d(double t_s)>;
 LidarScan SimulateScan(const SimScene& scene, const LidarSpec& spec, const VehicleBody& body,
                        const PoseAt& T_world_vehicle, double t_start_s, bool motion_distortion,
                        std::uint64_t key);
+
+// Laser `beam`'s gain and offset (see LidarSpec).
+double LaserGain(const LidarSpec& spec, std::size_t beam);
+double LaserOffset(const LidarSpec& spec, std::size_t beam);
 
 // The intensity model on its own (for tests): reflectivity, cosine of the incidence angle,
 // range, before noise.

@@ -100,7 +100,7 @@ double CameraAlbedo(const SurfacePoint& s) {
       return 0.2;
     case Material::kFoliage:
       return Clamp01(0.16 + 0.1 * Fractal(p.x(), p.z() + p.y(), 0.3, 53));
-    case Material::kParkedBox:
+    case Material::kVehicle:
       return UniformIn(HashKey(59, s.object), 0.1, 0.7);
   }
   return 0.0;
@@ -109,16 +109,18 @@ double CameraAlbedo(const SurfacePoint& s) {
 double LidarReflectivity(const SurfacePoint& s) {
   const Eigen::Vector3d& p = s.p_world;
   switch (s.material) {
+    // As a KITTI HDL-64E reads a road: asphalt about 0.3, paint only about twice that (0.5-0.6),
+    // so the markings stand out far less to the LiDAR than to the camera.
     case Material::kGround:
-      return 0.3;
+      return 0.4;  // grass and dirt: bright in the near infrared
     case Material::kAsphalt:
-      return 0.07 + 0.01 * (Fractal(p.x(), p.y(), 2.5, 11) - 0.5);  // texture barely shows
+      return 0.27 + 0.06 * (Fractal(p.x(), p.y(), 2.5, 11) - 0.5);  // texture barely shows
     case Material::kPaint:
-      return 0.75 - 0.2 * PaintWear(p);  // glass beads: retro-reflective
+      return 0.6 - 0.12 * PaintWear(p);  // glass beads: retro-reflective
     case Material::kCurb:
-      return 0.3;
+      return 0.4;
     case Material::kSidewalk:
-      return 0.22;
+      return 0.35;
     case Material::kBuilding: {
       const SurfacePoint& b = s;
       const double pu = std::fmod(std::abs(b.uv.x()), 3.0);
@@ -132,7 +134,7 @@ double LidarReflectivity(const SurfacePoint& s) {
       return 0.3;
     case Material::kFoliage:
       return 0.55;
-    case Material::kParkedBox:
+    case Material::kVehicle:
       return UniformIn(HashKey(67, s.object), 0.2, 0.8);
   }
   return 0.0;

@@ -20,7 +20,7 @@ enum class Material : std::uint8_t {
   kPole,
   kTrunk,
   kFoliage,
-  kParkedBox,  // parked vehicles as boxes
+  kVehicle,  // vehicles as boxes, parked or in traffic
 };
 
 // Whether a surface counts as road for the road-mask truth (asphalt and markings).

@@ -149,7 +149,7 @@ void AddStreetFurniture(const SceneDescription& scene, const RoadCenterline& cl,
     const double d_out = box.side * (edge - 0.25);
     const double d_in = box.side * (edge - 0.25 - box.width_m);
     AddRoadBox(cl, box.at_m, box.at_m + box.length_m, std::min(d_in, d_out), std::max(d_in, d_out),
-               0.3, box.height_m, Material::kParkedBox, object++, mesh);
+               0.3, box.height_m, Material::kVehicle, object++, mesh);
   }
 }
 

@@ -272,6 +272,23 @@ void ParseStructures(const Field& root, SceneDescription* scene) {
     f.Read("height_m", &box.height_m, 0.3, 5.0);
     scene->parked.push_back(box);
   }
+  for (const Field& f : root.Child("traffic").Elements()) {
+    f.ExpectMap({"at_m", "offset_m", "speed_mps", "length_m", "width_m", "height_m",
+                 "clearance_m", "change_at_s", "change_to_m", "change_s"});
+    MovingCar car;
+    f.ReadRequired("at_m", &car.at_m, -kBig, kBig);
+    f.Read("offset_m", &car.offset_m, -50.0, 50.0);
+    f.Read("speed_mps", &car.speed_mps, -60.0, 60.0);
+    f.Read("length_m", &car.length_m, 0.5, 20.0);
+    f.Read("width_m", &car.width_m, 0.5, 4.0);
+    f.Read("height_m", &car.height_m, 0.5, 5.0);
+    f.Read("clearance_m", &car.clearance_m, 0.0, 1.0);
+    f.Read("change_at_s", &car.change_at_s, 0.0, kBig);
+    f.Read("change_to_m", &car.change_to_m, -50.0, 50.0);
+    f.Read("change_s", &car.change_s, 0.1, 30.0);
+    if (car.clearance_m >= car.height_m) f.Child("clearance_m").Fail("must be below height_m");
+    scene->traffic.push_back(car);
+  }
   if (root.Has("sun")) {
     const Field f = root.Child("sun");
     f.ExpectMap({"azimuth_deg", "elevation_deg"});
@@ -284,7 +301,8 @@ SceneDescription Parse(const YAML::Node& node, const fs::path& file) {
   const Field root(node, "", &file);
   if (!node.IsMap()) throw InputError(file, "a scene file must be a YAML map");
   root.ExpectMap({"name", "seed", "road", "drive_offset_m", "lines", "crosswalks", "stop_lines",
-                  "arrows", "junctions", "buildings", "poles", "trees", "parked", "sun"});
+                  "arrows", "junctions", "buildings", "poles", "trees", "parked", "traffic",
+                  "sun"});
   SceneDescription scene;
   scene.name = root.Required("name").Text();
   if (scene.name.empty() || scene.name.find_first_of(" /\\") != std::string::npos) {

@@ -113,6 +113,24 @@ struct ParkedBox {
   double height_m = 1.5;
 };
 
+// A vehicle in traffic: a box that moves along the road at a constant speed and lane offset. Its
+// centre is at arc length at_m + speed_mps * t at time t (s from the drive's start), so a car that
+// follows the simulated vehicle starts behind it at about its speed, an oncoming one drives at a
+// negative speed in the other lane, and one that overtakes is faster and changes lanes.
+struct MovingCar {
+  double at_m = 0.0;  // may lie before the road's start or past its end
+  double offset_m = -1.75;
+  double speed_mps = 10.0;  // along +s; < 0: the other way
+  double length_m = 4.5;
+  double width_m = 1.8;
+  double height_m = 1.5;
+  double clearance_m = 0.3;  // body above the road: beams pass under it
+  // A lane change: from change_at_s on, the offset moves to change_to_m over change_s seconds.
+  double change_at_s = -1.0;  // < 0: none
+  double change_to_m = 0.0;
+  double change_s = 1.0;
+};
+
 struct Sun {
   double azimuth_deg = 120.0;  // direction towards the sun, counter-clockwise from world +x
   double elevation_deg = 35.0;
@@ -132,6 +150,7 @@ struct SceneDescription {
   PoleRows poles;
   TreeRows trees;
   std::vector<ParkedBox> parked;
+  std::vector<MovingCar> traffic;
   Sun sun;
 
   double LengthM() const;

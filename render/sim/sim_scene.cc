@@ -5,10 +5,17 @@
 #include "render/sim/scene_builder.h"
 
 namespace roadcalib::sim {
+namespace {
+
+// Object ids of the cars in traffic, far above those of the mesh's objects.
+constexpr std::uint32_t kFirstCarObject = 1u << 24;
+
+}  // namespace
 
 SimScene::SimScene(SceneDescription description)
     : description_(std::move(description)),
       centerline_(description_.road.centerline),
+      traffic_(description_.traffic, centerline_),
       mesh_(BuildSceneMesh(description_, centerline_)),
       scene_(std::make_unique<TriangleScene>(device_, mesh_)) {}
 
@@ -27,9 +34,29 @@ std::optional<TracedSurface> SimScene::Trace(const Eigen::Vector3d& origin_world
   return traced;
 }
 
-bool SimScene::Occluded(const Eigen::Vector3d& origin_world, const Eigen::Vector3d& direction_world,
-                        double t_near, double t_far) const {
-  return scene_->Occluded(origin_world, direction_world, t_near, t_far);
+std::optional<TracedSurface> SimScene::TraceAt(double time_s, const Eigen::Vector3d& origin_world,
+                                               const Eigen::Vector3d& direction_world,
+                                               double t_near, double t_far) const {
+  std::optional<TracedSurface> traced = Trace(origin_world, direction_world, t_near, t_far);
+  if (traffic_.empty()) return traced;
+  const double far = traced ? traced->distance_m : t_far;
+  const auto car = traffic_.Trace(origin_world, direction_world, t_near, far, time_s);
+  if (!car) return traced;
+  TracedSurface hit;
+  hit.distance_m = car->distance_m;
+  hit.normal = car->normal;
+  hit.surface.material = Material::kVehicle;
+  hit.surface.object = kFirstCarObject + static_cast<std::uint32_t>(car->car);
+  hit.surface.uv = car->face_uv;
+  hit.surface.p_world = origin_world + car->distance_m * direction_world;
+  return hit;
+}
+
+bool SimScene::OccludedAt(double time_s, const Eigen::Vector3d& origin_world,
+                          const Eigen::Vector3d& direction_world, double t_near,
+                          double t_far) const {
+  if (scene_->Occluded(origin_world, direction_world, t_near, t_far)) return true;
+  return traffic_.Trace(origin_world, direction_world, t_near, t_far, time_s).has_value();
 }
 
 Material SimScene::MaterialBelow(const Eigen::Vector3d& p_world) const {

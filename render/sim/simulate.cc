@@ -44,7 +44,14 @@ std::string SimulationRecord(const SimulationOptions& o, const SceneDescription&
       << "start_m: " << Text(o.start_m) << "\n"
       << "speed_mps: " << Text(o.speed_mps) << "\n"
       << "motion_distortion: " << (o.motion_distortion ? "true" : "false") << "\n"
-      << "odometry_noise: " << (o.odometry_noise.IsZero() ? "none" : "on") << "\n";
+      << "traffic: " << (o.traffic ? scene.traffic.size() : 0) << " cars\n"
+      << "odometry_noise: " << (o.odometry_noise.IsZero() ? "none" : "on") << "\n"
+      << "odometry_wander: " << Text(o.odometry_noise.wander_translation_m) << " m, "
+      << Text(o.odometry_noise.wander_rotation_deg) << " deg\n"
+      << "odometry_drift: " << Text(o.odometry_noise.scale_error) << " of the distance, "
+      << Text(o.odometry_noise.yaw_drift_deg_per_s) << " deg/s\n"
+      << "exposure_variation: " << Text(o.look.exposure_variation) << "\n"
+      << "vignetting: " << Text(o.look.vignetting) << "\n";
   return out.str();
 }
 
@@ -71,6 +78,17 @@ std::string SimulationOptions::Problem() const {
   return rig.Problem();
 }
 
+void MakeIdeal(SimulationOptions* options) {
+  options->traffic = false;
+  options->odometry_noise = OdometryNoise();
+  options->look.exposure_variation = 0.0;
+  options->look.vignetting = 0.0;
+  for (LidarSpec& lidar : options->rig.lidars) {
+    lidar.laser_gain_spread = 0.0;
+    lidar.laser_offset_spread = 0.0;
+  }
+}
+
 Eigen::Isometry3d PerturbedGuess(const Eigen::Isometry3d& T_cam_vehicle, std::uint64_t seed,
                                  double translation_m, double rotation_deg) {
   Vector6d delta;
@@ -92,7 +110,9 @@ SimulationResult Simulate(const SimulationOptions& options, const ProgressCallba
   }
   // 1. The world.
   ReportProgress(progress, "building the scene", 0, 1);
-  SimScene scene(LoadSceneDescription(options.scene_file));
+  SceneDescription loaded = LoadSceneDescription(options.scene_file);
+  if (!options.traffic) loaded.traffic.clear();
+  SimScene scene(std::move(loaded));
   const SceneDescription& description = scene.description();
   ReportProgress(progress, "building the scene", 1, 1);
 
@@ -147,9 +167,11 @@ SimulationResult Simulate(const SimulationOptions& options, const ProgressCallba
     const Eigen::Isometry3d T_world_cam = path.T_world_vehicle(t) * T_vehicle_cam;
     const std::uint64_t key = HashKey(options.seed, 0xCA3, static_cast<std::uint64_t>(k));
     const CameraImages left =
-        RenderCamera(scene, camera, T_world_cam, options.look, HashKey(key, 0));
+        RenderCamera(scene, camera, T_world_cam, t, options.look,
+                     ExposureFactor(options.look, options.seed, k, 0), HashKey(key, 0));
     const CameraImages right =
-        RenderCamera(scene, camera, T_world_cam * T_cam_partner, options.look, HashKey(key, 1));
+        RenderCamera(scene, camera, T_world_cam * T_cam_partner, t, options.look,
+                     ExposureFactor(options.look, options.seed, k, 1), HashKey(key, 1));
     writer.AddFrame(k, t, left.image, right.image);
     writer.AddTruthImage("road_mask", k, left.road_mask);
     writer.AddTruthImage("paint_mask", k, left.paint_mask);

@@ -36,7 +36,10 @@ struct SimulationOptions {
   bool rear_2d_lidar = false;        // add the backward-facing 2D LiDAR to the rig
   double guess_translation_m = 0.3;  // initial guess offset bound per axis
   double guess_rotation_deg = 3.0;
-  OdometryNoise odometry_noise;  // none by default: the recorded odometry is the truth
+  // The simulator is as hard as a real drive by default: the scene's traffic, each laser's own
+  // gain, an INS's odometry error, auto-exposure and vignetting (MakeIdeal turns them all off).
+  bool traffic = true;  // false: the scene's moving cars are left out
+  OdometryNoise odometry_noise = OdometryNoise::Ins();
   SimRig rig;
   CameraLookOptions look;
 
@@ -44,6 +47,10 @@ struct SimulationOptions {
   std::string Problem() const;
   bool Check() const { return Problem().empty(); }
 };
+
+// Turns off what makes the simulator as hard as a real drive: no traffic, every laser with the
+// same response, the odometry exact, a fixed exposure, no vignetting. Sensor noise stays.
+void MakeIdeal(SimulationOptions* options);
 
 struct SimulationResult {
   std::filesystem::path folder;

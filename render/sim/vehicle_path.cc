@@ -40,15 +40,52 @@ Eigen::Isometry3d VehiclePath::T_world_vehicle(double t_s) const {
   return T;
 }
 
+OdometryNoise OdometryNoise::Ins() {
+  OdometryNoise noise;
+  noise.translation_sigma_m = 0.002;
+  noise.wander_translation_m = 0.012;
+  noise.wander_rotation_deg = 0.02;
+  return noise;
+}
+
+OdometryNoise OdometryNoise::LidarOdometry() {
+  OdometryNoise noise = Ins();
+  noise.scale_error = 0.005;
+  noise.yaw_drift_deg_per_s = 0.03;  // 0.003 deg/m, about 0.5 % of the distance sideways, at 10 m/s
+  return noise;
+}
+
 bool OdometryNoise::Check() const {
   return translation_sigma_m >= 0 && yaw_sigma_deg >= 0 && std::isfinite(yaw_drift_deg_per_s) &&
-         std::abs(scale_error) < 0.5;
+         std::abs(scale_error) < 0.5 && wander_translation_m >= 0 && wander_rotation_deg >= 0;
 }
 
 bool OdometryNoise::IsZero() const {
   return translation_sigma_m == 0 && yaw_sigma_deg == 0 && yaw_drift_deg_per_s == 0 &&
-         scale_error == 0;
+         scale_error == 0 && wander_translation_m == 0 && wander_rotation_deg == 0;
 }
+
+namespace {
+
+// A smooth zero-mean error of standard deviation sigma at time t: three sinusoids of periods
+// within 4-20 s and random phases, each drawn from `key`. The GNSS fixes an INS leans on err
+// alike for seconds to tens of seconds (multipath, satellite geometry); two poses 2 s apart then
+// differ by about 1.2 sigma.
+double Wander(double sigma, double t, std::uint64_t key) {
+  if (sigma == 0.0) return 0.0;
+  constexpr int kWaves = 3;
+  double sum = 0.0;
+  for (int i = 0; i < kWaves; ++i) {
+    const auto w = static_cast<std::uint64_t>(i);
+    const double period = UniformIn(HashKey(key, w, 1), 4.0, 20.0);
+    const double phase = UniformIn(HashKey(key, w, 2), 0.0, 2.0 * M_PI);
+    sum += std::sin(2.0 * M_PI * t / period + phase);
+  }
+  // Each sinusoid has variance 1/2.
+  return sigma * sum / std::sqrt(0.5 * kWaves);
+}
+
+}  // namespace
 
 Trajectory SampleOdometry(const VehiclePath& path, double end_s, double rate_hz,
                           const OdometryNoise& noise, std::uint64_t seed) {
@@ -73,6 +110,11 @@ Trajectory SampleOdometry(const VehiclePath& path, double end_s, double rate_hz,
             noise.translation_sigma_m * Gaussian(HashKey(key, static_cast<std::uint64_t>(i)));
       }
       jitter[5] = noise.yaw_sigma_deg * M_PI / 180.0 * Gaussian(HashKey(key, 5));
+      for (int i = 0; i < 6; ++i) {
+        const double sigma =
+            i < 3 ? noise.wander_translation_m : noise.wander_rotation_deg * M_PI / 180.0;
+        jitter[i] += Wander(sigma, t, HashKey(seed, 0x3A1, static_cast<std::uint64_t>(i)));
+      }
       T = T_world_start * T_start_vehicle * FromXyzRpy(jitter);
     }
     times.push_back(t);

@@ -39,12 +39,21 @@ class VehiclePath {
   DriveProfile profile_;
 };
 
+// What the recorded odometry gets wrong. Two levels are named: an INS with GNSS (locally about
+// 1-2 cm and 0.02 degree off, wandering slowly, no drift) and a LiDAR odometry (the same locally,
+// plus 0.5 % drift in distance and heading).
 struct OdometryNoise {
   double translation_sigma_m = 0.0;  // white noise per sample
   double yaw_sigma_deg = 0.0;        // white noise per sample
   double yaw_drift_deg_per_s = 0.0;  // accumulated heading error
   double scale_error = 0.0;          // relative error of the distance travelled
+  // A slowly wandering error (a sum of sinusoids of 4-20 s periods per axis, this standard
+  // deviation): the error of the GNSS fixes an INS follows.
+  double wander_translation_m = 0.0;  // per axis x, y, z
+  double wander_rotation_deg = 0.0;   // per axis roll, pitch, yaw
 
+  static OdometryNoise Ins();
+  static OdometryNoise LidarOdometry();
   bool Check() const;
   bool IsZero() const;
 };

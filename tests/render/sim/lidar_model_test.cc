@@ -74,13 +74,38 @@ TEST(LidarModel, IntensityFallsWithIncidenceAndRangeExceptRetroReflection) {
   SurfacePoint paint;
   paint.material = Material::kPaint;
   const double grazing = std::cos(80.0 / kRadToDeg);
+  // Rough asphalt loses a fifth or more at grazing incidence, retro-reflective paint little.
   EXPECT_LT(ReturnIntensity(asphalt, grazing, 10.0, spec),
-            0.3 * ReturnIntensity(asphalt, 1.0, 10.0, spec));
+            0.85 * ReturnIntensity(asphalt, 1.0, 10.0, spec));
   EXPECT_GT(ReturnIntensity(paint, grazing, 10.0, spec),
-            0.6 * ReturnIntensity(paint, 1.0, 10.0, spec));
+            0.9 * ReturnIntensity(paint, 1.0, 10.0, spec));
   EXPECT_LT(ReturnIntensity(asphalt, 1.0, 80.0, spec), ReturnIntensity(asphalt, 1.0, 5.0, spec));
-  // At the incidences a side LiDAR sees the road with, paint is several times brighter.
-  EXPECT_GT(ReturnIntensity(paint, 0.5, 8.0, spec), 5.0 * ReturnIntensity(asphalt, 0.5, 8.0, spec));
+  // At the incidences a side LiDAR sees the road with, paint is about twice as bright.
+  EXPECT_GT(ReturnIntensity(paint, 0.3, 8.0, spec), 1.6 * ReturnIntensity(asphalt, 0.3, 8.0, spec));
+}
+
+TEST(LidarModel, EachLaserHasItsOwnGainAndOffsetTheSameInEveryDrive) {
+  LidarSpec spec;
+  spec.name = "lidar_left";
+  double low = 2.0, high = 0.0;
+  for (std::size_t beam = 0; beam < spec.elevations_deg.size(); ++beam) {
+    const double gain = LaserGain(spec, beam);
+    EXPECT_GE(gain, 1.0 - spec.laser_gain_spread);
+    EXPECT_LE(gain, 1.0 + spec.laser_gain_spread);
+    EXPECT_LE(std::abs(LaserOffset(spec, beam)), spec.laser_offset_spread);
+    EXPECT_EQ(gain, LaserGain(spec, beam));
+    low = std::min(low, gain);
+    high = std::max(high, gain);
+  }
+  // Sixteen lasers spread over most of the range: the road shows their streaks.
+  EXPECT_GT(high - low, spec.laser_gain_spread);
+  LidarSpec other = spec;
+  other.name = "lidar_right";
+  EXPECT_NE(LaserGain(spec, 3), LaserGain(other, 3));
+  other.laser_gain_spread = 0.0;
+  other.laser_offset_spread = 0.0;
+  EXPECT_EQ(LaserGain(other, 3), 1.0);
+  EXPECT_EQ(LaserOffset(other, 3), 0.0);
 }
 
 }  // namespace

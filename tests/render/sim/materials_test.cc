@@ -1,5 +1,5 @@
-// Materials: paint is brighter than asphalt to both sensors, by very different ratios, and
-// asphalt texture matters to the camera only.
+// Materials: paint is brighter than asphalt to both sensors, by very different ratios (to the
+// LiDAR only about twice, as on a KITTI road), and asphalt texture matters to the camera only.
 #include "render/sim/materials.h"
 
 #include <gtest/gtest.h>
@@ -31,10 +31,12 @@ Stats Sample(Material m, F value) {
   return {sum / n, std::sqrt(std::max(0.0, sum2 / n - (sum / n) * (sum / n)))};
 }
 
-TEST(Materials, PaintIsFarBrighterThanAsphaltToTheLidar) {
+TEST(Materials, PaintIsAboutTwiceAsBrightAsAsphaltToTheLidar) {
   const Stats paint = Sample(Material::kPaint, LidarReflectivity);
   const Stats asphalt = Sample(Material::kAsphalt, LidarReflectivity);
-  EXPECT_GT(paint.mean, 6.0 * asphalt.mean);
+  EXPECT_GT(paint.mean, 1.6 * asphalt.mean);
+  EXPECT_LT(paint.mean, 2.6 * asphalt.mean);
+  EXPECT_GT(asphalt.mean, 0.2);
   EXPECT_GT(paint.mean - 2 * paint.stddev, asphalt.mean + 2 * asphalt.stddev);
 }
 
@@ -46,7 +48,7 @@ TEST(Materials, CameraAndLidarContrastsDiffer) {
   EXPECT_GT(paint_cam.mean, 2.5 * asphalt_cam.mean);
   const double camera_ratio = paint_cam.mean / asphalt_cam.mean;
   const double lidar_ratio = paint_lidar.mean / asphalt_lidar.mean;
-  EXPECT_GT(lidar_ratio, 1.5 * camera_ratio);
+  EXPECT_LT(lidar_ratio, 0.6 * camera_ratio);
   // Asphalt texture: visible to the camera (relative spread), nearly flat to the LiDAR.
   EXPECT_GT(asphalt_cam.stddev / asphalt_cam.mean, 3.0 * asphalt_lidar.stddev / asphalt_lidar.mean);
   // Foliage is dark to the camera and bright in the near infrared.

@@ -102,9 +102,13 @@ std::filesystem::path CachedSimulation(const std::string& name, SimulationOption
   return cache;
 }
 
+enum class Sensors { kRealistic, kIdeal };
+
 TestDrive MakeTestDrive(const std::string& folder, const std::string& scene, std::uint64_t seed,
-                        double duration_s, double image_scale, double start_m) {
+                        double duration_s, double image_scale, double start_m,
+                        Sensors sensors = Sensors::kRealistic) {
   TestDrive d;
+  if (sensors == Sensors::kIdeal) MakeIdeal(&d.options);
   d.options.scene_file = SceneFile(scene);
   d.options.seed = seed;
   d.options.duration_s = duration_s;
@@ -124,7 +128,8 @@ TestDrive MakeTestDrive(const std::string& folder, const std::string& scene, std
 }  // namespace
 
 const TestDrive& StraightTestDrive() {
-  static const TestDrive drive = MakeTestDrive("sim_straight", "straight_crosswalk", 7, 2.5, 0.5, 40.0);
+  static const TestDrive drive =
+      MakeTestDrive("sim_straight", "straight_crosswalk", 7, 2.5, 0.5, 40.0, Sensors::kIdeal);
   return drive;
 }
 
@@ -134,8 +139,14 @@ const TestDrive& CurvedTestDrive() {
 }
 
 const TestDrive& CalibrationTestDrive() {
-  static const TestDrive drive =
-      MakeTestDrive("sim_calibration", "straight_crosswalk", 3, 6.0, 0.5, SimulationOptions{}.start_m);
+  static const TestDrive drive = MakeTestDrive("sim_calibration", "straight_crosswalk", 3, 6.0, 0.5,
+                                               SimulationOptions{}.start_m, Sensors::kIdeal);
+  return drive;
+}
+
+const TestDrive& RealisticTestDrive() {
+  static const TestDrive drive = MakeTestDrive("sim_realistic", "straight_crosswalk", 3, 6.0, 0.5,
+                                               SimulationOptions{}.start_m, Sensors::kRealistic);
   return drive;
 }
 

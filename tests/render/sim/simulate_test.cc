@@ -256,7 +256,9 @@ TEST(Simulate, AccumulatedMapPaintLandsOnImagePaint) {
       // Only points the camera sees (not behind a parked box or a pole).
       const Eigen::Vector3d ray = (point.p_world - T_world_cam.translation()).normalized();
       const double range = (point.p_world - T_world_cam.translation()).norm();
-      if (scene.Occluded(T_world_cam.translation(), ray, 0.05, range - 0.3)) continue;
+      if (scene.OccludedAt(frame.timestamp_s, T_world_cam.translation(), ray, 0.05, range - 0.3)) {
+        continue;
+      }
       const int u = static_cast<int>(std::lround(uv->x()));
       const int v = static_cast<int>(std::lround(uv->y()));
       const bool hit = near_paint.at<std::uint8_t>(v, u) != 0;
@@ -310,7 +312,8 @@ TEST(Simulate, TopViewOfTheLidarIntensityShowsTheMarkings) {
   cv::imwrite((fs::path(ROADCALIB_TEST_OUTPUT_DIR) / "sim_lidar_top_view.png").string(), top);
   ASSERT_GT(paint_n, 1000u);
   ASSERT_GT(asphalt_n, 10000u);
-  EXPECT_GT(paint_sum / paint_n, 4.0 * asphalt_sum / asphalt_n);
+  // Paint returns about twice what asphalt does, as on a KITTI road (render/sim/materials.cc).
+  EXPECT_GT(paint_sum / paint_n, 1.6 * asphalt_sum / asphalt_n);
 }
 
 TEST(Simulate, SameSeedSameBytesOtherSeedDiffers) {

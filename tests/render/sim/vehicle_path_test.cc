@@ -72,5 +72,47 @@ TEST(VehiclePath, OdometryNoiseAndDriftMoveThePoses) {
   EXPECT_TRUE(noisy.poses().back().isApprox(again.poses().back()));
 }
 
+TEST(VehiclePath, AnInsOdometryWandersByCentimetresWithoutDrifting) {
+  const RoadCenterline road({{200.0, 0.0}});
+  const VehiclePath path(road, DriveProfile{});
+  const OdometryNoise ins = OdometryNoise::Ins();
+  const Trajectory clean = SampleOdometry(path, 12.0, 100.0, OdometryNoise{}, 1);
+  const Trajectory noisy = SampleOdometry(path, 12.0, 100.0, ins, 1);
+  double sum2 = 0.0, max_rotation = 0.0, max_step = 0.0;
+  const std::size_t n = clean.poses().size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const Eigen::Isometry3d error = clean.poses()[k].inverse() * noisy.poses()[k];
+    sum2 += error.translation().squaredNorm() / 3.0;
+    max_rotation = std::max(max_rotation, Eigen::AngleAxisd(error.linear()).angle());
+    if (k > 0) {
+      const Eigen::Isometry3d previous = clean.poses()[k - 1].inverse() * noisy.poses()[k - 1];
+      max_step = std::max(max_step, (error.translation() - previous.translation()).norm());
+    }
+  }
+  const double rms = std::sqrt(sum2 / static_cast<double>(n));
+  // About 1-2 cm and 0.02 degree per axis, smooth from one 100 Hz sample to the next (a few
+  // millimetres of white noise), and no drift: the end is as close as the rest.
+  EXPECT_GT(rms, 0.005);
+  EXPECT_LT(rms, 0.025);
+  EXPECT_LT(max_rotation * 180.0 / M_PI, 0.15);
+  EXPECT_LT(max_step, 0.02);
+  const double end_error =
+      (clean.poses().back().translation() - noisy.poses().back().translation()).norm();
+  EXPECT_LT(end_error, 0.08);
+}
+
+TEST(VehiclePath, ALidarOdometryDriftsByAboutHalfAPercent) {
+  const RoadCenterline road({{200.0, 0.0}});
+  const VehiclePath path(road, DriveProfile{});
+  const Trajectory clean = SampleOdometry(path, 12.0, 100.0, OdometryNoise{}, 1);
+  const Trajectory noisy = SampleOdometry(path, 12.0, 100.0, OdometryNoise::LidarOdometry(), 1);
+  const double travelled =
+      (clean.poses().back().translation() - clean.poses().front().translation()).norm();
+  const double end_error =
+      (clean.poses().back().translation() - noisy.poses().back().translation()).norm();
+  EXPECT_GT(end_error / travelled, 0.003);
+  EXPECT_LT(end_error / travelled, 0.02);
+}
+
 }  // namespace
 }  // namespace roadcalib::sim
