@@ -31,7 +31,8 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
-    return app.exit(error);
+    // --help and --version end well; a bad flag or value is bad input, exit status 2 like any.
+    return app.exit(error) == 0 ? 0 : 2;
   } catch (const roadcalib::InputError& error) {
     fmt::print(stderr, "roadcalib: error: {}\n", error.what());
     return 2;

@@ -97,6 +97,15 @@ void AddSimulateCommand(CLI::App* app) {
                result.frames, result.image_width, result.image_height);
     fmt::print("scans          {} scans, {} points\n", result.scans, result.points);
     fmt::print("path length    {:.2f} m\n", result.path_length_m);
+    fmt::print("traffic        {} moving cars\n", result.traffic_cars);
+    const sim::OdometryNoise& noise = options->odometry_noise;
+    if (noise.IsZero()) {
+      fmt::print("odometry       exact\n");
+    } else {
+      fmt::print("odometry       wander {:g} m and {:g} deg, drift {:g} of the distance and {:g} deg/s\n",
+                 noise.wander_translation_m, noise.wander_rotation_deg, noise.scale_error,
+                 noise.yaw_drift_deg_per_s);
+    }
     fmt::print("ground truth   T_cam_vehicle {}\n", XyzRpyText(result.T_cam_vehicle));
     fmt::print("initial guess  T_cam_vehicle {}\n", XyzRpyText(result.initial_T_cam_vehicle));
     fmt::print("took           {:.1f} s\n", result.seconds);

@@ -215,6 +215,7 @@ SimulationResult Simulate(const SimulationOptions& options, const ProgressCallba
   ReportProgress(progress, "writing the drive", 1, 1);
 
   result.scene_name = description.name;
+  result.traffic_cars = description.traffic.size();
   result.image_width = camera.width;
   result.image_height = camera.height;
   result.path_length_m = path.ArcLengthM(options.duration_s) - path.ArcLengthM(0.0);

@@ -61,6 +61,7 @@ struct SimulationResult {
   int image_width = 0;
   int image_height = 0;
   double path_length_m = 0.0;
+  std::size_t traffic_cars = 0;  // moving cars in the drive
   Eigen::Isometry3d T_cam_vehicle = Eigen::Isometry3d::Identity();          // the truth
   Eigen::Isometry3d initial_T_cam_vehicle = Eigen::Isometry3d::Identity();  // the guess
   double seconds = 0.0;                                                     // wall time

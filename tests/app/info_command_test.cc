@@ -61,8 +61,8 @@ TEST(InfoCommand, BadInputExitsWithStatusTwoAndNamesTheProblem) {
   EXPECT_EQ(result.exit_code, 2);
   ExpectContains(result, "calib.txt");
 
-  result = RunRoadcalib("info");
-  EXPECT_NE(result.exit_code, 0);
+  result = RunRoadcalib("info");  // a missing argument is bad input too
+  EXPECT_EQ(result.exit_code, 2);
   ExpectContains(result, "DRIVE");
 }
 

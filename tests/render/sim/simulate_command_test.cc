@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "tests/app/run_roadcalib.h"
@@ -43,6 +44,46 @@ TEST(SimulateCommand, WritesADriveAndSaysWhat) {
   EXPECT_NE(shorter.output.find("3 stereo pairs"), std::string::npos) << shorter.output;
   EXPECT_TRUE(std::filesystem::exists(out / "images" / "cam_left" / "000002.png"));
   EXPECT_FALSE(std::filesystem::exists(out / "images" / "cam_left" / "000004.png"));
+}
+
+std::string ReadFile(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+TEST(SimulateCommand, IsAsHardAsARealDriveUnlessToldIdeal) {
+  const std::filesystem::path dir = test::ScratchDir("sim_command_ideal");
+  const std::string scene = " --scene " + sim::test::SceneFile("straight_crosswalk").string() +
+                            " --duration 0.3 --image-scale 0.1";
+  const CommandResult real = RunRoadcalib("simulate" + scene + " --out " + (dir / "real").string());
+  ASSERT_EQ(real.exit_code, 0) << real.output;
+  EXPECT_NE(real.output.find("traffic        4 moving cars"), std::string::npos) << real.output;
+  EXPECT_NE(real.output.find("odometry       wander 0.012 m and 0.02 deg, drift 0 "),
+            std::string::npos)
+      << real.output;
+  const std::string real_record = ReadFile(dir / "real" / "simulation.yaml");
+  EXPECT_NE(real_record.find("traffic: 4 cars"), std::string::npos) << real_record;
+  EXPECT_NE(real_record.find("vignetting: 0.3"), std::string::npos) << real_record;
+
+  const CommandResult ideal =
+      RunRoadcalib("simulate" + scene + " --ideal --out " + (dir / "ideal").string());
+  ASSERT_EQ(ideal.exit_code, 0) << ideal.output;
+  EXPECT_NE(ideal.output.find("traffic        0 moving cars"), std::string::npos) << ideal.output;
+  EXPECT_NE(ideal.output.find("odometry       exact"), std::string::npos) << ideal.output;
+  EXPECT_NE(ReadFile(dir / "ideal" / "simulation.yaml").find("odometry_noise: none"),
+            std::string::npos);
+
+  // A LiDAR odometry drifts; an unknown model is refused before anything is written.
+  const CommandResult drifting = RunRoadcalib("simulate" + scene + " --ideal --odometry lidar-odometry --out " +
+                                              (dir / "drifting").string());
+  ASSERT_EQ(drifting.exit_code, 0) << drifting.output;
+  EXPECT_NE(drifting.output.find("drift 0.005 of the distance"), std::string::npos)
+      << drifting.output;
+  const CommandResult unknown =
+      RunRoadcalib("simulate" + scene + " --odometry gps --out " + (dir / "unknown").string());
+  EXPECT_EQ(unknown.exit_code, 2) << unknown.output;
+  EXPECT_NE(unknown.output.find("--odometry"), std::string::npos) << unknown.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "unknown"));
 }
 
 TEST(SimulateCommand, BadSceneFileNamesTheField) {
