@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "tests/render/sim/sim_test_drive.h"
 
@@ -62,6 +63,25 @@ TEST(ScanRegistration, LeavesACorrectOdometryAlone) {
   const ScanRegistrationReport report = RegisterScans(drive, 0, options);
   EXPECT_LT(report.correction_deg, 0.05);
   EXPECT_LT(report.spread_before_m, 0.02);
+}
+
+TEST(ScanRegistration, FindsTheMountingErrorThroughAnInsOdometrysWanderAndTraffic) {
+  // The realistic drive: its odometry wanders by about a centimetre and 0.02 degree, cars move
+  // through the scans. The mounting error is still found, and the map sharpened, measured as the
+  // spread of scans two seconds apart, before and after.
+  Drive drive = sim::test::RealisticTestDrive().drive;
+  Eigen::Isometry3d E = Eigen::Isometry3d::Identity();
+  E.linear() = YawPitch(0.5, 0.2);
+  drive.lidars[0].T_vehicle_lidar = drive.lidars[0].T_vehicle_lidar * E;
+  ScanRegistrationOptions options;
+  options.enabled = true;
+  const ScanRegistrationReport report = RegisterScans(drive, 0, options);
+  ASSERT_TRUE(report.applied) << report.message;
+  std::printf("heading %+.3f pitch %+.3f deg; spread %.4f -> %.4f m\n", report.heading_deg,
+              report.pitch_deg, report.spread_before_m, report.spread_after_m);
+  EXPECT_NEAR(report.heading_deg, 0.5, 0.1);
+  EXPECT_NEAR(report.pitch_deg, 0.2, 0.1);
+  EXPECT_LT(report.spread_after_m * 2.0, report.spread_before_m);
 }
 
 }  // namespace
