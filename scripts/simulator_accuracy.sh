@@ -4,8 +4,10 @@
 # the same drive with ideal sensors (--ideal), then rewrites docs/results.md with it
 # (scripts/write_results.py, beside what scripts/real_roads.sh measured).
 #
-#   scripts/simulator_accuracy.sh [OUT]   OUT defaults to out/simulator; RUNS_IDEAL=0 skips the
-#                                         ideal drive (each part: 20 calibrations of about 2 min)
+#   scripts/simulator_accuracy.sh [OUT]   OUT defaults to out/simulator; PARTS="default ideal"
+#                                         (the default) names the parts to run, each 20
+#                                         calibrations of about 2 min; parts run earlier into OUT
+#                                         stay in the results
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:-$root/out/simulator}
@@ -14,9 +16,12 @@ bin=${ROADCALIB:-$root/build/roadcalib}  # ROADCALIB: another build of it
 [ -x "$bin" ] || "$root/scripts/build.sh"
 mkdir -p "$out"
 
-echo "== accuracy on the default drive" >&2
-"$bin" experiment accuracy --size full --out "$out/accuracy_default" > "$out/accuracy_default.txt"
-if [ "${RUNS_IDEAL:-1}" != 0 ]; then
+parts=${PARTS:-default ideal}
+if [[ " $parts " == *" default "* ]]; then
+  echo "== accuracy on the default drive" >&2
+  "$bin" experiment accuracy --size full --out "$out/accuracy_default" > "$out/accuracy_default.txt"
+fi
+if [[ " $parts " == *" ideal "* ]]; then
   echo "== accuracy on the default drive with ideal sensors" >&2
   "$bin" simulate --scene "$root/assets/scenes/straight_crosswalk.yaml" --ideal \
       --out "$out/ideal_drive" --overwrite > /dev/null
