@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
   roadcalib::app::AddSimulateCommand(&app);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& error) {
+    return error.get_exit_code();  // a command's own status (3: the calibration did not work)
   } catch (const CLI::ParseError& error) {
     // --help and --version end well; a bad flag or value is bad input, exit status 2 like any.
     return app.exit(error) == 0 ? 0 : 2;
