@@ -55,21 +55,34 @@ Sample Shade(const SimScene& scene, double time_s, const Eigen::Vector3d& origin
   return sample;
 }
 
-// The share of light a lens passes at pixel (u, v): 1 at the principal point, 1 - vignetting in
-// the farthest corner, falling as cos^4 of the angle off the axis would, scaled to that corner.
-double Vignette(const PinholeCamera& camera, double vignetting, int u, int v) {
-  if (vignetting <= 0.0) return 1.0;
-  auto cos4 = [&](double x, double y) {
-    const double tan2 = std::pow((x - camera.cx) / camera.fx, 2) + std::pow((y - camera.cy) / camera.fy, 2);
-    return 1.0 / std::pow(1.0 + tan2, 2);
-  };
-  double corner = 1.0;
-  for (const double x : {0.0, static_cast<double>(camera.width)}) {
-    for (const double y : {0.0, static_cast<double>(camera.height)}) corner = std::min(corner, cos4(x, y));
-  }
-  if (corner >= 1.0) return 1.0;
-  return 1.0 - vignetting * (1.0 - cos4(u, v)) / (1.0 - corner);
+// cos^4 of the angle off the optical axis at pixel (x, y).
+double Cos4OffAxis(const PinholeCamera& camera, double x, double y) {
+  const double tan2 =
+      std::pow((x - camera.cx) / camera.fx, 2) + std::pow((y - camera.cy) / camera.fy, 2);
+  return 1.0 / std::pow(1.0 + tan2, 2);
 }
+
+// The share of light a lens passes at each pixel: 1 at the principal point, 1 - vignetting in the
+// farthest corner, falling as cos^4 of the angle off the axis would, scaled to that corner.
+class Vignette {
+ public:
+  Vignette(const PinholeCamera& camera, double vignetting) : camera_(camera), vignetting_(vignetting) {
+    for (const double x : {0.0, static_cast<double>(camera.width)}) {
+      for (const double y : {0.0, static_cast<double>(camera.height)}) {
+        corner_ = std::min(corner_, Cos4OffAxis(camera, x, y));
+      }
+    }
+  }
+  double At(int u, int v) const {
+    if (vignetting_ <= 0.0 || corner_ >= 1.0) return 1.0;
+    return 1.0 - vignetting_ * (1.0 - Cos4OffAxis(camera_, u, v)) / (1.0 - corner_);
+  }
+
+ private:
+  const PinholeCamera& camera_;
+  double vignetting_;
+  double corner_ = 1.0;
+};
 
 }  // namespace
 
@@ -115,11 +128,12 @@ CameraImages RenderCamera(const SimScene& scene, const PinholeCamera& camera,
   }
   // Exposure, tone curve, then sensor noise and 8-bit quantisation.
   out.image.create(height, width, CV_8U);
+  const Vignette vignette(camera, options.vignetting);
   for (int v = 0; v < height; ++v) {
     const float* in = radiance.ptr<float>(v);
     auto* grey = out.image.ptr<std::uint8_t>(v);
     for (int u = 0; u < width; ++u) {
-      const double light = exposure_factor * Vignette(camera, options.vignetting, u, v);
+      const double light = exposure_factor * vignette.At(u, v);
       const double exposed = std::clamp(options.exposure * light * in[u], 0.0, 1.0);
       const double toned = 255.0 * std::pow(exposed, 1.0 / options.gamma);
       const std::uint64_t pixel =
