@@ -44,7 +44,7 @@ std::string SimulationRecord(const SimulationOptions& o, const SceneDescription&
       << "start_m: " << Text(o.start_m) << "\n"
       << "speed_mps: " << Text(o.speed_mps) << "\n"
       << "motion_distortion: " << (o.motion_distortion ? "true" : "false") << "\n"
-      << "traffic: " << (o.traffic ? scene.traffic.size() : 0) << " cars\n"
+      << "traffic: " << scene.traffic.size() << " cars\n"
       << "odometry_noise: " << (o.odometry_noise.IsZero() ? "none" : "on") << "\n"
       << "odometry_wander: " << Text(o.odometry_noise.wander_translation_m) << " m, "
       << Text(o.odometry_noise.wander_rotation_deg) << " deg\n"
