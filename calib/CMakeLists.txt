@@ -34,6 +34,8 @@ roadcalib_add_library(roadcalib_calib SOURCES
   map/voxel_grid.cc
   map/plane_fit.cc
   map/road_points.cc
+  map/odometry_refinement.cc
+  map/road_levelling.cc
   map/scan_registration.cc
   map/disc_index.cc
   map/surface_discs.cc

@@ -152,6 +152,7 @@ nlohmann::json OptionsJson(const CalibrationOptions& o, const std::string& confi
             {"normalise_laser_gains", o.map.laser_gain.enabled},
             {"register_scans", o.map.registration.enabled},
             {"register_scans_heading", o.map.registration.correct_heading},
+            {"level_on_road", o.map.levelling.enabled},
             {"intensity_radius_m", o.map.intensity_radius_m}}},
           {"sweep",
            {{"enabled", o.sweep.enabled},
@@ -324,6 +325,7 @@ CalibrationOptions ReadOptions(const nlohmann::json& c, const Reader& r) {
     o.map.free_space.enabled = r.GetOr<bool>(k, "remove_moving_objects", o.map.free_space.enabled);
     o.map.laser_gain.enabled = r.GetOr<bool>(k, "normalise_laser_gains", o.map.laser_gain.enabled);
     o.map.registration.enabled = r.GetOr<bool>(k, "register_scans", o.map.registration.enabled);
+    o.map.levelling.enabled = r.GetOr<bool>(k, "level_on_road", o.map.levelling.enabled);
     o.map.registration.correct_heading =
         r.GetOr<bool>(k, "register_scans_heading", o.map.registration.correct_heading);
     o.map.intensity_radius_m = r.GetOr<double>(k, "intensity_radius_m", o.map.intensity_radius_m);
@@ -415,6 +417,20 @@ nlohmann::json CalibrationToJson(const CalibrationResult& result, const Calibrat
                                         {"spread_before_m", r.spread_before_m},
                                         {"spread_after_m", r.spread_after_m},
                                         {"message", r.message}};
+  }
+  if (result.road_levelling) {
+    const RoadLevellingReport& r = *result.road_levelling;
+    json["map"]["road_levelling"] = {{"applied", r.applied},
+                                     {"scans", r.scans},
+                                     {"pairs", r.pairs},
+                                     {"pairs_used", r.pairs_used},
+                                     {"rms_height_m", r.rms_height_m},
+                                     {"max_height_m", r.max_height_m},
+                                     {"max_tilt_deg", r.max_tilt_deg},
+                                     {"cone_deg", r.cone_deg},
+                                     {"spread_before_m", r.spread_before_m},
+                                     {"spread_after_m", r.spread_after_m},
+                                     {"message", r.message}};
   }
   nlohmann::json timings = nlohmann::json::object();
   double total = 0.0;

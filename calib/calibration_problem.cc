@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "calib/map/local_map.h"
+#include "calib/map/odometry_refinement.h"
 #include "calib/map/road_points.h"
 #include "calib/stereo/stereo_points.h"
 #include "render/visibility.h"
@@ -28,14 +29,12 @@ CalibrationProblem::CalibrationProblem(const Drive& drive, const CalibrationOpti
                                        const ProgressCallback& progress)
     : camera_(drive.stereo.camera) {
   if (!options.Check()) throw std::invalid_argument("CalibrationProblem: invalid options");
-  if (!options.map.registration.enabled || drive.lidars.empty()) {
-    Prepare(drive, options, progress);
-    return;
-  }
-  const auto start = Clock::now();
-  scan_registration_ = RegisterScans(drive, 0, options.map.registration, progress);
-  timings_.push_back({"scan registration", Seconds(start)});
-  Prepare(WithCorrectedTrajectory(drive, *scan_registration_), options, progress);
+  const OdometryRefinement refined = RefineOdometry(drive, options.map, progress);
+  scan_registration_ = refined.registration;
+  road_levelling_ = refined.levelling;
+  if (refined.registration) timings_.push_back({"scan registration", refined.registration_s});
+  if (refined.levelling) timings_.push_back({"levelling on the road", refined.levelling_s});
+  Prepare(refined.drive, options, progress);
 }
 
 void CalibrationProblem::Prepare(const Drive& drive, const CalibrationOptions& options,

@@ -13,6 +13,7 @@
 #include "calib/calibration_options.h"
 #include "calib/cost/cost_function.h"
 #include "calib/io/drive.h"
+#include "calib/map/road_levelling.h"
 #include "calib/map/scan_registration.h"
 #include "render/disc_raycaster.h"
 #include "render/embree/embree_device.h"
@@ -52,6 +53,8 @@ class CalibrationProblem {
   const std::optional<ScanRegistrationReport>& scan_registration() const {
     return scan_registration_;
   }
+  // The levelling of the odometry on the road, when the options ask for it (map.levelling).
+  const std::optional<RoadLevellingReport>& road_levelling() const { return road_levelling_; }
 
  private:
   void Prepare(const Drive& drive, const CalibrationOptions& options,
@@ -71,6 +74,7 @@ class CalibrationProblem {
   std::unique_ptr<DiscIndex> disc_index_;
   std::vector<StageTiming> timings_;
   std::optional<ScanRegistrationReport> scan_registration_;
+  std::optional<RoadLevellingReport> road_levelling_;
 };
 
 // f_sum (eq. 11) at one pyramid level over some of the problem's images: renders the road map

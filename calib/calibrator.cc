@@ -323,6 +323,7 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
   result.road_points = problem.road_map().size();
   result.timings = problem.timings();
   result.scan_registration = problem.scan_registration();
+  result.road_levelling = problem.road_levelling();
   if (!problem.usable()) return Failed(result, problem.failure());
 
   // 3. Coarse to fine (eq. 11-12).

@@ -81,6 +81,7 @@ struct CalibrationResult {
   std::size_t road_points = 0;
   double marking_relief_m_per_intensity = 0.0;  // the map's snapping kept (SurfaceDiscStats)
   std::optional<ScanRegistrationReport> scan_registration;  // when the options asked for it
+  std::optional<RoadLevellingReport> road_levelling;        // ... and this
 
   CostBreakdown initial_costs;  // at the finest level
   CostBreakdown final_costs;

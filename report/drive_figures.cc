@@ -9,6 +9,7 @@
 #include "calib/cost/edge_alignment_cost.h"
 #include "calib/io/input_error.h"
 #include "calib/map/local_map.h"
+#include "calib/map/odometry_refinement.h"
 #include "calib/stereo/stereo_drawing.h"
 #include "render/disc_raycaster.h"
 #include "render/embree/embree_device.h"
@@ -95,12 +96,15 @@ ChosenImageFigures ChosenImageFigureNames(int frame_index) {
   return names;
 }
 
-DriveFigures WriteDriveFigures(const Drive& drive, const CalibrationResult& result,
+DriveFigures WriteDriveFigures(const Drive& input_drive, const CalibrationResult& result,
                                const CalibrationOptions& options,
                                const DriveFigureOptions& figure_options, const fs::path& folder,
                                const ProgressCallback& progress) {
   if (!figure_options.Check()) throw std::invalid_argument("WriteDriveFigures: invalid options");
   DriveFigures figures;
+  // The odometry refined as the calibration refined it, so that the figures show its map.
+  const OdometryRefinement refined = RefineOdometry(input_drive, options.map, progress);
+  const Drive& drive = refined.drive;
   std::vector<const StereoFrame*> chosen;
   for (const int f : result.frames) {
     if (const StereoFrame* frame = FindFrame(drive, f)) chosen.push_back(frame);

@@ -9,6 +9,7 @@
 
 #include "calib/io/input_error.h"
 #include "calib/io/kitti_common.h"
+#include "calib/map/odometry_refinement.h"
 #include "render/disc_raycaster.h"
 #include "render/geometry/rigid_transform.h"
 #include "report/html.h"
@@ -55,6 +56,29 @@ std::string TransformText(const Eigen::Isometry3d& T) {
   return text.str();
 }
 
+// How the odometry was refined before the map was built, in words.
+std::string OdometryText(const OdometryRefinement& refined) {
+  std::ostringstream text;
+  text.setf(std::ios::fixed);
+  text.precision(3);
+  if (refined.registration && refined.registration->applied) {
+    text << "turned into the LiDAR's frame by the scan registration ("
+         << refined.registration->correction_deg << " deg)";
+  } else {
+    text << "as the drive gives it";
+  }
+  if (refined.levelling) {
+    const RoadLevellingReport& l = *refined.levelling;
+    if (l.applied) {
+      text << "; levelled on the road: raised or lowered by " << l.rms_height_m << " m rms (at most "
+           << l.max_height_m << " m)";
+    } else {
+      text << "; not levelled (" << l.message << ")";
+    }
+  }
+  return text.str();
+}
+
 }  // namespace
 
 std::vector<std::size_t> SpreadFrames(std::size_t frame_count, int count) {
@@ -78,11 +102,14 @@ QaResult WriteQaReport(const Drive& drive, const Eigen::Isometry3d& T_cam_vehicl
   return WriteQaReport(drive, T_cam_vehicle, extrinsic_label, options, out, progress);
 }
 
-QaResult WriteQaReport(const Drive& drive, const Eigen::Isometry3d& T_cam_vehicle,
+QaResult WriteQaReport(const Drive& input_drive, const Eigen::Isometry3d& T_cam_vehicle,
                        const std::string& extrinsic_label, const QaOptions& options,
                        OutputFolder& out, const ProgressCallback& progress) {
   if (!options.Check()) throw std::invalid_argument("WriteQaReport: invalid options");
   const fs::path staging = out.Stage();
+  // The odometry refined as the calibration refines it: the same map, the camera posed alike.
+  const OdometryRefinement refined = RefineOdometry(input_drive, options.map, progress);
+  const Drive& drive = refined.drive;
 
   const std::vector<std::size_t> chosen = SpreadFrames(drive.frames.size(), options.max_images);
   std::vector<double> times;
@@ -153,7 +180,8 @@ QaResult WriteQaReport(const Drive& drive, const Eigen::Isometry3d& T_cam_vehicl
        << " m ahead of each frame; " << result.moving_removed.points_removed
        << " points of moving objects removed (seen through by other sweeps); "
        << result.laser_gain.normalised << " of " << result.laser_gain.lasers
-       << " lasers' intensities normalised</td></tr>\n</table>\n"
+       << " lasers' intensities normalised</td></tr>\n"
+       << "<tr><th>odometry</th><td>" << OdometryText(refined) << "</td></tr>\n</table>\n"
        << "<p>The map is accumulated from every scan in the window with the odometry, so what lands "
           "on an image comes from scans taken before and after it. Well calibrated, the map's lane "
           "markings, curbs, cars and walls fall on the image's.</p>\n";

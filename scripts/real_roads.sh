@@ -31,6 +31,10 @@ calibrate() {
 }
 
 calibrate "$d13" --lidar-azimuth 90:270 --init-perturb 0,0 --out "$out/0013_from_truth"
+# The odometry as it comes, without the levelling on the road (map: {level_on_road: false}).
+printf 'map:\n  level_on_road: false\n' > "$out/no_levelling.yaml"
+calibrate "$d13" --lidar-azimuth 90:270 --init-perturb 0,0 --config "$out/no_levelling.yaml" \
+    --out "$out/0013_from_truth_unlevelled"
 for s in $(seq 1 "$seeds"); do
   calibrate "$d13" --lidar-azimuth 90:270 --init-perturb 0.3,3 --seed "$s" --out "$out/0013_seed_$s"
 done
@@ -53,6 +57,15 @@ for d in 0002 0009; do
   run "$bin" experiment stereo-depth --drive "$kitti/2011_09_26_drive_${d}_sync" --size full \
       --kitti-elevation-correction 0.205 --out "$out/${d}_stereo_depth_elevation"
 done
+# The map against each image's own scan in front (0009 has the whole LiDAR; its map is built from
+# the rear half), levelled as by default, without the levelling, and levelled with the scanner's
+# elevations corrected.
+run "$bin" experiment scan-on-map --drive "$d09" --lidar-azimuth 90:270 --size full \
+    --out "$out/0009_scan_on_map"
+run "$bin" experiment scan-on-map --drive "$d09" --lidar-azimuth 90:270 --size full \
+    --config "$out/no_levelling.yaml" --out "$out/0009_scan_on_map_unlevelled"
+run "$bin" experiment scan-on-map --drive "$d09" --lidar-azimuth 90:270 --size full \
+    --kitti-elevation-correction 0.205 --out "$out/0009_scan_on_map_elevation"
 partial=$root/docs/results.md.partial
 trap 'rm -f "$partial"' EXIT
 sim=${SIM_OUT:-$root/out/simulator}  # what scripts/simulator_accuracy.sh measured, if it ran

@@ -56,6 +56,7 @@ def calibration_row(out, name):
         "axes": [axes[a + ("_m" if UNITS[a] == "m" else "_deg")] for a in AXES],
         "seconds": seconds,
         "registration": j.get("map", {}).get("scan_registration"),
+        "levelling": j.get("map", {}).get("road_levelling"),
     }
 
 
@@ -69,6 +70,82 @@ def calibration_table(rows):
             f"| {r['m']:.3f}, {r['deg']:.2f} | {a[0]:+.3f} | {a[1]:+.3f} | {a[2]:+.3f} "
             f"| {a[3]:+.2f} | {a[4]:+.2f} | {a[5]:+.2f} | {r['seconds']:.0f} |")
     return "\n".join(lines)
+
+
+def scan_on_map(folder):
+    """experiment scan-on-map's road table (per image and depth band) and its optima."""
+    road = os.path.join(folder, "scan_on_map_road.csv")
+    optimum = os.path.join(folder, "scan_on_map.csv")
+    if not (os.path.exists(road) and os.path.exists(optimum)):
+        return None
+    bands, frames = {}, set()
+    with open(road) as f:
+        for row in csv.DictReader(f):
+            key = (float(row["depth_low_m"]), float(row["depth_high_m"]))
+            bands.setdefault(key, {})[row["frame"]] = float(row["median_map_minus_scan_m"])
+            frames.add(row["frame"])
+    with open(optimum) as f:
+        optima = {row["points"]: row for row in csv.DictReader(f)}
+    return {"bands": bands, "frames": sorted(frames, key=int), "optima": optima}
+
+
+def levelling_section(out, rows):
+    p = print
+    pairs = [(r, l) for r, l in ((r, r["levelling"]) for r in rows) if l]
+    variants = [(name, scan_on_map(os.path.join(out, name))) for name in
+                ["0009_scan_on_map_unlevelled", "0009_scan_on_map", "0009_scan_on_map_elevation"]]
+    variants = [(n, v) for n, v in variants if v]
+    if not pairs and not variants:
+        return
+    p("## Levelling the odometry on the road")
+    p()
+    for r, l in pairs[:1]:
+        p(f"{r['name']}: {'applied' if l['applied'] else 'not applied'}; the odometry raised or lowered "
+          f"by {l['rms_height_m']:.3f} m rms (at most {l['max_height_m']:.3f} m, tilts up to "
+          f"{l['max_tilt_deg']:.3f} deg) over {l['scans']} scans, from {l['pairs_used']} of "
+          f"{l['pairs']} scan pairs; the road's height difference between scans nine sweeps apart "
+          f"{l['spread_before_m']:.4f} m -> {l['spread_after_m']:.4f} m (median over their cells).")
+        p()
+    if variants:
+        labels = {"0009_scan_on_map_unlevelled": "as it comes (`level_on_road: false`)",
+                  "0009_scan_on_map": "levelled (the default)",
+                  "0009_scan_on_map_elevation": "levelled, elevations raised by 0.205 deg"}
+        p("### The map against each image's own scan (drive 0009)")
+        p()
+        p("`experiment scan-on-map --size full --lidar-azimuth 90:270`: the map from the rear half of "
+          "the sweeps, the front half of each chosen image's own scan placed with KITTI's "
+          "calibration. Per band of depth, the map's road height minus the scan's (m, + the map "
+          "higher): the median over the images, and in brackets the lowest and highest image. "
+          "The odometry between the image and the sweeps of its road shows as an offset that "
+          "differs from image to image; a scanner's cone of elevations as an offset that grows "
+          "with the depth, alike in every image.")
+        p()
+        band_keys = sorted({b for _, v in variants for b in v["bands"]})
+        p("| odometry | " + " | ".join(f"{lo:g}-{hi:g} m" for lo, hi in band_keys) + " |")
+        p("|---|" + "---|" * len(band_keys))
+        for name, v in variants:
+            cells = []
+            for b in band_keys:
+                values = list(v["bands"].get(b, {}).values())
+                cells.append(f"{median(values):+.3f} ({min(values):+.3f}..{max(values):+.3f})"
+                             if values else "-")
+            p(f"| {labels[name]} | " + " | ".join(cells) + " |")
+        p()
+        p("The geometry cost with the scan's points (perfect depth) and with stereo's on the same "
+          "map, minimised over all six parameters from KITTI's calibration: where each is lowest.")
+        p()
+        p("| odometry | points | x (m) | y (m) | z (m) | roll (deg) | pitch (deg) | yaw (deg) |")
+        p("|---|---|---|---|---|---|---|---|")
+        for name, v in variants:
+            for points in ("scan", "stereo"):
+                o = v["optima"].get(points)
+                if not o:
+                    continue
+                p(f"| {labels[name]} | {points} | {float(o['optimum_x_m']):+.3f} | "
+                  f"{float(o['optimum_y_m']):+.3f} | {float(o['optimum_z_m']):+.3f} | "
+                  f"{float(o['optimum_roll_deg']):+.2f} | {float(o['optimum_pitch_deg']):+.2f} | "
+                  f"{float(o['optimum_yaw_deg']):+.2f} |")
+        p()
 
 
 def median(values):
@@ -220,6 +297,16 @@ def main():
         p()
         p(calibration_table(seed_rows))
         p()
+    unlevelled = [calibration_row(out, n) for n in ["0013_from_truth", "0013_from_truth_unlevelled"]]
+    unlevelled = [r for r in unlevelled if r]
+    if len(unlevelled) == 2:
+        p("### From KITTI's calibration, levelled on the road and as the odometry comes")
+        p()
+        p("Drive 0013 with the odometry levelled on the road (the default) and without "
+          "(`map: {level_on_road: false}`).")
+        p()
+        p(calibration_table(unlevelled))
+        p()
     variants = [calibration_row(out, n) for n in
                 ["0013_from_truth", "0013_from_truth_elevation", "0013_from_truth_elevation_pitch_registration",
                  "0002_from_truth", "0002_from_truth_elevation"]]
@@ -244,6 +331,8 @@ def main():
           f"heading and {reg['pitch_deg']:+.3f} deg pitch; the map's spread {reg['spread_before_m']:.3f} m "
           f"-> {reg['spread_after_m']:.3f} m; applied: {reg['applied']}.")
         p()
+
+    levelling_section(out, rows + seed_rows)
 
     sensitivity = os.path.join(out, "0013_sensitivity", "sensitivity.csv")
     if os.path.exists(sensitivity):

@@ -48,7 +48,7 @@ roadcalib_add_test_program(calib_io_tests
 roadcalib_add_test_program(calib_map_tests
   SOURCES calib/map/local_map_test.cc calib/map/surface_discs_test.cc calib/map/sim_map_test.cc
     calib/map/road_points_test.cc calib/map/free_space_filter_test.cc calib/map/laser_gain_test.cc
-    calib/map/scan_registration_test.cc calib/map/voxel_grid_test.cc
+    calib/map/scan_registration_test.cc calib/map/road_levelling_test.cc calib/map/voxel_grid_test.cc
   LIBRARIES roadcalib_calib roadcalib_sim_test_drives opencv_core opencv_imgcodecs opencv_imgproc)
 
 roadcalib_add_test_program(report_tests

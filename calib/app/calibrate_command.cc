@@ -162,6 +162,14 @@ int RunCalibrate(const CalibrateArguments& arguments) {
                  r.pairs_used, r.pairs, r.spread_before_m, r.spread_after_m,
                  r.message.empty() ? "" : " (" + r.message + ")");
     }
+    if (result.road_levelling) {
+      const RoadLevellingReport& r = *result.road_levelling;
+      fmt::print("levelling      {} {:.3f} m rms (at most {:.3f} m, {:.3f} deg) over {} scans; the "
+                 "road's spread between scans {:.4f} -> {:.4f} m; the LiDAR's cone {:+.3f} deg{}\n",
+                 r.applied ? "applied, odometry raised or lowered by" : "not applied, it found",
+                 r.rms_height_m, r.max_height_m, r.max_tilt_deg, r.scans, r.spread_before_m,
+                 r.spread_after_m, r.cone_deg, r.message.empty() ? "" : " (" + r.message + ")");
+    }
     fmt::print("T_vehicle_cam  {}\n", AxesText(ToXyzRpy(result.T_cam_vehicle.inverse())));
     fmt::print("change         {}\n", AxesText(result.delta));
     fmt::print("f_sum          {:.4f} -> {:.4f} in {} evaluations ({})\n", result.initial_costs.total,

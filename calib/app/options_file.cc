@@ -135,6 +135,8 @@ std::vector<Setting> MapSettings(CalibrationOptions* options) {
        [options](const YamlField& f) { options->map.laser_gain.enabled = f.Flag(); }},
       {"register_scans",
        [options](const YamlField& f) { options->map.registration.enabled = f.Flag(); }},
+      {"level_on_road",
+       [options](const YamlField& f) { options->map.levelling.enabled = f.Flag(); }},
       {"register_scans_heading",
        [options](const YamlField& f) { options->map.registration.correct_heading = f.Flag(); }},
       {"intensity_radius_m",

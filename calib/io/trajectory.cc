@@ -85,4 +85,10 @@ double Trajectory::PathLengthM(double t0_s, double t1_s) const {
   return DistanceAtM(t1_s) - DistanceAtM(t0_s);
 }
 
+Trajectory Trajectory::WithPoses(std::vector<Eigen::Isometry3d> T_world_vehicle) const {
+  Trajectory changed(times_s_, std::move(T_world_vehicle));
+  changed.set_end_tolerance_s(end_tolerance_s_);
+  return changed;
+}
+
 }  // namespace roadcalib

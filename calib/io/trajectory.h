@@ -38,6 +38,10 @@ class Trajectory {
   // path between samples is the straight segment, as interpolation makes it.
   double DistanceAtM(double t_s) const;
 
+  // The same times and end tolerance with other poses (a refined odometry); throws
+  // std::invalid_argument when there are not as many poses as times.
+  Trajectory WithPoses(std::vector<Eigen::Isometry3d> T_world_vehicle) const;
+
   const std::vector<double>& times_s() const { return times_s_; }
   const std::vector<Eigen::Isometry3d>& poses() const { return T_world_vehicle_; }
 

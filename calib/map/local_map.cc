@@ -12,6 +12,7 @@
 #include "calib/map/free_space_filter.h"
 #include "calib/map/intensity_smoothing.h"
 #include "calib/map/laser_gain.h"
+#include "calib/map/sweep_poses.h"
 #include "calib/map/voxel_grid.h"
 
 namespace roadcalib {
@@ -45,9 +46,7 @@ WorldPoints AccumulateScan(const Drive& drive, const ScanRecord& record,
   const Eigen::Isometry3d T_world_lidar =
       deskew ? Eigen::Isometry3d::Identity()
              : trajectory.T_world_vehicle(record.timestamp_s) * T_vehicle_lidar;
-  // De-skewing: poses on a 0.5 ms grid over the scan (5 mm at 10 m/s), not one per point.
-  constexpr double kPoseStepS = 5e-4;
-  std::unordered_map<long, Eigen::Isometry3d> pose_cache;
+  SweepPoses sweep_poses(trajectory, T_vehicle_lidar, record.timestamp_s);
   const float min_range2 = static_cast<float>(options.min_range_m * options.min_range_m);
   const float max_range2 = static_cast<float>(options.max_range_m * options.max_range_m);
   out.points.reserve(scan.size());
@@ -59,18 +58,11 @@ WorldPoints AccumulateScan(const Drive& drive, const ScanRecord& record,
     if (range2 < min_range2 || range2 > max_range2) continue;
     const Eigen::Isometry3d* T = &T_world_lidar;
     if (deskew) {
-      const long step = std::lround(scan.time_offset_s[i] / kPoseStepS);
-      const double t_s = record.timestamp_s + static_cast<double>(step) * kPoseStepS;
-      // Points the poses do not reach are left out, not given invented poses.
-      if (!trajectory.Covers(t_s)) {
+      T = sweep_poses.At(scan.time_offset_s[i]);
+      if (T == nullptr) {
         ++out.outside_poses;
         continue;
       }
-      auto found = pose_cache.find(step);
-      if (found == pose_cache.end()) {
-        found = pose_cache.emplace(step, trajectory.T_world_vehicle(t_s) * T_vehicle_lidar).first;
-      }
-      T = &found->second;
     }
     out.points.push_back((*T * p.cast<double>()).cast<float>());
     out.intensity.push_back(scan.intensity[i]);
@@ -124,7 +116,8 @@ void VoxelDownsample(double voxel_m, std::vector<Eigen::Vector3f>* points,
 bool LocalMapOptions::Check() const {
   return window_behind_m >= 0 && window_ahead_m >= 0 && min_range_m >= 0 &&
          max_range_m > min_range_m && voxel_m >= 0 && discs.Check() && free_space.Check() &&
-         laser_gain.Check() && registration.Check() && intensity_radius_m >= 0;
+         laser_gain.Check() && registration.Check() && levelling.Check() &&
+         intensity_radius_m >= 0;
 }
 
 LocalMap BuildLocalMap(const Drive& drive, const std::vector<double>& image_times_s,

@@ -9,6 +9,7 @@
 #include "calib/io/drive.h"
 #include "calib/map/free_space_filter.h"
 #include "calib/map/laser_gain.h"
+#include "calib/map/road_levelling.h"
 #include "calib/map/scan_registration.h"
 #include "calib/map/surface_discs.h"
 #include "render/common/progress.h"
@@ -31,6 +32,9 @@ struct LocalMapOptions {
   // The odometry put into the LiDAR's frame by registering the scans (calib/map/scan_registration.h);
   // applied to the drive before the map is built, by whoever builds it from a drive.
   ScanRegistrationOptions registration;
+  // The odometry levelled on the road seen by every scan (calib/map/road_levelling.h); applied
+  // after the registration, in the same way.
+  RoadLevellingOptions levelling;
   // > 0: each point's intensity the mean of the points within this radius, over all sweeps
   // (calib/map/intensity_smoothing.h); 0: each point keeps its own return's.
   double intensity_radius_m = 0.0;

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "calib/map/sweep_poses.h"
 #include "calib/map/voxel_grid.h"
 
 namespace roadcalib {
@@ -38,14 +39,16 @@ Cloud::Ptr ScanCloud(const Drive& drive, const ScanRecord& record,
   points.reserve(scan.size());
   const float min2 = static_cast<float>(options.min_range_m * options.min_range_m);
   const float max2 = static_cast<float>(options.max_range_m * options.max_range_m);
+  SweepPoses poses(drive.trajectory, drive.lidars[record.lidar_index].T_vehicle_lidar,
+                   record.timestamp_s);
   for (std::size_t i = 0; i < scan.size(); ++i) {
     Eigen::Vector3f p = scan.points_lidar[i];
     const float r2 = p.squaredNorm();
     if (r2 < min2 || r2 > max2) continue;
     if (scan.HasPointTime() && scan.time_offset_s[i] != 0.0F) {
-      const Eigen::Isometry3d T = T_lidar_world *
-          LidarPose(drive, record.lidar_index, record.timestamp_s + scan.time_offset_s[i]);
-      p = (T * p.cast<double>()).cast<float>();
+      const Eigen::Isometry3d* T_world_lidar = poses.At(scan.time_offset_s[i]);
+      if (T_world_lidar == nullptr) continue;
+      p = ((T_lidar_world * *T_world_lidar) * p.cast<double>()).cast<float>();
     }
     points.push_back(p);
   }
@@ -270,9 +273,7 @@ Drive WithCorrectedTrajectory(const Drive& drive, const ScanRegistrationReport& 
   std::vector<Eigen::Isometry3d> poses = drive.trajectory.poses();
   for (Eigen::Isometry3d& T : poses) T = T * right;
   Drive corrected = drive;
-  Trajectory trajectory(drive.trajectory.times_s(), std::move(poses));
-  trajectory.set_end_tolerance_s(drive.trajectory.end_tolerance_s());
-  corrected.trajectory = std::move(trajectory);
+  corrected.trajectory = drive.trajectory.WithPoses(std::move(poses));
   return corrected;
 }
 

@@ -12,6 +12,7 @@ roadcalib_add_library(roadcalib_experiments SOURCES
   run_table.cc
   sensitivity.cc
   stereo_consistency.cc
+  scan_on_map.cc
   stereo_depth.cc
   workbench.cc
 )

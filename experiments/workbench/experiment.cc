@@ -80,6 +80,10 @@ const std::vector<ExperimentInfo>& Experiments() {
        "stereo's disparity against each frame's own scan at the truth, per band of depth, on the "
        "road and beside it (a drive whose LiDAR sees what the camera sees)",
        false, RunStereoDepth, nullptr},
+      {"scan-on-map",
+       "the geometry cost with each image's own scan in place of stereo's points, on a map built "
+       "from the rest of the sweeps (a cropped drive whose LiDAR sees what the camera sees)",
+       false, RunScanOnMap, nullptr},
       {"ablation-costs", "each cost alone and in pairs, the paper's raw forms, the weights", false,
        RunCostAblation, CostAblationVariants},
       {"ablation-optimiser", "Nelder-Mead, Sbplx, BOBYQA, and a global DIRECT-L first stage", false,

@@ -10,6 +10,7 @@ ExperimentOutput RunSensitivity(const ExperimentInput& input);         // Fig. 8
 ExperimentOutput RunRepeatability(const ExperimentInput& input);       // Fig. 9
 ExperimentOutput RunStereoConsistency(const ExperimentInput& input);   // Table I
 ExperimentOutput RunStereoDepth(const ExperimentInput& input);         // stereo against the LiDAR
+ExperimentOutput RunScanOnMap(const ExperimentInput& input);           // the map against the scan
 ExperimentOutput RunCostAblation(const ExperimentInput& input);        // costs, forms, weights
 ExperimentOutput RunOptimiserAblation(const ExperimentInput& input);   // NLopt algorithms
 ExperimentOutput RunRendererAblation(const ExperimentInput& input);    // splat or ray cast

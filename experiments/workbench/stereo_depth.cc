@@ -122,18 +122,6 @@ bool SmoothAt(const cv::Mat& disparity, int u, int v) {
   return high - low <= 1.0F;
 }
 
-const ScanRecord* ScanAt(const Drive& drive, double time_s) {
-  const ScanRecord* nearest = nullptr;
-  for (const ScanRecord& scan : drive.scans) {
-    if (nearest == nullptr ||
-        std::abs(scan.timestamp_s - time_s) < std::abs(nearest->timestamp_s - time_s)) {
-      nearest = &scan;
-    }
-  }
-  if (nearest == nullptr || std::abs(nearest->timestamp_s - time_s) > kMaxScanOffsetS) return nullptr;
-  return nearest;
-}
-
 struct RoadSlopes {  // one scan's road ahead of the LiDAR and behind it
   int frame = 0;
   double ahead_deg = 0.0;
@@ -143,7 +131,7 @@ struct RoadSlopes {  // one scan's road ahead of the LiDAR and behind it
 void AddFrame(const Drive& drive, const StereoFrame& frame, const StereoAnalysisOptions& options,
               Residuals* residuals, std::vector<PlanePair>* planes,
               std::vector<RoadSlopes>* slopes) {
-  const ScanRecord* record = ScanAt(drive, frame.timestamp_s);
+  const ScanRecord* record = ScanNearTime(drive, frame.timestamp_s, kMaxScanOffsetS);
   if (record == nullptr) return;
   StereoImages images;
   const ImageAnalysis analysis = AnalyseImage(drive, frame, options, &images);

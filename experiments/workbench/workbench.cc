@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <stdexcept>
 
@@ -166,6 +167,18 @@ void ReportRun(const ProgressCallback& progress, const std::string& stage, int d
   progress(Progress{stage, static_cast<std::size_t>(done), static_cast<std::size_t>(total),
                     fmt::format("error {:.3f} m {:.2f} deg", run.error.translation_m,
                                 run.error.rotation_rad * kRadToDeg)});
+}
+
+const ScanRecord* ScanNearTime(const Drive& drive, double time_s, double max_offset_s) {
+  const ScanRecord* nearest = nullptr;
+  for (const ScanRecord& scan : drive.scans) {
+    if (nearest == nullptr ||
+        std::abs(scan.timestamp_s - time_s) < std::abs(nearest->timestamp_s - time_s)) {
+      nearest = &scan;
+    }
+  }
+  if (nearest == nullptr || std::abs(nearest->timestamp_s - time_s) > max_offset_s) return nullptr;
+  return nearest;
 }
 
 }  // namespace roadcalib::experiments

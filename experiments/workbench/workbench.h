@@ -97,6 +97,10 @@ std::vector<Vector6d> UniformOffsets(int count, double translation_m, double rot
 std::vector<Vector6d> OffsetsOfSize(int count, double translation_m, double rotation_rad,
                                     std::uint64_t first_seed);
 
+// The scan of any LiDAR taken nearest `time_s`, if within max_offset_s of it (the scan an image
+// was triggered with); null otherwise.
+const ScanRecord* ScanNearTime(const Drive& drive, double time_s, double max_offset_s);
+
 // Progress after a run: "STAGE: I/N, error 0.012 m 0.08 deg" (nothing without a callback).
 void ReportRun(const ProgressCallback& progress, const std::string& stage, int done, int total,
                const RunRecord& run);

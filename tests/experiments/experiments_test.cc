@@ -86,7 +86,7 @@ void ExpectSaneRuns(const ExperimentOutput& output, std::size_t runs, std::size_
 }
 
 TEST(Experiments, EveryNameIsFoundAndUnknownOnesAreNot) {
-  EXPECT_EQ(Experiments().size(), 10u);
+  EXPECT_EQ(Experiments().size(), 11u);
   for (const ExperimentInfo& info : Experiments()) EXPECT_EQ(FindExperiment(info.name), &info);
   EXPECT_EQ(FindExperiment("no-such-experiment"), nullptr);
   EXPECT_THROW(ParseExperimentSize("medium"), std::invalid_argument);
@@ -311,6 +311,62 @@ TEST(Experiments, StereoDepthWithoutGroundTruthIsRefused) {
   input.drive = &drive;
   input.out = roadcalib::test::ScratchDir("experiment_stereo_depth_no_truth");
   EXPECT_THROW(FindExperiment("stereo-depth")->run(input), std::invalid_argument);
+}
+
+// Drive 0009's map from the rear half of its sweeps against the front half of each image's own
+// scan: levelled on the road, the map's road lies where the LiDAR saw it at the image's instant,
+// near the camera within a few centimetres in every image; with the odometry as it comes it
+// lies several centimetres above.
+std::map<std::string, std::vector<double>> RoadDifferences(const ExperimentOutput& output) {
+  std::map<std::string, std::vector<double>> by_band;  // depth band -> each image's median
+  const Csv road = ReadCsv(output.csv[2]);
+  EXPECT_TRUE(NumbersAreFinite(road, {"points", "median_map_minus_scan_m"}));
+  for (const auto& row : road.rows) {
+    by_band[row[road.Column("depth_low_m")]].push_back(
+        std::stod(row[road.Column("median_map_minus_scan_m")]));
+  }
+  return by_band;
+}
+
+TEST(Experiments, ScanOnMapShowsDrive0009sMapLevelledOnTheRoad) {
+  DriveLoadOptions load;
+  load.lidar_azimuth_deg = AzimuthRange::Parse("90:270");
+  const Drive drive = LoadKittiRawDrive(roadcalib::test::KittiRawDrive("0009"), load);
+  ExperimentInput input;
+  input.drive = &drive;
+  input.out = roadcalib::test::ScratchDir("experiment_scan_on_map");
+  const ExperimentOutput levelled = FindExperiment("scan-on-map")->run(input);
+  ASSERT_EQ(levelled.csv.size(), 3u);
+  EXPECT_TRUE(PageShowsOutputs(levelled));
+  const auto near = RoadDifferences(levelled);
+  ASSERT_EQ(near.count("4"), 1u);
+  ASSERT_EQ(near.count("8"), 1u);
+  for (const std::string band : {"4", "8"}) {
+    ASSERT_GE(near.at(band).size(), 2u);
+    for (const double d : near.at(band)) EXPECT_LT(std::abs(d), 0.03) << "levelled, " << band << " m";
+  }
+  input.tune_options = [](CalibrationOptions* options) { options->map.levelling.enabled = false; };
+  input.out = roadcalib::test::ScratchDir("experiment_scan_on_map_unlevelled");
+  const auto as_it_comes = RoadDifferences(FindExperiment("scan-on-map")->run(input));
+  double largest = 0.0;
+  for (const auto& [band, values] : as_it_comes) {
+    for (const double d : values) largest = std::max(largest, std::abs(d));
+  }
+  EXPECT_GT(largest, 0.05);
+  // The scan's points on the map: the six-parameter optimum and its cost are numbers.
+  const Csv optimum = ReadCsv(levelled.csv[0]);
+  ASSERT_EQ(optimum.rows.size(), 2u);
+  EXPECT_TRUE(NumbersAreFinite(optimum, {"cost_at_truth", "cost_at_optimum", "optimum_z_m"}));
+  EXPECT_LE(std::stod(optimum.rows[0][optimum.Column("cost_at_optimum")]),
+            std::stod(optimum.rows[0][optimum.Column("cost_at_truth")]));
+}
+
+TEST(Experiments, ScanOnMapRefusesADriveItsMapWouldHoldEntire) {
+  const Drive drive = LoadKittiRawDrive(roadcalib::test::KittiRawDrive("0009"), DriveLoadOptions{});
+  ExperimentInput input;
+  input.drive = &drive;
+  input.out = roadcalib::test::ScratchDir("experiment_scan_on_map_uncropped");
+  EXPECT_THROW(FindExperiment("scan-on-map")->run(input), std::invalid_argument);
 }
 
 TEST(Experiments, CostAblationQuick) {
