@@ -234,8 +234,11 @@ def simulator_section(sim_out):
       "models: [simulator.md](simulator.md). The target: every run within 2 cm and 0.1 deg, the "
       "median within 1 cm and 0.05 deg.")
     p()
-    p("| drive | runs | worst (cm, deg) | median (cm, deg) | median per axis x, y, z (cm) | roll, pitch, yaw (deg) | target |")
-    p("|---|---|---|---|---|---|---|")
+    p("Each part is as recent as its run (the `run` column): a part run before a change of the "
+      "defaults measured the code of then ([CHANGELOG.md](../CHANGELOG.md) says what changed when).")
+    p()
+    p("| drive | run | runs | worst (cm, deg) | median (cm, deg) | median per axis x, y, z (cm) | roll, pitch, yaw (deg) | target |")
+    p("|---|---|---|---|---|---|---|---|")
     for name, text in found:
         with open(os.path.join(sim_out, name, "accuracy_summary.csv")) as f:
             summary = list(csv.DictReader(f))[0]
@@ -243,7 +246,9 @@ def simulator_section(sim_out):
             runs = list(csv.DictReader(f))
         axes = [median([abs(float(r[f"error_{a}"])) for r in runs])
                 for a in ("x_m", "y_m", "z_m", "roll_deg", "pitch_deg", "yaw_deg")]
-        p(f"| {text} | {summary['runs']} "
+        runs_csv = os.path.join(sim_out, name, "accuracy_runs.csv")
+        run = datetime.datetime.fromtimestamp(os.path.getmtime(runs_csv)).strftime("%Y-%m-%d %H:%M")
+        p(f"| {text} | {run} | {summary['runs']} "
           f"| {100 * float(summary['worst_translation_m']):.2f}, {float(summary['worst_rotation_deg']):.3f} "
           f"| {100 * float(summary['median_translation_m']):.2f}, {float(summary['median_rotation_deg']):.3f} "
           f"| {100 * axes[0]:.2f}, {100 * axes[1]:.2f}, {100 * axes[2]:.2f} "

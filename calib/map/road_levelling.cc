@@ -330,7 +330,7 @@ bool RoadLevellingOptions::Check() const {
   if (!(cell_m > 0 && min_range_m >= 0 && max_range_m > min_range_m && half_width_m > 0 &&
         band_m > 0 && min_points_per_cell >= 1 && min_common_cells >= 3 &&
         max_cell_residual_m > 0 && smoothness_m > 0 && bend_m > 0 && smoothness_rad > 0 && prior_m > 0 &&
-        prior_rad > 0 && !gaps_scans.empty())) {
+        prior_rad > 0 && min_gain > 0 && min_gain <= 1 && !gaps_scans.empty())) {
     return false;
   }
   return std::all_of(gaps_scans.begin(), gaps_scans.end(), [](int g) { return g >= 1; });
@@ -406,8 +406,10 @@ RoadLevellingReport LevelOnRoad(const Drive& drive, std::size_t lidar_index,
              longest);
   report.spread_after_m = Spread(roads, pairs, corrections, longest);
   report.corrections = std::move(corrections);
-  if (!(report.spread_after_m < report.spread_before_m)) {
-    report.message = "levelling would not make the scans' road agree better (its spread " +
+  // A correction that takes out less than a tenth of the disagreement fits the scans' noise, not
+  // the odometry's error (an exact odometry's road agrees to a couple of millimetres already).
+  if (!(report.spread_after_m < options.min_gain * report.spread_before_m)) {
+    report.message = "levelling would not make the scans' road agree much better (its spread " +
                      std::to_string(report.spread_before_m) + " m -> " +
                      std::to_string(report.spread_after_m) + " m); the odometry is kept";
     return report;

@@ -50,6 +50,9 @@ struct RoadLevellingOptions {
   double smoothness_rad = 3e-4;
   double prior_m = 0.2;            // the pull to zero that fixes what nothing else does
   double prior_rad = 5e-4;        // tilts: an INS holds its attitude to a few hundredths of a degree
+  // Applied only when the scans' road disagreement (spread_before_m) shrinks below this fraction
+  // of itself.
+  double min_gain = 0.9;
   bool Check() const;
 };
 

@@ -93,6 +93,7 @@ TEST(RoadLevelling, LeavesAnExactOdometryAlone) {
               report.max_height_m, report.max_tilt_deg, report.spread_before_m,
               report.spread_after_m);
   EXPECT_GT(report.scans, 40u);
+  EXPECT_FALSE(report.applied) << "an exact odometry's road already agrees: nothing to level";
   EXPECT_LT(report.max_height_m, 0.003);
   EXPECT_LT(report.max_tilt_deg, 0.02);
 }
