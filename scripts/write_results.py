@@ -104,7 +104,9 @@ def levelling_section(out, rows):
           f"by {l['rms_height_m']:.3f} m rms (at most {l['max_height_m']:.3f} m, tilts up to "
           f"{l['max_tilt_deg']:.3f} deg) over {l['scans']} scans, from {l['pairs_used']} of "
           f"{l['pairs']} scan pairs; the road's height difference between scans nine sweeps apart "
-          f"{l['spread_before_m']:.4f} m -> {l['spread_after_m']:.4f} m (median over their cells).")
+          f"{l['spread_before_m']:.4f} m -> {l['spread_after_m']:.4f} m (median over their cells); "
+          f"the LiDAR's cone found with it {l.get('cone_deg', 0.0):+.3f} deg (reported, not "
+          "corrected).")
         p()
     if variants:
         labels = {"0009_scan_on_map_unlevelled": "as it comes (`level_on_road: false`)",
