@@ -3,6 +3,7 @@
 roadcalib_add_library(roadcalib_calib SOURCES
   calibration_json.cc
   verdict.cc
+  self_checks.cc
   calibration_options.cc
   calibration_problem.cc
   calibrator.cc

@@ -95,6 +95,61 @@ nlohmann::json SweepsJson(const std::vector<CostSweep>& sweeps) {
   return out;
 }
 
+nlohmann::json ConsistencyJson(const ConsistencyCheck& c) {
+  return {{"run", c.run},           {"not_run", c.not_run},
+          {"first", c.first},       {"second", c.second},
+          {"converged", c.converged}, {"message", c.message},
+          {"mismatch", VectorJson(c.mismatch)}, {"mismatch_axes", AxesJson(c.mismatch)},
+          {"mismatch_m", c.mismatch_m}, {"mismatch_deg", c.mismatch_deg},
+          {"seconds", c.seconds}};
+}
+
+// The self-checks' measurements; vectors in metres and radians ("delta" as the optimiser's),
+// with the same in metres and degrees beside them for reading.
+nlohmann::json SelfChecksJson(const SelfCheckResults& checks) {
+  const RepeatabilityCheck& r = checks.repeatability;
+  nlohmann::json starts = nlohmann::json::array();
+  for (const StartOutcome& s : r.starts) {
+    starts.push_back({{"start_offset", VectorJson(s.start_offset)},
+                      {"delta", VectorJson(s.delta)},
+                      {"total", s.total},
+                      {"converged", s.converged},
+                      {"message", s.message},
+                      {"kept", s.kept},
+                      {"from_kept", VectorJson(s.from_kept)},
+                      {"from_kept_m", s.from_kept_m},
+                      {"from_kept_deg", s.from_kept_deg}});
+  }
+  return {{"repeatability",
+           {{"run", r.run},
+            {"not_run", r.not_run},
+            {"starts", starts},
+            {"spread", VectorJson(r.spread)},
+            {"spread_axes", AxesJson(r.spread)},
+            {"largest_m", r.largest_m},
+            {"largest_deg", r.largest_deg},
+            {"converged", r.converged}}},
+          {"stereo", ConsistencyJson(checks.stereo)},
+          {"split", ConsistencyJson(checks.split)},
+          {"seconds", checks.seconds}};
+}
+
+nlohmann::json VerdictJson(const Verdict& verdict) {
+  nlohmann::json checks = nlohmann::json::array();
+  for (const VerdictCheck& check : verdict.checks) {
+    checks.push_back({{"name", check.name},
+                      {"state", ToString(check.state)},
+                      {"passed", check.state == VerdictCheck::State::kPassed},
+                      {"detail", check.detail},
+                      {"next_step", check.next_step}});
+  }
+  return {{"level", ToString(verdict.level)},
+          {"checks", checks},
+          {"reasons", verdict.reasons},
+          {"notes", verdict.notes},
+          {"next_step", verdict.next_step}};
+}
+
 nlohmann::json OptionsJson(const CalibrationOptions& o, const std::string& config_file) {
   nlohmann::json schedule = nlohmann::json::array();
   for (const PyramidLevel& level : o.schedule) {
@@ -154,6 +209,13 @@ nlohmann::json OptionsJson(const CalibrationOptions& o, const std::string& confi
             {"register_scans_heading", o.map.registration.correct_heading},
             {"level_on_road", o.map.levelling.enabled},
             {"intensity_radius_m", o.map.intensity_radius_m}}},
+          {"checks",
+           {{"starts", o.checks.starts},
+            {"start_offset_m", o.checks.start_offset_m},
+            {"start_offset_deg", o.checks.start_offset_deg},
+            {"stereo", o.checks.stereo},
+            {"split", o.checks.split},
+            {"time_budget_s", o.checks.time_budget_s}}},
           {"sweep",
            {{"enabled", o.sweep.enabled},
             {"range_m", o.sweep.range_m},
@@ -231,6 +293,54 @@ class Reader {
  private:
   std::filesystem::path file_;
 };
+
+ConsistencyCheck ReadConsistency(const nlohmann::json& c, const std::string& where,
+                                 const Reader& r) {
+  ConsistencyCheck check;
+  check.run = r.GetOr<bool>(c, "run", false);
+  check.not_run = r.GetOr<std::string>(c, "not_run", "");
+  check.first = r.GetOr<std::string>(c, "first", "");
+  check.second = r.GetOr<std::string>(c, "second", "");
+  check.converged = r.GetOr<bool>(c, "converged", false);
+  check.message = r.GetOr<std::string>(c, "message", "");
+  if (c.contains("mismatch")) check.mismatch = r.Vector(c, "mismatch", where);
+  check.mismatch_m = r.GetOr<double>(c, "mismatch_m", 0.0);
+  check.mismatch_deg = r.GetOr<double>(c, "mismatch_deg", 0.0);
+  check.seconds = r.GetOr<double>(c, "seconds", 0.0);
+  return check;
+}
+
+SelfCheckResults ReadSelfChecks(const nlohmann::json& j, const Reader& r) {
+  SelfCheckResults checks;
+  if (j.contains("repeatability")) {
+    const nlohmann::json& k = j["repeatability"];
+    RepeatabilityCheck& rep = checks.repeatability;
+    rep.run = r.GetOr<bool>(k, "run", false);
+    rep.not_run = r.GetOr<std::string>(k, "not_run", "");
+    const std::string where = "self_checks.repeatability.starts[].";
+    for (const nlohmann::json& s : k.value("starts", nlohmann::json::array())) {
+      StartOutcome o;
+      o.start_offset = r.Vector(s, "start_offset", where);
+      o.delta = r.Vector(s, "delta", where);
+      o.total = r.Get<double>(s, "total", where);
+      o.converged = r.GetOr<bool>(s, "converged", false);
+      o.message = r.GetOr<std::string>(s, "message", "");
+      o.kept = r.GetOr<bool>(s, "kept", false);
+      o.from_kept = r.Vector(s, "from_kept", where);
+      o.from_kept_m = r.GetOr<double>(s, "from_kept_m", 0.0);
+      o.from_kept_deg = r.GetOr<double>(s, "from_kept_deg", 0.0);
+      rep.starts.push_back(o);
+    }
+    if (k.contains("spread")) rep.spread = r.Vector(k, "spread", "self_checks.repeatability.");
+    rep.largest_m = r.GetOr<double>(k, "largest_m", 0.0);
+    rep.largest_deg = r.GetOr<double>(k, "largest_deg", 0.0);
+    rep.converged = r.GetOr<int>(k, "converged", 0);
+  }
+  if (j.contains("stereo")) checks.stereo = ReadConsistency(j["stereo"], "self_checks.stereo.", r);
+  if (j.contains("split")) checks.split = ReadConsistency(j["split"], "self_checks.split.", r);
+  checks.seconds = r.GetOr<double>(j, "seconds", 0.0);
+  return checks;
+}
 
 CalibrationResult::Status StatusFromString(const std::string& text, const Reader& reader) {
   for (const auto status : {CalibrationResult::Status::kConverged, CalibrationResult::Status::kNotConverged,
@@ -340,6 +450,15 @@ CalibrationOptions ReadOptions(const nlohmann::json& c, const Reader& r) {
     o.sweep.max_reoptimisations =
         r.GetOr<int>(k, "max_reoptimisations", o.sweep.max_reoptimisations);
   }
+  if (c.contains("checks")) {
+    const nlohmann::json& k = c["checks"];
+    o.checks.starts = r.GetOr<int>(k, "starts", o.checks.starts);
+    o.checks.start_offset_m = r.GetOr<double>(k, "start_offset_m", o.checks.start_offset_m);
+    o.checks.start_offset_deg = r.GetOr<double>(k, "start_offset_deg", o.checks.start_offset_deg);
+    o.checks.stereo = r.GetOr<bool>(k, "stereo", o.checks.stereo);
+    o.checks.split = r.GetOr<bool>(k, "split", o.checks.split);
+    o.checks.time_budget_s = r.GetOr<double>(k, "time_budget_s", o.checks.time_budget_s);
+  }
   return o;
 }
 
@@ -359,13 +478,10 @@ nlohmann::json CalibrationToJson(const CalibrationResult& result, const Calibrat
   json["roadcalib_version"] = record.version;
   json["status"] = ToString(result.status);
   json["message"] = result.message;
-  // The verdict the report shows at its top (calib/verdict.h), with its default thresholds.
-  const Verdict verdict =
-      JudgeCalibration(result, record.ground_truth_T_cam_vehicle, record.options);
-  json["verdict"] = {{"level", ToString(verdict.level)},
-                     {"reasons", verdict.reasons},
-                     {"notes", verdict.notes},
-                     {"next_step", verdict.next_step}};
+  // The verdict the report shows at its top (calib/verdict.h), with its default thresholds; it
+  // never reads the ground truth ("error" below is reported beside it).
+  json["verdict"] = VerdictJson(JudgeCalibration(result));
+  json["self_checks"] = SelfChecksJson(result.checks);
   json["drive"] = {{"name", record.drive_name},
                    {"source", record.drive_source.string()},
                    {"format", record.format},
@@ -624,6 +740,7 @@ CalibrationFile ReadCalibrationJson(const std::filesystem::path& file) {
       result.sweeps.push_back(std::move(sweep));
     }
   }
+  if (json.contains("self_checks")) result.checks = ReadSelfChecks(json["self_checks"], r);
   if (json.contains("timing_stages")) {
     for (const nlohmann::json& t : json["timing_stages"]) {
       result.timings.push_back({r.Get<std::string>(t, "stage", "timing_stages[]."),

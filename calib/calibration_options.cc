@@ -25,7 +25,8 @@ bool CalibrationOptions::Check() const {
          map.Check() && road.Check() && costs.Check() && minimizer.Check() &&
          visibility_margin_px >= 0 && visibility_refresh_m > 0 && visibility_refresh_rad > 0 &&
          visibility_oversampling >= 1.0 && visibility_oversampling <= 2.0 &&
-         visibility_hold_m >= 0 && visibility_hold_rad >= 0 && splat.Check() && sweep.Check();
+         visibility_hold_m >= 0 && visibility_hold_rad >= 0 && splat.Check() && sweep.Check() &&
+         checks.Check();
 }
 
 }  // namespace roadcalib

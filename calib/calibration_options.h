@@ -38,6 +38,26 @@ struct SweepOptions {
   }
 };
 
+// The self-checks of a calibration (calib/self_checks.h): the calibrations beyond the first that
+// measure, without a ground truth, how far the result can be trusted (docs/verdict.md).
+struct SelfCheckOptions {
+  // Calibrations from different starts, the initial guess among them (1: none beyond it); the
+  // lowest f_sum of those that converged is the result.
+  int starts = 3;
+  // The other starts: the initial guess moved by seeded offsets uniform within these per axis,
+  // an initial guess's expected error (a measured mounting, a CAD drawing).
+  double start_offset_m = 0.1;
+  double start_offset_deg = 1.0;
+  bool stereo = true;  // the stereo partner calibrated on its own, where the drive has one
+  bool split = true;   // the earlier and the later half of the images calibrated each
+  // A check is not run when, judged by the first calibration's time, it would end more than this
+  // after the calibration began; the verdict then cannot be usable.
+  double time_budget_s = 900.0;
+  bool Check() const {
+    return starts >= 1 && start_offset_m >= 0 && start_offset_deg >= 0 && time_budget_s >= 0;
+  }
+};
+
 struct CalibrationOptions {
   SelectionOptions selection;
   LocalMapOptions map;
@@ -125,6 +145,7 @@ struct CalibrationOptions {
   // instead of the splat.
   bool ray_cast = false;
   SweepOptions sweep;
+  SelfCheckOptions checks;
   bool Check() const;
 };
 

@@ -37,6 +37,32 @@ CalibrationProblem::CalibrationProblem(const Drive& drive, const CalibrationOpti
   Prepare(refined.drive, options, progress);
 }
 
+CalibrationProblem::CalibrationProblem(const CalibrationProblem& whole,
+                                       const std::vector<std::size_t>& images)
+    : failure_(whole.failure_),
+      camera_(whole.camera_),
+      selection_(whole.selection_),
+      map_points_(whole.map_points_),
+      marking_relief_m_per_intensity_(whole.marking_relief_m_per_intensity_),
+      road_map_(whole.road_map_),
+      road_voxels_world_(whole.road_voxels_world_),
+      disc_index_(whole.disc_index_),
+      timings_(whole.timings_),
+      scan_registration_(whole.scan_registration_),
+      road_levelling_(whole.road_levelling_) {
+  if (!whole.usable()) throw std::invalid_argument("CalibrationProblem: " + whole.failure());
+  for (const std::size_t i : images) {
+    if (i >= whole.images_.size()) {
+      throw std::out_of_range("CalibrationProblem: no image " + std::to_string(i));
+    }
+    images_.push_back(whole.images_[i]);
+    frames_.push_back(whole.frames_[i]);
+  }
+  if (images_.empty()) throw std::invalid_argument("CalibrationProblem: no image in the subset");
+  device_ = std::make_unique<EmbreeDevice>();
+  raycaster_ = std::make_unique<DiscRaycaster>(*device_, road_map_);
+}
+
 void CalibrationProblem::Prepare(const Drive& drive, const CalibrationOptions& options,
                                  const ProgressCallback& progress) {
   // 1. Informative images (paper IV-A), among those with road mapped ahead of them.
@@ -102,7 +128,7 @@ void CalibrationProblem::Prepare(const Drive& drive, const CalibrationOptions& o
   map_points_ = map.points.size();
   if (options.costs.use_geometry) {
     ReportProgress(progress, "indexing the map's surface", 0, 1);
-    disc_index_ = std::make_unique<DiscIndex>(map.points, options.costs.geometry.map);
+    disc_index_ = std::make_shared<const DiscIndex>(map.points, options.costs.geometry.map);
     ReportProgress(progress, "indexing the map's surface", 1, 1);
   }
   marking_relief_m_per_intensity_ = map.surface.relief_m_per_intensity;

@@ -30,6 +30,9 @@ class CalibrationProblem {
   // whose failure() says why; bad input throws as the loaders do.
   CalibrationProblem(const Drive& drive, const CalibrationOptions& options,
                      const ProgressCallback& progress = {});
+  // The same problem over some of `whole`'s images (indices into its images(), in that order):
+  // the same map, road and odometry, without preparing them again (the split check).
+  CalibrationProblem(const CalibrationProblem& whole, const std::vector<std::size_t>& images);
   CalibrationProblem(const CalibrationProblem&) = delete;
   CalibrationProblem& operator=(const CalibrationProblem&) = delete;
 
@@ -71,7 +74,7 @@ class CalibrationProblem {
   std::vector<Eigen::Vector3f> road_voxels_world_;
   std::unique_ptr<EmbreeDevice> device_;
   std::unique_ptr<DiscRaycaster> raycaster_;
-  std::unique_ptr<DiscIndex> disc_index_;
+  std::shared_ptr<const DiscIndex> disc_index_;  // shared with the subsets
   std::vector<StageTiming> timings_;
   std::optional<ScanRegistrationReport> scan_registration_;
   std::optional<RoadLevellingReport> road_levelling_;

@@ -462,8 +462,8 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
   // lower of the two optima is kept and swept again.
   if (options.sweep.enabled) {
     start = Clock::now();
+    Vector6d lowest;
     for (int round = 0;; ++round) {
-      Vector6d lowest;
       const double centre =
           SweepCosts(problem, initial_T_cam_vehicle, delta, options, callbacks, &result, &lowest);
       // centre: f_sum at delta by the sweep's objective, whose visible set was found at delta.
@@ -479,6 +479,19 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
                         "optimising again from a lower cost-curve sample",
                         "restarted from a cost-curve sample lower than the first optimum")) {
         break;
+      }
+    }
+    // The result is the lowest pose found: a sample of the last cost curves still lower than the
+    // optimum by the restarts' margin, each by a visible set found at it, becomes the result (the
+    // searches from it ended higher), and the curves are drawn around it. Lower by less is within
+    // the cost's bumps; the verdict's optimum check reports it.
+    if (lowest != delta) {
+      const CostBreakdown at = CostsAt(problem, options, initial_T_cam_vehicle, lowest);
+      if (at.total < current.total - options.restart_improvement * std::abs(current.total)) {
+        delta = lowest;
+        current = at;
+        last.termination += "; moved to a cost-curve sample lower than the optimum";
+        SweepCosts(problem, initial_T_cam_vehicle, delta, options, callbacks, &result, &lowest);
       }
     }
     result.timings.push_back({"cost curves", Seconds(start)});

@@ -23,6 +23,7 @@
 #include "calib/calibration_problem.h"
 #include "calib/cost/cost_function.h"
 #include "calib/io/drive.h"
+#include "calib/self_check_result.h"
 #include "render/common/progress.h"
 
 namespace roadcalib {
@@ -94,6 +95,9 @@ struct CalibrationResult {
   // mean of both sides; the sweep's range when it never does: the axis is poorly constrained).
   Vector6d uncertainty = Vector6d::Zero();
   std::vector<CostSweep> sweeps;
+  // The self-checks' measurements (CalibrateWithChecks, calib/self_checks.h); none ran after a
+  // plain Calibrate.
+  SelfCheckResults checks;
 
   bool IsUsable() const { return status == Status::kConverged; }
 };

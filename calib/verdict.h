@@ -1,24 +1,30 @@
-// The report's verdict on a calibration: usable, doubtful or failed, with the reasons, so that a
-// person sees at the top of the page whether to trust the result.
+// The verdict on a calibration: usable, doubtful or failed, from checks that need no ground
+// truth, so that the verdict on a drive with a truth is the one a user without it gets (the
+// error against a known truth is reported beside it, calibration.json's "error").
 //
-// The rule (documented in the report itself):
-// - failed: the calibration failed (no road, no usable image, drive too short) or the optimiser
-//   did not converge (including an optimum on the search bounds or a cost that did not fall);
-// - doubtful: it converged, but at least one of
-//     * most chosen images have few road markings (ImageSelection::few_markings),
-//     * the error against a known ground truth exceeds max_error_m or max_error_deg,
-//     * the cost is flat along an axis: its uncertainty reaches the sweep's range, the curve
-//       never rose by SweepOptions::rise within it (poorly constrained),
-//     * an axis' uncertainty exceeds max_uncertainty_m or max_uncertainty_deg,
-//     * the estimate lies within bounds_margin of the optimiser's search bounds,
-//     * the cost terms disagree: along some cost curve a term alone (weighted as in f_sum) is
-//       lower away from the optimum by more than max_term_drop. Each term measures the same
-//       extrinsic; where one would rather be elsewhere, f_sum's optimum is a compromise between
-//       terms of which at least one is not lowest at the truth (on the simulator every term is
-//       lowest at the optimum; on real roads NID and the edges pull aside when the map does not
-//       look like the image);
-// - usable: it converged and none of the above holds.
-// Without cost curves (--no-sweep) the uncertainty is unknown: a note, not a doubt.
+// The checks (docs/verdict.md), each passed, failed or not run:
+//   search:        the optimiser converged inside its bounds and the cost fell;
+//   markings:      most chosen images show lines that vote for the vanishing point;
+//   optimum:       f_sum at the optimum is the lowest point of every cost curve around it
+//                  (within max_optimum_drop);
+//   observability: f_sum rises by the significant rise within every cost curve; a flat axis is
+//                  named with the road that would fix it;
+//   uncertainty:   every axis' uncertainty within max_uncertainty_m or _deg;
+//   terms agree:   along no cost curve is one term alone (weighted as in f_sum) lower away from
+//                  the optimum by more than max_term_drop. Each term measures the same extrinsic;
+//                  where one would rather be elsewhere, f_sum's optimum is a compromise between
+//                  terms of which at least one is not lowest at the truth (on the simulator every
+//                  term is lowest at the optimum; on real roads NID and the edges pull aside when
+//                  the map does not look like the image);
+//   repeatability: the starts around the initial guess all converged within max_start_spread_m
+//                  and _deg of the result;
+//   stereo:        the partner camera, calibrated on its own, lies at the baseline within
+//                  max_stereo_mismatch_m and _deg;
+//   split:         every other image and the rest, each calibrated, agree within
+//                  max_split_mismatch_m and _deg.
+// The level: failed when the search failed or did not converge; usable when every check passed;
+// doubtful otherwise (a check that did not run, without cost curves or within the time budget,
+// is not a pass).
 #pragma once
 
 #include <Eigen/Geometry>
@@ -31,24 +37,47 @@
 namespace roadcalib {
 
 struct VerdictOptions {
-  double max_error_m = 0.05;          // against the ground truth, when known
-  double max_error_deg = 0.3;
   double max_uncertainty_m = 0.10;    // per translation axis
   double max_uncertainty_deg = 1.0;   // per rotation axis
-  double bounds_margin = 1e-3;        // m or rad from the optimiser's bounds
   double max_term_drop = 0.25;        // f_sum units: half the default significant rise
+  double max_optimum_drop = 0.05;     // f_sum units: above the nearest-disc bumps (0.01-0.03)
+  // Repeatability: every converged start this close to the result (the accuracy a usable result
+  // should have).
+  double max_start_spread_m = 0.02;
+  double max_start_spread_deg = 0.1;
+  // Stereo: the partner against the baseline, two independent calibrations' errors together.
+  double max_stereo_mismatch_m = 0.04;
+  double max_stereo_mismatch_deg = 0.2;
+  // Split: each half has half the images.
+  double max_split_mismatch_m = 0.05;
+  double max_split_mismatch_deg = 0.25;
   bool Check() const {
-    return max_error_m > 0 && max_error_deg > 0 && max_uncertainty_m > 0 &&
-           max_uncertainty_deg > 0 && bounds_margin >= 0 && max_term_drop > 0;
+    return max_uncertainty_m > 0 && max_uncertainty_deg > 0 && max_term_drop > 0 &&
+           max_optimum_drop > 0 && max_start_spread_m > 0 && max_start_spread_deg > 0 &&
+           max_stereo_mismatch_m > 0 && max_stereo_mismatch_deg > 0 &&
+           max_split_mismatch_m > 0 && max_split_mismatch_deg > 0;
   }
 };
+
+// One check of the verdict.
+struct VerdictCheck {
+  enum class State { kPassed, kFailed, kNotRun };
+  std::string name;  // "search", "markings", "optimum", ... (the list above)
+  State state = State::kNotRun;
+  std::string detail;     // what it found, or why it did not run
+  std::string next_step;  // what to do when it failed or did not run
+};
+
+std::string ToString(VerdictCheck::State state);  // "passed", "failed", "not run"
 
 struct Verdict {
   enum class Level { kUsable, kDoubtful, kFailed };
   Level level = Level::kFailed;
-  std::vector<std::string> reasons;  // why doubtful or failed; for usable, what was checked
+  std::vector<VerdictCheck> checks;  // in the order of the list above
+  std::vector<std::string> reasons;  // the failed and not-run checks' details; for usable, the passed
   std::vector<std::string> notes;    // worth knowing, not changing the level
-  std::string next_step;             // what to do about the first reason; empty when usable
+  std::string next_step;             // of the first check that failed or did not run
+  const VerdictCheck* Find(const std::string& name) const;
 };
 
 std::string ToString(Verdict::Level level);  // "usable", "doubtful", "failed"
@@ -64,11 +93,6 @@ struct TermDisagreement {
 // Every (term, axis) of the result's cost curves whose term is lowest away from the optimum.
 std::vector<TermDisagreement> TermDisagreements(const CalibrationResult& result);
 
-// `truth`: the ground truth T_cam_vehicle when known. `options`: the calibration's options when
-// known (the search bounds); otherwise the bounds check is skipped.
-Verdict JudgeCalibration(const CalibrationResult& result,
-                         const std::optional<Eigen::Isometry3d>& truth,
-                         const std::optional<CalibrationOptions>& options,
-                         const VerdictOptions& verdict_options = {});
+Verdict JudgeCalibration(const CalibrationResult& result, const VerdictOptions& options = {});
 
 }  // namespace roadcalib

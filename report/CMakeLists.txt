@@ -7,6 +7,7 @@ roadcalib_add_library(roadcalib_report SOURCES
   overlay.cc
   qa_report.cc
   result_plots.cc
+  self_check_section.cc
   transform_table.cc
 )
 target_link_libraries(roadcalib_report PUBLIC roadcalib_calib roadcalib_render opencv_core

@@ -13,6 +13,7 @@
 #include "render/geometry/rigid_transform.h"
 #include "report/html.h"
 #include "report/result_plots.h"
+#include "report/self_check_section.h"
 #include "report/transform_table.h"
 
 namespace roadcalib {
@@ -23,12 +24,6 @@ namespace fs = std::filesystem;
 constexpr const char* kUtilityPlot = "utility.png";
 constexpr const char* kCostCurves = "cost_curves.png";
 constexpr const char* kConvergence = "convergence.png";
-
-std::string Fixed(double value, int decimals) {
-  char text[64];
-  std::snprintf(text, sizeof(text), "%.*f", decimals, value);
-  return text;
-}
 
 // How far each weighted term and f_sum rise over each sweep, in f_sum's units: the curves are
 // each scaled to 0..1, so a term that hardly changes (the plane term along x, y and yaw, whose
@@ -117,18 +112,36 @@ std::string CostRow(const std::string& name, const TermValue* before, const Term
   return row;
 }
 
-void WriteVerdict(const Verdict& verdict, std::ostringstream& html) {
+// The verdict at the top of the page: its level, every check with what it found, the next step,
+// and the error against a known truth beside it (not part of the verdict).
+void WriteVerdict(const Verdict& verdict, const CalibrationResult& result,
+                  const CalibrationRecord& record, std::ostringstream& html) {
   const std::string level = ToString(verdict.level);
   std::string headline = level;
   for (char& c : headline) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   html << "<div class=\"verdict verdict-" << level << "\" id=\"verdict\" data-verdict=\"" << level
-       << "\"><h2>Verdict: " << headline << "</h2>\n<ul>\n";
-  for (const std::string& reason : verdict.reasons) html << "<li>" << HtmlEscape(reason) << "</li>\n";
+       << "\"><h2>Verdict: " << headline << "</h2>\n<ul class=\"checks\">\n";
+  for (const VerdictCheck& check : verdict.checks) {
+    const std::string state = ToString(check.state);
+    const char* mark = check.state == VerdictCheck::State::kPassed   ? "&#10004;"
+                       : check.state == VerdictCheck::State::kFailed ? "&#10008;"
+                                                                      : "&#8211;";
+    html << "<li data-check=\"" << HtmlEscape(check.name) << "\" data-state=\"" << state << "\">"
+         << mark << " <b>" << HtmlEscape(check.name) << "</b> " << state << ": "
+         << HtmlEscape(check.detail) << "</li>\n";
+  }
   html << "</ul>\n";
   if (!verdict.next_step.empty()) {
     html << "<p id=\"next-step\"><b>Next step:</b> " << HtmlEscape(verdict.next_step) << "</p>\n";
   }
   for (const std::string& note : verdict.notes) html << "<p>Note: " << HtmlEscape(note) << "</p>\n";
+  if (record.ground_truth_T_cam_vehicle) {
+    const ExtrinsicError error = ErrorAgainst(*record.ground_truth_T_cam_vehicle, result.T_cam_vehicle);
+    html << "<p id=\"truth-error\">Against the drive's ground truth (not part of the verdict, which "
+            "a user without a truth gets alike): "
+         << Fixed(100.0 * error.translation_m, 1) << " cm and " << Fixed(error.rotation_rad * kRadToDeg, 3)
+         << " deg.</p>\n";
+  }
   html << "<p><a href=\"#verdict-rule\" style=\"color:#fff\">How the verdict is decided</a></p></div>\n";
 }
 
@@ -398,18 +411,32 @@ void WriteProvenance(const CalibrationResult& result, const CalibrationRecord& r
   }
   html << "<tr><th>calibration</th><th>" << Fixed(total, 2) << " s</th></tr>\n<tr><td>writing this "
        << "report</td><td>" << Fixed(report_s, 2) << " s</td></tr>\n</table>\n";
-  html << "<h3 id=\"verdict-rule\">How the verdict is decided</h3>\n<ul>\n"
-       << "<li><b>failed</b>: the calibration failed (no road, no usable image, drive too short) or "
-          "the optimiser did not converge (also: an optimum on the search bounds, a cost that did not fall).</li>\n"
-       << "<li><b>doubtful</b>: it converged, but most chosen images have few road markings; or the "
-          "error against a known ground truth exceeds " << Fixed(100.0 * verdict_options.max_error_m, 1)
-       << " cm or " << Fixed(verdict_options.max_error_deg, 2) << " deg; or the cost is flat along an "
-          "axis (it never rises by " << Fixed(options.sweep.rise, 2) << " within the sweep); or "
-          "an axis' uncertainty exceeds " << Fixed(100.0 * verdict_options.max_uncertainty_m, 1) << " cm or "
-       << Fixed(verdict_options.max_uncertainty_deg, 2) << " deg; or the estimate lies at the search bounds; "
-          "or the cost terms disagree (along a cost curve one term alone, weighted as in f_sum, is lower "
-          "away from the optimum by more than " << Fixed(verdict_options.max_term_drop, 2) << ").</li>\n"
-       << "<li><b>usable</b>: it converged and none of these holds.</li>\n</ul>\n";
+  html << "<h3 id=\"verdict-rule\">How the verdict is decided</h3>\n<p>Every check needs no ground "
+          "truth (docs/verdict.md):</p>\n<ul>\n"
+       << "<li><b>search</b>: the optimiser converged inside its bounds and f_sum fell;</li>\n"
+       << "<li><b>markings</b>: most chosen images show road markings;</li>\n"
+       << "<li><b>optimum</b>: f_sum at the optimum is the lowest point of every cost curve (within "
+       << Fixed(verdict_options.max_optimum_drop, 2) << ");</li>\n"
+       << "<li><b>observability</b>: f_sum rises by " << Fixed(options.sweep.rise, 2)
+       << " within every cost curve;</li>\n"
+       << "<li><b>uncertainty</b>: every axis' uncertainty (the offset at which f_sum has risen by "
+       << Fixed(options.sweep.rise, 2) << ") within " << Fixed(100.0 * verdict_options.max_uncertainty_m, 1)
+       << " cm and " << Fixed(verdict_options.max_uncertainty_deg, 2) << " deg;</li>\n"
+       << "<li><b>terms agree</b>: along no cost curve is one term alone (weighted as in f_sum) lower "
+          "away from the optimum by more than " << Fixed(verdict_options.max_term_drop, 2) << ";</li>\n"
+       << "<li><b>repeatability</b>: the starts around the initial guess (within "
+       << Fixed(100.0 * options.checks.start_offset_m, 0) << " cm and " << Fixed(options.checks.start_offset_deg, 1)
+       << " deg per axis) converged within " << Fixed(100.0 * verdict_options.max_start_spread_m, 1) << " cm and "
+       << Fixed(verdict_options.max_start_spread_deg, 2) << " deg of the result;</li>\n"
+       << "<li><b>stereo</b>: the partner camera, calibrated on its own, lies at the baseline within "
+       << Fixed(100.0 * verdict_options.max_stereo_mismatch_m, 1) << " cm and "
+       << Fixed(verdict_options.max_stereo_mismatch_deg, 2) << " deg;</li>\n"
+       << "<li><b>split</b>: the earlier and the later half of the images agree within "
+       << Fixed(100.0 * verdict_options.max_split_mismatch_m, 1) << " cm and "
+       << Fixed(verdict_options.max_split_mismatch_deg, 2) << " deg.</li>\n</ul>\n"
+       << "<p><b>failed</b>: the search failed or did not converge. <b>usable</b>: every check passed. "
+          "<b>doubtful</b>: otherwise; a check that did not run (no cost curves, turned off, beyond "
+          "the time budget) is not a pass.</p>\n";
 }
 
 CalibrationReportSummary WriteReport(const Drive* drive, const CalibrationResult& result,
@@ -427,8 +454,7 @@ CalibrationReportSummary WriteReport(const Drive* drive, const CalibrationResult
   fs::create_directories(staging);
 
   CalibrationReportSummary summary;
-  summary.verdict = JudgeCalibration(result, record.ground_truth_T_cam_vehicle, record.options,
-                                     report_options.verdict);
+  summary.verdict = JudgeCalibration(result, report_options.verdict);
   // The charts from the result alone.
   ReportProgress(progress, "drawing the report's charts", 0, 3);
   WriteUtilityPlot(result.selection, staging / kUtilityPlot);
@@ -472,13 +498,14 @@ CalibrationReportSummary WriteReport(const Drive* drive, const CalibrationResult
   std::string head = HtmlHead("roadcalib calibration: " + record.drive_name);
   head.insert(head.rfind("</head>"), kStyle);
   html << head << "<body>\n<h1>Calibration report: " << HtmlEscape(record.drive_name) << "</h1>\n"
-       << "<nav><a href=\"#result\">Result</a><a href=\"#selection\">Image selection</a>"
+       << "<nav><a href=\"#result\">Result</a><a href=\"#checks\">Self-checks</a><a href=\"#selection\">Image selection</a>"
           "<a href=\"#overlays\">Overlays</a><a href=\"#curves\">Cost curves</a>"
           "<a href=\"#convergence\">Convergence</a><a href=\"#map\">3D map</a>"
           "<a href=\"#provenance\">Provenance</a></nav>\n";
-  WriteVerdict(summary.verdict, html);
+  WriteVerdict(summary.verdict, result, record, html);
   if (!drive_note.empty()) html << "<p class=\"note\">" << HtmlEscape(drive_note) << ".</p>\n";
   WriteResultSection(result, record, options, html);
+  WriteSelfCheckSection(result, html);
   WriteSelectionSection(result, options, absent_note, page);
   WriteOverlaySection(result, figures ? &*figures : nullptr, absent_note, page);
 

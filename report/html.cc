@@ -1,5 +1,7 @@
 #include "report/html.h"
 
+#include <cstdio>
+
 namespace roadcalib {
 
 std::string HtmlEscape(const std::string& text) {
@@ -32,6 +34,12 @@ std::string HtmlHead(const std::string& title) {
          "text-align: left; }\n"
          "code { font-size: 0.95em; } .bad { color: #b00; font-weight: bold; } .good { color: #070; }\n"
          "</style>\n</head>\n";
+}
+
+std::string Fixed(double value, int decimals) {
+  char text[64];
+  std::snprintf(text, sizeof(text), "%.*f", decimals, value);
+  return text;
 }
 
 }  // namespace roadcalib

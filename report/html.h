@@ -12,4 +12,7 @@ std::string HtmlEscape(const std::string& text);
 // The <head> of a page with the given title: charset, viewport and the inline style sheet.
 std::string HtmlHead(const std::string& title);
 
+// A number with a fixed count of decimals, for the pages' tables and sentences.
+std::string Fixed(double value, int decimals);
+
 }  // namespace roadcalib

@@ -3,7 +3,8 @@
 # and writes docs/results.md from what it measured (scripts/write_results.py).
 #
 #   scripts/real_roads.sh [OUT]      OUT defaults to out/real_roads; SEEDS=N seeded starts on 0013
-#                                    (default 5, the measure is 20: about 2.5 min each)
+#                                    (default 5, the measure is 20: about 2.5 min each;
+#                                    the checked run from the truth about 15 min)
 #
 # Every figure in docs/results.md comes from the files this writes under OUT.
 set -euo pipefail
@@ -30,22 +31,26 @@ calibrate() {
   "$bin" calibrate "$@" 2> /dev/null | grep -v '^\[' > "$dir.txt" || [ "${PIPESTATUS[0]}" -eq 3 ]
 }
 
-calibrate "$d13" --lidar-azimuth 90:270 --init-perturb 0,0 --out "$out/0013_from_truth"
+# From KITTI's calibration with the self-checks (the default: three starts, the right camera,
+# the two halves of the images) for the verdict a user would get; the other runs are single
+# calibrations (--no-checks), comparable with one another and about 5 times faster.
+calibrate "$d13" --lidar-azimuth 90:270 --init-perturb 0,0 --out "$out/0013_from_truth_checked"
+calibrate "$d13" --lidar-azimuth 90:270 --init-perturb 0,0 --no-checks --out "$out/0013_from_truth"
 # The odometry as it comes, without the levelling on the road (map: {level_on_road: false}).
 printf 'map:\n  level_on_road: false\n' > "$out/no_levelling.yaml"
-calibrate "$d13" --lidar-azimuth 90:270 --init-perturb 0,0 --config "$out/no_levelling.yaml" \
+calibrate "$d13" --lidar-azimuth 90:270 --no-checks --init-perturb 0,0 --config "$out/no_levelling.yaml" \
     --out "$out/0013_from_truth_unlevelled"
 for s in $(seq 1 "$seeds"); do
-  calibrate "$d13" --lidar-azimuth 90:270 --init-perturb 0.3,3 --seed "$s" --out "$out/0013_seed_$s"
+  calibrate "$d13" --lidar-azimuth 90:270 --no-checks --init-perturb 0.3,3 --seed "$s" --out "$out/0013_seed_$s"
 done
 printf 'map:\n  register_scans: true\n  register_scans_heading: false\n' > "$out/pitch_registration.yaml"
-calibrate "$d13" --lidar-azimuth 90:270 --init-perturb 0,0 --kitti-elevation-correction 0.205 \
+calibrate "$d13" --lidar-azimuth 90:270 --no-checks --init-perturb 0,0 --kitti-elevation-correction 0.205 \
     --out "$out/0013_from_truth_elevation"
-calibrate "$d13" --lidar-azimuth 90:270 --init-perturb 0,0 --kitti-elevation-correction 0.205 \
+calibrate "$d13" --lidar-azimuth 90:270 --no-checks --init-perturb 0,0 --kitti-elevation-correction 0.205 \
     --config "$out/pitch_registration.yaml" --out "$out/0013_from_truth_elevation_pitch_registration"
-calibrate "$d09" --lidar-azimuth 90:270 --init-perturb 0,0 --out "$out/0009_from_truth"
-calibrate "$d02" --init-perturb 0,0 --config "$out/short_drive.yaml" --out "$out/0002_from_truth"
-calibrate "$d02" --init-perturb 0,0 --config "$out/short_drive.yaml" --kitti-elevation-correction 0.205 \
+calibrate "$d09" --lidar-azimuth 90:270 --no-checks --init-perturb 0,0 --out "$out/0009_from_truth"
+calibrate "$d02" --no-checks --init-perturb 0,0 --config "$out/short_drive.yaml" --out "$out/0002_from_truth"
+calibrate "$d02" --no-checks --init-perturb 0,0 --config "$out/short_drive.yaml" --kitti-elevation-correction 0.205 \
     --out "$out/0002_from_truth_elevation"
 run "$bin" experiment sensitivity --drive "$d13" --lidar-azimuth 90:270 --size full \
     --out "$out/0013_sensitivity"

@@ -22,16 +22,28 @@ def load_json(path):
         return json.load(f)
 
 
-def verdict_of(summary_txt):
-    """The report's verdict from the terminal summary ("report  PATH (doubtful, 3.1 s)")."""
-    if not os.path.exists(summary_txt):
-        return "?"
-    with open(summary_txt) as f:
-        for line in f:
-            m = re.match(r"report\s+\S+ \((\w+),", line)
-            if m:
-                return m.group(1)
-    return "no report"
+def verdict_of(calibration):
+    """The verdict's level from a calibration.json (what the report shows at its top)."""
+    return calibration.get("verdict", {}).get("level", "?")
+
+
+def checks_section(out, name):
+    """The verdict's checks and the self-checks' measurements of one calibration."""
+    path = os.path.join(out, name, "calibration.json")
+    if not os.path.exists(path):
+        return []
+    j = load_json(path)
+    lines = ["| check | state | what it found |", "|---|---|---|"]
+    for c in j.get("verdict", {}).get("checks", []):
+        detail = c["detail"].replace("|", "/")
+        lines.append(f"| {c['name']} | {c['state']} | {detail} |")
+    error = j.get("error", {})
+    lines.append("")
+    lines.append(f"Verdict: **{verdict_of(j)}**; against KITTI's calibration (not part of the verdict) "
+                 f"{error.get('translation_m', float('nan')):.3f} m and "
+                 f"{error.get('rotation_deg', float('nan')):.2f} deg; the calibration with its checks took "
+                 f"{j.get('timings_s', {}).get('total', 0.0):.0f} s.")
+    return lines
 
 
 def calibration_row(out, name):
@@ -48,7 +60,7 @@ def calibration_row(out, name):
     return {
         "name": name,
         "status": j.get("status", "?"),
-        "verdict": verdict_of(folder + ".txt"),
+        "verdict": verdict_of(j),
         "initial_m": error["initial_translation_m"],
         "initial_deg": error["initial_rotation_deg"],
         "m": error["translation_m"],
@@ -288,6 +300,16 @@ def main():
           "0.2 deg; 0009, which has almost no paint, doubtful or failed.")
         p()
         p(calibration_table(rows))
+        p()
+    checked = checks_section(out, "0013_from_truth_checked")
+    if checked:
+        p("### The verdict's checks on drive 0013, started at KITTI's calibration")
+        p()
+        p("`calibrate` as a user runs it, with its self-checks (three starts, the right camera on its "
+          "own, each half of the images; [verdict.md](verdict.md)); the verdict reads no ground truth.")
+        p()
+        for line in checked:
+            p(line)
         p()
     seeds = sorted((s for s in glob.glob(os.path.join(out, "0013_seed_*")) if os.path.isdir(s)),
                    key=lambda s: int(s.rsplit("_", 1)[1]))

@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 #include <tbb/global_control.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -18,6 +19,8 @@
 #include "calib/io/input_error.h"
 #include "calib/io/output_folder.h"
 #include "calib/optim/extrinsic_perturbation.h"
+#include "calib/self_checks.h"
+#include "calib/verdict.h"
 #include "render/common/angles.h"
 #include "report/calibration_report.h"
 #include "roadcalib_version.h"
@@ -34,6 +37,10 @@ struct CalibrateArguments {
   std::uint64_t seed = 1;
   int images = 0;   // 0: the configuration's (5)
   int threads = 0;  // 0: all cores
+  int starts = 0;   // 0: the configuration's (3)
+  bool no_stereo_check = false;
+  bool no_split_check = false;
+  bool no_checks = false;
   bool no_sweep = false;
   bool no_report = false;
   bool overwrite = false;
@@ -55,6 +62,43 @@ std::string AxesText(const Vector6d& v) {
                      v[0], v[1], v[2], v[3] * kRadToDeg, v[4] * kRadToDeg, v[5] * kRadToDeg);
 }
 
+void PrintConsistency(const char* label, const ConsistencyCheck& check, const char* against) {
+  if (!check.run) {
+    fmt::print("{}{}\n", label, check.not_run);
+    return;
+  }
+  fmt::print("{}{} {:.1f} cm and {:.3f} deg from {}{}\n", label, check.second,
+             100.0 * check.mismatch_m, check.mismatch_deg, against,
+             check.converged ? "" : " (" + check.message + ")");
+}
+
+void PrintSelfChecks(const SelfCheckResults& checks) {
+  const RepeatabilityCheck& r = checks.repeatability;
+  if (r.run) {
+    fmt::print("starts         {} of {} converged, within {:.1f} cm and {:.3f} deg of the result "
+               "(the lowest f_sum){}\n",
+               r.converged, r.starts.size(), 100.0 * r.largest_m, r.largest_deg,
+               r.not_run.empty() ? "" : "; " + r.not_run);
+  } else {
+    fmt::print("starts         {}\n", r.not_run);
+  }
+  PrintConsistency("stereo check   ", checks.stereo, "where the baseline puts it");
+  PrintConsistency("split check    ", checks.split, "the first half's result");
+}
+
+void PrintVerdict(const Verdict& verdict) {
+  std::string failed, not_run;
+  for (const VerdictCheck& check : verdict.checks) {
+    if (check.state == VerdictCheck::State::kFailed) failed += (failed.empty() ? "" : ", ") + check.name;
+    if (check.state == VerdictCheck::State::kNotRun) not_run += (not_run.empty() ? "" : ", ") + check.name;
+  }
+  std::string level = ToString(verdict.level);
+  for (char& c : level) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  fmt::print("verdict        {}{}{}\n", level, failed.empty() ? "" : "; failed: " + failed,
+             not_run.empty() ? "" : "; not run: " + not_run);
+  if (!verdict.next_step.empty()) fmt::print("next step      {}\n", verdict.next_step);
+}
+
 int RunCalibrate(const CalibrateArguments& arguments) {
   std::optional<tbb::global_control> threads;
   if (arguments.threads > 0) {
@@ -65,6 +109,13 @@ int RunCalibrate(const CalibrateArguments& arguments) {
   if (!arguments.config.empty()) ApplyOptionsFile(arguments.config, &options);
   if (arguments.images > 0) options.selection.choice.count = arguments.images;
   options.sweep.enabled = !arguments.no_sweep;
+  if (arguments.starts > 0) options.checks.starts = arguments.starts;
+  if (arguments.no_stereo_check) options.checks.stereo = false;
+  if (arguments.no_split_check) options.checks.split = false;
+  if (arguments.no_checks) {
+    options.checks.starts = 1;
+    options.checks.stereo = options.checks.split = false;
+  }
   double t_m = 0.0, r_deg = 0.0;
   if (!arguments.init_perturb.empty()) {
     char comma = 0;
@@ -112,7 +163,10 @@ int RunCalibrate(const CalibrateArguments& arguments) {
                                  static_cast<std::size_t>(entry.evaluation), 0,
                                  fmt::format("f_sum {:.4f}", costs.total)});
   };
-  const CalibrationResult result = Calibrate(drive, initial, options, callbacks);
+  std::optional<Drive> partner;
+  if (options.checks.stereo) partner = LoadPartnerDrive(arguments.drive, drive);
+  const CalibrationResult result =
+      CalibrateWithChecks(drive, partner ? &*partner : nullptr, initial, options, callbacks);
   progress.Finish();
 
   CalibrationRecord record;
@@ -180,6 +234,7 @@ int RunCalibrate(const CalibrateArguments& arguments) {
     } else {
       fmt::print("uncertainty    {}\n", AxesText(result.uncertainty));
     }
+    PrintSelfChecks(result.checks);
     if (drive.ground_truth_T_cam_vehicle) {
       const ExtrinsicError error = ErrorAgainst(*drive.ground_truth_T_cam_vehicle, result.T_cam_vehicle);
       const ExtrinsicError before = ErrorAgainst(*drive.ground_truth_T_cam_vehicle, initial);
@@ -196,10 +251,9 @@ int RunCalibrate(const CalibrateArguments& arguments) {
                "replaced by a run that did not\n",
                (out.dir() / kCalibrationName).string());
   }
-  if (report) {
-    fmt::print("report         {} ({}, {:.1f} s)\n", report->html.string(),
-               ToString(report->verdict.level), report->seconds);
-  }
+  const Verdict verdict = report ? report->verdict : JudgeCalibration(result);
+  PrintVerdict(verdict);
+  if (report) fmt::print("report         {} ({:.1f} s)\n", report->html.string(), report->seconds);
   return result.IsUsable() ? 0 : 3;
 }
 
@@ -222,6 +276,17 @@ void AddCalibrateCommand(CLI::App* app) {
       ->check(CLI::PositiveNumber);
   command->add_option("--threads", arguments->threads, "worker threads (default: all cores)")
       ->check(CLI::PositiveNumber);
+  command->add_option("--starts", arguments->starts,
+                      "calibrations from different starts around the initial guess, the lowest "
+                      "cost kept (default 3; 1: the initial guess alone)")
+      ->check(CLI::PositiveNumber);
+  command->add_flag("--no-stereo-check", arguments->no_stereo_check,
+                    "do not calibrate the stereo partner on its own (the verdict cannot be usable)");
+  command->add_flag("--no-split-check", arguments->no_split_check,
+                    "do not calibrate each half of the images (the verdict cannot be usable)");
+  command->add_flag("--no-checks", arguments->no_checks,
+                    "one calibration only: --starts 1 --no-stereo-check --no-split-check")
+      ->excludes("--starts");
   command->add_flag("--no-sweep", arguments->no_sweep, "skip the cost curves and uncertainty");
   command->add_flag("--no-report", arguments->no_report, "do not write DIR/report.html");
   command->add_flag("--overwrite", arguments->overwrite,

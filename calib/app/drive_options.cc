@@ -42,4 +42,10 @@ Drive LoadDriveFromArguments(const DriveArguments& arguments) {
   return LoadDrive(arguments.folder, options, ParseDriveFormat(arguments.format));
 }
 
+Drive LoadPartnerDrive(const DriveArguments& arguments, const Drive& drive) {
+  DriveArguments partner = arguments;
+  partner.camera = drive.format == DriveFormat::kNative ? 1 - arguments.camera : arguments.camera ^ 1;
+  return LoadDriveFromArguments(partner);
+}
+
 }  // namespace roadcalib::app

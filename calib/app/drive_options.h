@@ -28,4 +28,8 @@ void AddElevationCorrectionArgument(CLI::App* command, double* degrees);
 // Loads the drive the arguments describe; throws InputError or std::invalid_argument.
 Drive LoadDriveFromArguments(const DriveArguments& arguments);
 
+// The same drive with the other camera of the calibrated camera's rectified pair as the
+// calibrated one (native 0 <-> 1, KITTI 0 <-> 1 and 2 <-> 3).
+Drive LoadPartnerDrive(const DriveArguments& arguments, const Drive& drive);
+
 }  // namespace roadcalib::app

@@ -39,11 +39,6 @@ std::string ExperimentNames() {
   return names;
 }
 
-// The other camera of the rectified pair: native 0 <-> 1, KITTI 0 <-> 1 and 2 <-> 3.
-int PartnerCamera(int camera, DriveFormat format) {
-  return format == DriveFormat::kNative ? 1 - camera : camera ^ 1;
-}
-
 // The output folder (docs/output-rule.md) an experiment or a merge writes into; `inputs` are the
 // folders it reads.
 OutputFolderOptions ExperimentRule(const ExperimentArguments& arguments,
@@ -154,9 +149,7 @@ int RunExperiment(const ExperimentArguments& arguments) {
   const Drive drive = LoadDriveFromArguments(drive_arguments);
   std::optional<Drive> partner;
   if (info->needs_partner) {
-    DriveArguments partner_arguments = drive_arguments;
-    partner_arguments.camera = PartnerCamera(drive_arguments.camera, drive.format);
-    partner = LoadDriveFromArguments(partner_arguments);
+    partner = LoadPartnerDrive(drive_arguments, drive);
   }
 
   input.drive = &drive;

@@ -159,6 +159,23 @@ std::vector<Setting> RenderSettings(CalibrationOptions* options) {
            }}};
 }
 
+double NonNegativeNumber(const YamlField& f) {
+  const double value = f.Number();
+  if (!(value >= 0)) f.Fail("expected a number of 0 or more");
+  return value;
+}
+
+// The self-checks (calib/self_checks.h).
+std::vector<Setting> CheckSettings(SelfCheckOptions* checks) {
+  return {{"starts", [checks](const YamlField& f) { checks->starts = f.WholeNumber(1); }},
+          {"start_offset_m", [checks](const YamlField& f) { checks->start_offset_m = NonNegativeNumber(f); }},
+          {"start_offset_deg",
+           [checks](const YamlField& f) { checks->start_offset_deg = NonNegativeNumber(f); }},
+          {"stereo", [checks](const YamlField& f) { checks->stereo = f.Flag(); }},
+          {"split", [checks](const YamlField& f) { checks->split = f.Flag(); }},
+          {"time_budget_s", [checks](const YamlField& f) { checks->time_budget_s = NonNegativeNumber(f); }}};
+}
+
 }  // namespace
 
 void ApplyOptionsFile(const std::string& file, CalibrationOptions* options) {
@@ -167,6 +184,7 @@ void ApplyOptionsFile(const std::string& file, CalibrationOptions* options) {
       {"optimizer", [options](const YamlField& f) { ApplySection(f, OptimizerSettings(options)); }},
       {"map", [options](const YamlField& f) { ApplySection(f, MapSettings(options)); }},
       {"render", [options](const YamlField& f) { ApplySection(f, RenderSettings(options)); }},
+      {"checks", [options](const YamlField& f) { ApplySection(f, CheckSettings(&options->checks)); }},
       {"images",
        [options](const YamlField& f) { options->selection.choice.count = f.WholeNumber(1); }},
       {"random_selection",

@@ -79,7 +79,7 @@ TEST(CalibrateCommand, CalibratesASimulatedDriveAndWritesTheResult) {
   const auto& drive = sim::test::CalibrationTestDrive();
   const auto out = test::ScratchDir("calibrate_command_sim");
   const auto result = RunRoadcalib("calibrate " + drive.result.folder.string() + " --out " +
-                                   out.string() + " --init-perturb 0.1,3 --seed 4 --no-sweep");
+                                   out.string() + " --init-perturb 0.1,3 --seed 4 --no-sweep --no-checks");
   ASSERT_TRUE(result.exit_code == 0 || result.exit_code == 3) << result.output;
   EXPECT_NE(result.output.find("optimising, level 3 of 3"), std::string::npos) << result.output;
   EXPECT_NE(result.output.find("error          "), std::string::npos) << result.output;
@@ -103,6 +103,82 @@ TEST(CalibrateCommand, CalibratesASimulatedDriveAndWritesTheResult) {
     EXPECT_EQ(matrix[i].get<double>(), start.matrix()(i / 4, i % 4)) << "element " << i;
   }
   EXPECT_LT(json["costs"]["final"]["total"].get<double>(), json["costs"]["initial"]["total"].get<double>());
+}
+
+// A short search (few evaluations, no probe or fit along the road) so that the checks' five
+// calibrations take seconds: what is tested is that they run and are reported, not accuracy.
+std::filesystem::path ShortSearchConfig(const std::filesystem::path& scratch, const std::string& checks) {
+  const auto file = scratch / "short_search.yaml";
+  std::ofstream(file) << "optimizer: {max_evaluations_per_level: 25, along_road_probe: false,\n"
+                         "            along_road_fit: false}\n"
+                         "checks: " << checks << "\n";
+  return file;
+}
+
+TEST(CalibrateCommand, RunsItsSelfChecksAndJudgesWithoutTheGroundTruth) {
+  const auto& drive = sim::test::CalibrationTestDrive();
+  const auto scratch = test::ScratchDir("calibrate_command_checks");
+  const auto config = ShortSearchConfig(scratch, "{starts: 2}");
+  const auto result = RunRoadcalib("calibrate " + drive.result.folder.string() + " --out " +
+                                   (scratch / "out").string() + " --init-perturb 0.05,0.5 --seed 2 " +
+                                   "--no-report --config " + config.string());
+  ASSERT_TRUE(result.exit_code == 0 || result.exit_code == 3) << result.output;
+  for (const char* line : {"starts         ", "stereo check   cam_right ", "split check    frames",
+                           "verdict        "}) {
+    EXPECT_NE(result.output.find(line), std::string::npos) << line << "\n" << result.output;
+  }
+  // Progress names the check that is running.
+  EXPECT_NE(result.output.find("check, start 2 of 2: optimising"), std::string::npos);
+  EXPECT_NE(result.output.find("check, cam_right: "), std::string::npos);
+  EXPECT_NE(result.output.find("check, second half: "), std::string::npos);
+  const nlohmann::json json = ReadJson(scratch / "out" / "calibration.json");
+  const nlohmann::json& checks = json["self_checks"];
+  ASSERT_TRUE(checks["repeatability"]["run"].get<bool>()) << checks.dump(1);
+  ASSERT_EQ(checks["repeatability"]["starts"].size(), 2u);
+  int kept = 0;
+  for (const nlohmann::json& start : checks["repeatability"]["starts"]) kept += start["kept"].get<bool>();
+  EXPECT_EQ(kept, 1);
+  // The second start is the initial guess moved within the default 0.1 m and 1 deg.
+  const nlohmann::json& offset = checks["repeatability"]["starts"][1]["start_offset"];
+  for (int k = 0; k < 6; ++k) {
+    EXPECT_LE(std::abs(offset[k].get<double>()), k < 3 ? 0.1 : 1.0 * kDegToRad);
+  }
+  EXPECT_GT(std::abs(offset[0].get<double>()), 0.0);
+  ASSERT_TRUE(checks["stereo"]["run"].get<bool>()) << checks.dump(1);
+  EXPECT_EQ(checks["stereo"]["second"], "cam_right");
+  EXPECT_GE(checks["stereo"]["mismatch_m"].get<double>(), 0.0);
+  ASSERT_TRUE(checks["split"]["run"].get<bool>()) << checks.dump(1);
+  EXPECT_NE(checks["split"]["first"], checks["split"]["second"]);
+  // Every check in the verdict, the three self-checks measured; none reads the ground truth.
+  const nlohmann::json& verdict = json["verdict"];
+  ASSERT_EQ(verdict["checks"].size(), 9u);
+  for (const nlohmann::json& check : verdict["checks"]) {
+    const std::string name = check["name"];
+    if (name == "repeatability" || name == "stereo" || name == "split") {
+      EXPECT_NE(check["state"], "not run") << check.dump();
+    }
+    EXPECT_EQ(check["detail"].get<std::string>().find("ground truth"), std::string::npos);
+  }
+  EXPECT_TRUE(json["error"].contains("translation_m"));  // reported beside the verdict
+}
+
+TEST(CalibrateCommand, ChecksBeyondTheTimeBudgetDoNotRunAndTheVerdictIsNotUsable) {
+  const auto& drive = sim::test::CalibrationTestDrive();
+  const auto scratch = test::ScratchDir("calibrate_command_budget");
+  const auto config = ShortSearchConfig(scratch, "{time_budget_s: 0}");
+  const auto result = RunRoadcalib("calibrate " + drive.result.folder.string() + " --out " +
+                                   (scratch / "out").string() + " --init-perturb 0.05,0.5 " +
+                                   "--no-report --no-sweep --config " + config.string());
+  ASSERT_TRUE(result.exit_code == 0 || result.exit_code == 3) << result.output;
+  const nlohmann::json json = ReadJson(scratch / "out" / "calibration.json");
+  for (const char* name : {"repeatability", "stereo", "split"}) {
+    EXPECT_FALSE(json["self_checks"][name]["run"].get<bool>()) << name;
+    EXPECT_NE(json["self_checks"][name]["not_run"].get<std::string>().find("time budget"),
+              std::string::npos)
+        << name;
+  }
+  EXPECT_NE(json["verdict"]["level"], "usable");
+  EXPECT_NE(result.output.find("not run: "), std::string::npos) << result.output;
 }
 
 TEST(CalibrateCommand, BadArgumentsExitWithStatusTwo) {
@@ -133,6 +209,9 @@ TEST(CalibrateCommand, BadArgumentsExitWithStatusTwo) {
   expect_config_error("optimizer: {translation_bound_m: 0}\n",
                       "field 'optimizer.translation_bound_m': expected a number above 0");
   expect_config_error("images: 2.5\n", "field 'images': expected a whole number, 1 or more");
+  expect_config_error("checks: {starts: 0}\n", "field 'checks.starts': expected a whole number, 1 or more");
+  expect_config_error("checks: {time_budget_s: -1}\n",
+                      "field 'checks.time_budget_s': expected a number of 0 or more");
   expect_config_error("map: {keep_marking_relief: maybe}\n",
                       "field 'map.keep_marking_relief': expected true or false");
   expect_config_error("map: {min_path_ahead_m: -5}\n",

@@ -50,6 +50,29 @@ CalibrationResult SampleResult() {
   sweep.names = {"edge", "nid"};
   sweep.terms = {{1.5, 1.2, 1.6}, {0.9, 0.8, 0.95}};
   result.sweeps = {sweep};
+  RepeatabilityCheck& starts = result.checks.repeatability;
+  starts.run = true;
+  starts.not_run = "2 of 3 starts ran";
+  StartOutcome first, second;
+  first.converged = first.kept = true;
+  first.total = 2.0;
+  second.start_offset << 0.05, -0.02, 0.01, 0.004, -0.003, 0.002;
+  second.delta << 0.01, 0.0, 0.0, 0.0, 0.0, 0.001;
+  second.total = 2.1;
+  second.message = "the optimum lies on the search bounds";
+  second.from_kept << 0.003, 0.0, -0.001, 0.0, 0.0001, 0.0;
+  second.from_kept_m = 0.0032;
+  starts.starts = {first, second};
+  starts.converged = 1;
+  starts.largest_m = 0.0032;
+  result.checks.stereo.run = true;
+  result.checks.stereo.converged = true;
+  result.checks.stereo.first = "image_00";
+  result.checks.stereo.second = "image_01";
+  result.checks.stereo.mismatch << 0.01, 0.002, -0.003, 0.0001, 0.0002, -0.0003;
+  result.checks.stereo.mismatch_m = 0.0106;
+  result.checks.stereo.mismatch_deg = 0.021;
+  result.checks.split.not_run = "not run: turned off (--no-split-check)";
   return result;
 }
 
@@ -77,6 +100,9 @@ TEST(CalibrationJsonRead, TheReportsInputsSurviveTheRoundTrip) {
   options.sweep.rise = 7.5;
   options.along_road_probe_drop = 6.5;
   options.along_road_fit = !options.along_road_fit;
+  options.checks.starts = 5;
+  options.checks.split = false;
+  options.checks.time_budget_s = 123.0;
   options.along_road_fit_range_m = 0.15;
   options.along_road_fit_steps_per_side = 5;
   options.along_road_fit_windows = 4;
@@ -88,8 +114,15 @@ TEST(CalibrationJsonRead, TheReportsInputsSurviveTheRoundTrip) {
   // The verdict is in the file, as the report judges it.
   std::ifstream in(file);
   const nlohmann::json written = nlohmann::json::parse(in);
-  const Verdict verdict = JudgeCalibration(result, record.ground_truth_T_cam_vehicle, options);
+  const Verdict verdict = JudgeCalibration(result);
   EXPECT_EQ(written.at("verdict").at("level").get<std::string>(), ToString(verdict.level));
+  ASSERT_EQ(written.at("verdict").at("checks").size(), verdict.checks.size());
+  for (std::size_t k = 0; k < verdict.checks.size(); ++k) {
+    const nlohmann::json& check = written.at("verdict").at("checks")[k];
+    EXPECT_EQ(check.at("name").get<std::string>(), verdict.checks[k].name);
+    EXPECT_EQ(check.at("state").get<std::string>(), ToString(verdict.checks[k].state));
+    EXPECT_EQ(check.at("passed").get<bool>(), verdict.checks[k].state == VerdictCheck::State::kPassed);
+  }
   EXPECT_EQ(written.at("verdict").at("reasons").get<std::vector<std::string>>(), verdict.reasons);
   EXPECT_EQ(written.at("verdict").at("next_step").get<std::string>(), verdict.next_step);
 
@@ -152,6 +185,28 @@ TEST(CalibrationJsonRead, TheReportsInputsSurviveTheRoundTrip) {
   EXPECT_DOUBLE_EQ(back.result.along_road_fit.optimum_total, 1.9);
   EXPECT_DOUBLE_EQ(back.result.marking_relief_m_per_intensity, result.marking_relief_m_per_intensity);
   EXPECT_EQ(back.record.config_file, "cfg.yaml");
+  // The self-checks, which the verdict reads.
+  const RepeatabilityCheck& starts = back.result.checks.repeatability;
+  EXPECT_TRUE(starts.run);
+  EXPECT_EQ(starts.not_run, "2 of 3 starts ran");
+  ASSERT_EQ(starts.starts.size(), 2u);
+  EXPECT_TRUE(starts.starts[0].kept);
+  EXPECT_FALSE(starts.starts[1].converged);
+  EXPECT_EQ(starts.starts[1].message, "the optimum lies on the search bounds");
+  EXPECT_TRUE(starts.starts[1].start_offset.isApprox(result.checks.repeatability.starts[1].start_offset));
+  EXPECT_TRUE(starts.starts[1].from_kept.isApprox(result.checks.repeatability.starts[1].from_kept));
+  EXPECT_EQ(starts.converged, 1);
+  EXPECT_DOUBLE_EQ(starts.largest_m, 0.0032);
+  EXPECT_TRUE(back.result.checks.stereo.run);
+  EXPECT_EQ(back.result.checks.stereo.second, "image_01");
+  EXPECT_TRUE(back.result.checks.stereo.mismatch.isApprox(result.checks.stereo.mismatch));
+  EXPECT_DOUBLE_EQ(back.result.checks.stereo.mismatch_deg, 0.021);
+  EXPECT_FALSE(back.result.checks.split.run);
+  EXPECT_EQ(back.result.checks.split.not_run, "not run: turned off (--no-split-check)");
+  EXPECT_EQ(JudgeCalibration(back.result).reasons, verdict.reasons);
+  EXPECT_EQ(back.options.checks.starts, 5);
+  EXPECT_FALSE(back.options.checks.split);
+  EXPECT_DOUBLE_EQ(back.options.checks.time_budget_s, 123.0);
 }
 
 TEST(CalibrationJsonRead, ABrokenFileNamesTheFileAndTheField) {

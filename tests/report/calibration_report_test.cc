@@ -41,7 +41,7 @@ TEST(CalibrationReport, ShowsEverySectionAndFigureOfACalibration) {
   EXPECT_EQ(html.find("http://"), std::string::npos);  // offline: nothing fetched
   EXPECT_EQ(html.find("https://"), std::string::npos);
   // The verdict at the top, as the rule decides it, and the error against the ground truth.
-  const Verdict verdict = JudgeCalibration(c.result, c.record.ground_truth_T_cam_vehicle, c.options);
+  const Verdict verdict = JudgeCalibration(c.result);
   EXPECT_EQ(summary.verdict.level, verdict.level);
   EXPECT_NE(html.find("data-verdict=\"" + ToString(verdict.level) + "\""), std::string::npos);
   EXPECT_LT(html.find("id=\"verdict\""), html.find("id=\"result\""));
