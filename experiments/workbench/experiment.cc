@@ -94,6 +94,11 @@ const std::vector<ExperimentInfo>& Experiments() {
        RunImagesAblation, ImagesAblationVariants},
       {"basin", "success rate against the size of the initial offset (0.1..1 m, 1..10 deg)", false,
        RunBasin, BasinVariants},
+      {"verdict",
+       "calibrations with their self-checks from seeded offsets, the verdict against the truth: "
+       "false usables and usable accurate results, on the drive and on it broken (odometry scale, "
+       "LiDAR time offset)",
+       true, RunVerdict, VerdictVariants},
   };
   return experiments;
 }

@@ -16,6 +16,7 @@ ExperimentOutput RunOptimiserAblation(const ExperimentInput& input);   // NLopt 
 ExperimentOutput RunRendererAblation(const ExperimentInput& input);    // splat or ray cast
 ExperimentOutput RunImagesAblation(const ExperimentInput& input);      // number, spacing, choice
 ExperimentOutput RunBasin(const ExperimentInput& input);               // success vs offset size
+ExperimentOutput RunVerdict(const ExperimentInput& input);             // the verdict against the truth
 
 // The ablations' variants, repeatability's numbers of images and the basin's offset sizes, in
 // the order they run (ExperimentInput::variants numbers them from 1).
@@ -25,5 +26,6 @@ std::vector<std::string> OptimiserAblationVariants(const ExperimentInput& input)
 std::vector<std::string> RendererAblationVariants(const ExperimentInput& input);
 std::vector<std::string> ImagesAblationVariants(const ExperimentInput& input);
 std::vector<std::string> BasinVariants(const ExperimentInput& input);
+std::vector<std::string> VerdictVariants(const ExperimentInput& input);
 
 }  // namespace roadcalib::experiments

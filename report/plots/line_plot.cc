@@ -52,7 +52,8 @@ vtkSmartPointer<vtkImageData> RenderChart(const LinePlot& plot) {
     const Eigen::Vector3d color = series.color_rgb.value_or(internal::PaletteColor(i));
     // VTK refuses a line of one point (an error, so no PNG): that one is drawn as its marker.
     const bool one_point = series.x.size() == 1;
-    vtkPlot* line = chart->AddPlot(one_point ? vtkChart::POINTS : vtkChart::LINE);
+    const bool dots = one_point || !series.lines;
+    vtkPlot* line = chart->AddPlot(dots ? vtkChart::POINTS : vtkChart::LINE);
     line->SetInputData(internal::XYTable(series.x, series.y), 0, 1);
     line->SetColor(color.x(), color.y(), color.z());
     line->SetWidth(static_cast<float>(series.line_width_px));
@@ -60,8 +61,7 @@ vtkSmartPointer<vtkImageData> RenderChart(const LinePlot& plot) {
     line->SetLegendVisibility(!series.name.empty());
     any_named = any_named || !series.name.empty();
     if (auto* points = vtkPlotPoints::SafeDownCast(line)) {
-      points->SetMarkerStyle(series.markers || one_point ? vtkPlotPoints::CIRCLE
-                                                         : vtkPlotPoints::NONE);
+      points->SetMarkerStyle(series.markers || dots ? vtkPlotPoints::CIRCLE : vtkPlotPoints::NONE);
       // A lone point stands for a whole curve, so it is drawn large enough to find at a glance.
       points->SetMarkerSize(static_cast<float>((one_point ? 7.0 : 4.0) * series.line_width_px));
     }

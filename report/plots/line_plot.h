@@ -21,6 +21,7 @@ struct Series {
   std::optional<Eigen::Vector3d> color_rgb;  // components in [0, 1]; default: the palette
   double line_width_px = 2.0;
   bool markers = false;  // also draw a dot at each point
+  bool lines = true;     // false: the dots alone (a scatter plot)
 };
 
 // Where the legend sits inside the plot area. Cost curves (minimum in the middle) read best with

@@ -86,7 +86,7 @@ void ExpectSaneRuns(const ExperimentOutput& output, std::size_t runs, std::size_
 }
 
 TEST(Experiments, EveryNameIsFoundAndUnknownOnesAreNot) {
-  EXPECT_EQ(Experiments().size(), 11u);
+  EXPECT_EQ(Experiments().size(), 12u);
   for (const ExperimentInfo& info : Experiments()) EXPECT_EQ(FindExperiment(info.name), &info);
   EXPECT_EQ(FindExperiment("no-such-experiment"), nullptr);
   EXPECT_THROW(ParseExperimentSize("medium"), std::invalid_argument);
@@ -238,6 +238,34 @@ TEST(Experiments, StereoQuick) {
   ASSERT_EQ(relative.rows.size(), 1u);
   EXPECT_TRUE(NumbersAreFinite(relative, {"translation_error_m", "rotation_error_deg"}));
   EXPECT_GE(std::stod(relative.rows[0][0]), 0.0);
+  EXPECT_TRUE(PageShowsOutputs(output));
+}
+
+TEST(Experiments, VerdictNeverCallsAResultFarOffUsableOnADriveBuiltToFail) {
+  // The drive with its odometry 3 % too long (variant 2), calibrated with every self-check.
+  const auto& test_drive = sim::test::CalibrationTestDrive();
+  DriveLoadOptions right;
+  right.camera = 1;
+  const Drive partner = LoadNativeDrive(test_drive.result.folder, right);
+  const ExperimentOutput output =
+      RunQuick("verdict", "experiment_verdict", &partner, {}, "", {2});
+  ASSERT_EQ(output.csv.size(), 2u);
+  const Csv runs = ReadCsv(output.csv[0]);
+  ASSERT_EQ(runs.rows.size(), 1u);
+  EXPECT_TRUE(NumbersAreFinite(runs, {"translation_error_m", "rotation_error_deg", "seconds"}));
+  for (const auto& row : runs.rows) {
+    EXPECT_EQ(row[runs.Column("variant")], "odometry 3 % long");
+    const double m = std::stod(row[runs.Column("translation_error_m")]);
+    const double deg = std::stod(row[runs.Column("rotation_error_deg")]);
+    // The rule: more than 5 cm or 0.3 deg off is never usable.
+    if (m > 0.05 || deg > 0.3) EXPECT_NE(row[runs.Column("verdict")], "usable");
+    EXPECT_EQ(row[runs.Column("class")], m > 0.05 || deg > 0.3 ? "off" : (m <= 0.02 && deg <= 0.1 ? "accurate" : "between"));
+    // Every self-check ran: the verdict judged the run on all of them.
+    EXPECT_EQ(row[runs.Column("not_run_checks")], "") << row[runs.Column("not_run_checks")];
+  }
+  const Csv summary = ReadCsv(output.csv[1]);
+  ASSERT_EQ(summary.rows.size(), 1u);
+  EXPECT_EQ(summary.rows[0][summary.Column("false_usable")], "0");
   EXPECT_TRUE(PageShowsOutputs(output));
 }
 
