@@ -57,6 +57,13 @@ TEST(SceneDescription, ShippedScenesLoad) {
   EXPECT_TRUE(dashes.stop_lines.empty());
   EXPECT_EQ(dashes.lines.size(), straight.lines.size());
   EXPECT_EQ(dashes.arrows.size(), straight.arrows.size());
+
+  // ... and with nothing across it at all: solid lines only.
+  const SceneDescription solid = LoadSceneDescription(test::SceneFile("straight_solid"));
+  EXPECT_EQ(solid.name, "straight_solid");
+  EXPECT_TRUE(solid.crosswalks.empty() && solid.stop_lines.empty() && solid.arrows.empty());
+  ASSERT_EQ(solid.lines.size(), straight.lines.size());
+  for (const auto& line : solid.lines) EXPECT_FALSE(line.dashed);
 }
 
 TEST(SceneDescription, DefaultsFillWhatIsLeftOut) {
