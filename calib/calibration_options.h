@@ -49,10 +49,10 @@ struct SelfCheckOptions {
   double start_offset_m = 0.1;
   double start_offset_deg = 1.0;
   bool stereo = true;  // the stereo partner calibrated on its own, where the drive has one
-  bool split = true;   // the earlier and the later half of the images calibrated each
+  bool split = true;   // every other image and the rest calibrated each
   // A check is not run when, judged by the first calibration's time, it would end more than this
   // after the calibration began; the verdict then cannot be usable.
-  double time_budget_s = 900.0;
+  double time_budget_s = 1800.0;
   bool Check() const {
     return starts >= 1 && start_offset_m >= 0 && start_offset_deg >= 0 && time_budget_s >= 0;
   }
