@@ -540,6 +540,13 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
       result.message = "few road markings in the chosen images: " + result.selection.message;
     }
   }
+  // One account of how the search ended: where the optimiser's own tolerances were met but the
+  // result is not a converged one (on the bounds, no lower cost), the termination says so first.
+  if (result.status == CalibrationResult::Status::kNotConverged && last.converged &&
+      !worse_than_start) {
+    result.termination = "not converged: " + result.message + " (the simplex stopped: " +
+                         result.termination + ")";
+  }
   return result;
 }
 

@@ -248,10 +248,18 @@ TEST(Calibrator, ACostCurveSampleBelowTheOptimumRestartsTheSearchFromIt) {
   const auto lowest = std::min_element(yaw.total.begin(), yaw.total.end());
   EXPECT_EQ(yaw.offsets[static_cast<std::size_t>(lowest - yaw.total.begin())], 0.0);
 
+  // Without the restart the lowest pose found is still the result: the yaw curve's lowest sample
+  // itself, the start turned back by whole degrees, without a search from it.
   options.sweep.max_reoptimisations = 0;
-  const CalibrationResult kept = Calibrate(problem, start, options);
-  EXPECT_GT(ErrorAgainst(*drive.ground_truth_T_cam_vehicle, kept.T_cam_vehicle).rotation_rad * kRadToDeg,
-            1.5);
+  const CalibrationResult moved = Calibrate(problem, start, options);
+  EXPECT_NE(moved.termination.find("moved to a cost-curve sample lower than the optimum"),
+            std::string::npos)
+      << moved.termination;
+  EXPECT_EQ(moved.termination.find("restarted from a cost-curve sample"), std::string::npos);
+  const double turned_deg = moved.delta[5] * kRadToDeg;
+  EXPECT_NEAR(turned_deg, std::round(turned_deg), 1e-6);  // a sample, every degree
+  EXPECT_LE(turned_deg, -1.0);
+  EXPECT_LE(moved.final_costs.total, restarted.final_costs.total + 1.0);
 }
 
 TEST(Calibrator, ACostCurveSampleBeyondTheSearchBoundsDoesNotRestartTheSearch) {
