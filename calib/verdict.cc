@@ -226,9 +226,14 @@ std::string SpreadText(const Vector6d& spread) {
   return text;
 }
 
+// Why a self-check did not run; a plain Calibrate, which runs none, gives no reason.
+std::string OrNotRun(const std::string& why) {
+  return why.empty() ? "not run (a calibration without its self-checks)" : why;
+}
+
 VerdictCheck RepeatabilityVerdict(const RepeatabilityCheck& check, const VerdictOptions& options) {
   const std::string next_more = "calibrate with more time (checks.time_budget_s) or --starts 3";
-  if (!check.run) return NotRun("repeatability", check.not_run, next_more);
+  if (!check.run) return NotRun("repeatability", OrNotRun(check.not_run), next_more);
   const int starts = static_cast<int>(check.starts.size());
   const std::string partial = check.not_run.empty() ? "" : " (" + check.not_run + ")";
   if (check.converged < starts) {
@@ -260,7 +265,7 @@ VerdictCheck ConsistencyVerdict(const std::string& name, const ConsistencyCheck&
                                 double max_m, double max_deg, const std::string& against,
                                 const std::string& next_step) {
   if (!check.run) {
-    return NotRun(name, check.not_run,
+    return NotRun(name, OrNotRun(check.not_run),
                   "calibrate with more time (checks.time_budget_s) and the check on");
   }
   if (!check.converged) {
