@@ -55,7 +55,7 @@ CalibrationCallbacks PrefixedCallbacks(const CalibrationCallbacks& callbacks,
 std::string NotInBudget(double needed_s, double budget_s) {
   char text[200];
   std::snprintf(text, sizeof(text),
-                "not run: it would take about %.0f s more than the time budget allows "
+                "it would take about %.0f s more than the time budget allows "
                 "(checks.time_budget_s, %.0f s)",
                 needed_s, budget_s);
   return text;
@@ -146,7 +146,7 @@ std::size_t RunStarts(const CalibrationProblem& problem, const Eigen::Isometry3d
     check->largest_deg = std::max(check->largest_deg, outcome.from_kept_deg);
   }
   check->run = check->starts.size() > 1;
-  if (!check->run && check->not_run.empty()) check->not_run = "not run: one start only (--starts 1)";
+  if (!check->run && check->not_run.empty()) check->not_run = "one start only (--starts 1)";
   return kept;
 }
 
@@ -177,7 +177,7 @@ void RunSplit(const CalibrationProblem& problem, const Eigen::Isometry3d& initia
               Clock::time_point began, double full_search_s, ConsistencyCheck* check) {
   const auto [first, second] = AlternateHalves(problem);
   if (second.size() < 2) {
-    check->not_run = "not run: it needs at least 4 images, the calibration has " +
+    check->not_run = "it needs at least 4 images, the calibration has " +
                      std::to_string(problem.images().size());
     return;
   }
@@ -248,7 +248,7 @@ CalibrationResult CalibrateWithChecks(const Drive& drive, const Drive* partner,
   results.push_back(Calibrate(problem, initial_T_cam_vehicle, options, callbacks));
   SelfCheckResults checks;
   if (results.front().status == CalibrationResult::Status::kFailed) {
-    const std::string why = "not run: the calibration failed";
+    const std::string why = "the calibration failed";
     checks.repeatability.not_run = checks.stereo.not_run = checks.split.not_run = why;
     results.front().checks = checks;
     return results.front();
@@ -269,9 +269,9 @@ CalibrationResult CalibrateWithChecks(const Drive& drive, const Drive* partner,
   if (results.size() > 1) result.timings.push_back({"check: starts", SecondsSince(step)});
 
   if (!options.checks.stereo) {
-    checks.stereo.not_run = "not run: turned off (--no-stereo-check)";
+    checks.stereo.not_run = "turned off (--no-stereo-check)";
   } else if (partner == nullptr) {
-    checks.stereo.not_run = "not run: the drive has no stereo partner";
+    checks.stereo.not_run = "the drive has no stereo partner";
   } else {
     RunStereo(drive, *partner, initial_T_cam_vehicle, result, options, callbacks, began, full_s,
               &checks.stereo);
@@ -279,7 +279,7 @@ CalibrationResult CalibrateWithChecks(const Drive& drive, const Drive* partner,
   }
 
   if (!options.checks.split) {
-    checks.split.not_run = "not run: turned off (--no-split-check)";
+    checks.split.not_run = "turned off (--no-split-check)";
   } else {
     RunSplit(problem, initial_T_cam_vehicle, options, callbacks, began, search_s, &checks.split);
     if (checks.split.run) result.timings.push_back({"check: split", checks.split.seconds});

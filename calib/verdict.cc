@@ -73,7 +73,7 @@ VerdictCheck SearchCheck(const CalibrationResult& result) {
 
 VerdictCheck MarkingsCheck(const CalibrationResult& result) {
   if (result.status == CalibrationResult::Status::kFailed && result.selection.images.empty()) {
-    return NotRun("markings", "not run: no image was analysed", {});
+    return NotRun("markings", "no image was analysed", {});
   }
   if (result.selection.few_markings) {
     return FailedCheck("markings",
@@ -228,7 +228,7 @@ std::string SpreadText(const Vector6d& spread) {
 
 // Why a self-check did not run; a plain Calibrate, which runs none, gives no reason.
 std::string OrNotRun(const std::string& why) {
-  return why.empty() ? "not run (a calibration without its self-checks)" : why;
+  return why.empty() ? "a calibration without its self-checks" : why;
 }
 
 VerdictCheck RepeatabilityVerdict(const RepeatabilityCheck& check, const VerdictOptions& options) {

@@ -21,7 +21,7 @@ std::string AxisCells(const Vector6d& v) {
 void WriteStarts(const RepeatabilityCheck& check, std::ostream& html) {
   html << "<h3>Repeatability</h3>\n";
   if (!check.run) {
-    html << "<p class=\"note\">" << HtmlEscape(check.not_run) << ".</p>\n";
+    html << "<p class=\"note\">Not run: " << HtmlEscape(check.not_run) << ".</p>\n";
     return;
   }
   html << "<p>The calibration from the initial guess and from seeded starts around it; the lowest "
@@ -36,14 +36,16 @@ void WriteStarts(const RepeatabilityCheck& check, std::ostream& html) {
          << AxisCells(s.from_kept) << "<td>" << (s.kept ? "kept" : "") << "</td></tr>\n";
   }
   html << "</table>\n";
-  if (!check.not_run.empty()) html << "<p class=\"note\">" << HtmlEscape(check.not_run) << ".</p>\n";
+  if (!check.not_run.empty()) {
+    html << "<p class=\"note\">Not every start ran: " << HtmlEscape(check.not_run) << ".</p>\n";
+  }
 }
 
 void WriteConsistency(const std::string& title, const std::string& what,
                       const ConsistencyCheck& check, std::ostream& html) {
   html << "<h3>" << HtmlEscape(title) << "</h3>\n";
   if (!check.run) {
-    html << "<p class=\"note\">" << HtmlEscape(check.not_run) << ".</p>\n";
+    html << "<p class=\"note\">Not run: " << HtmlEscape(check.not_run) << ".</p>\n";
     return;
   }
   html << "<p>" << HtmlEscape(what) << " " << HtmlEscape(check.first) << " against "

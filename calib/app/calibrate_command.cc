@@ -64,7 +64,7 @@ std::string AxesText(const Vector6d& v) {
 
 void PrintConsistency(const char* label, const ConsistencyCheck& check, const char* against) {
   if (!check.run) {
-    fmt::print("{}{}\n", label, check.not_run);
+    fmt::print("{}not run: {}\n", label, check.not_run);
     return;
   }
   fmt::print("{}{} {:.1f} cm and {:.3f} deg from {}{}\n", label, check.second,
@@ -80,7 +80,7 @@ void PrintSelfChecks(const SelfCheckResults& checks) {
                r.converged, r.starts.size(), 100.0 * r.largest_m, r.largest_deg,
                r.not_run.empty() ? "" : "; " + r.not_run);
   } else {
-    fmt::print("starts         {}\n", r.not_run);
+    fmt::print("starts         not run: {}\n", r.not_run);
   }
   PrintConsistency("stereo check   ", checks.stereo, "where the baseline puts it");
   PrintConsistency("split check    ", checks.split, "the first half's result");

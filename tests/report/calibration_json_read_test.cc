@@ -72,7 +72,7 @@ CalibrationResult SampleResult() {
   result.checks.stereo.mismatch << 0.01, 0.002, -0.003, 0.0001, 0.0002, -0.0003;
   result.checks.stereo.mismatch_m = 0.0106;
   result.checks.stereo.mismatch_deg = 0.021;
-  result.checks.split.not_run = "not run: turned off (--no-split-check)";
+  result.checks.split.not_run = "turned off (--no-split-check)";
   return result;
 }
 
@@ -202,7 +202,7 @@ TEST(CalibrationJsonRead, TheReportsInputsSurviveTheRoundTrip) {
   EXPECT_TRUE(back.result.checks.stereo.mismatch.isApprox(result.checks.stereo.mismatch));
   EXPECT_DOUBLE_EQ(back.result.checks.stereo.mismatch_deg, 0.021);
   EXPECT_FALSE(back.result.checks.split.run);
-  EXPECT_EQ(back.result.checks.split.not_run, "not run: turned off (--no-split-check)");
+  EXPECT_EQ(back.result.checks.split.not_run, "turned off (--no-split-check)");
   EXPECT_EQ(JudgeCalibration(back.result).reasons, verdict.reasons);
   EXPECT_EQ(back.options.checks.starts, 5);
   EXPECT_FALSE(back.options.checks.split);

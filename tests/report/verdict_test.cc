@@ -160,11 +160,11 @@ TEST(Verdict, StartsThatDisagreeOrDoNotConvergeFailRepeatability) {
 
   CalibrationResult one = Converged();
   one.checks.repeatability = RepeatabilityCheck{};
-  one.checks.repeatability.not_run = "not run: one start only (--starts 1)";
+  one.checks.repeatability.not_run = "one start only (--starts 1)";
   verdict = JudgeCalibration(one);
   EXPECT_EQ(verdict.level, Verdict::Level::kDoubtful);
   EXPECT_EQ(StateOf(verdict, "repeatability"), VerdictCheck::State::kNotRun);
-  EXPECT_TRUE(Mentions(verdict, "repeatability (not run): not run: one start only"));
+  EXPECT_TRUE(Mentions(verdict, "repeatability (not run): one start only"));
 }
 
 TEST(Verdict, AStereoPartnerOffTheBaselineOrHalvesThatDisagreeAreDoubtful) {
