@@ -32,9 +32,13 @@ calibrate() {
 }
 
 # From KITTI's calibration with the self-checks (the default: three starts, the right camera,
-# the two halves of the images) for the verdict a user would get; the other runs are single
+# every other image against the rest) for the verdict a user would get; the other runs are single
 # calibrations (--no-checks), comparable with one another and about 5 times faster.
-calibrate "$d13" --lidar-azimuth 90:270 --init-perturb 0,0 --out "$out/0013_from_truth_checked"
+# A longer time budget than the default 1800 s, so that every check runs on a machine busy with
+# other work too (on 2 cores alone it takes about 20 minutes).
+printf 'checks:\n  time_budget_s: 3600\n' > "$out/long_budget.yaml"
+calibrate "$d13" --lidar-azimuth 90:270 --init-perturb 0,0 --config "$out/long_budget.yaml" \
+    --out "$out/0013_from_truth_checked"
 calibrate "$d13" --lidar-azimuth 90:270 --init-perturb 0,0 --no-checks --out "$out/0013_from_truth"
 # The odometry as it comes, without the levelling on the road (map: {level_on_road: false}).
 printf 'map:\n  level_on_road: false\n' > "$out/no_levelling.yaml"
