@@ -306,7 +306,8 @@ def main():
         p("### The verdict's checks on drive 0013, started at KITTI's calibration")
         p()
         p("`calibrate` as a user runs it, with its self-checks (three starts, the right camera on its "
-          "own, each half of the images; [verdict.md](verdict.md)); the verdict reads no ground truth.")
+          "own, every other image against the rest; [verdict.md](verdict.md)) and a time budget of "
+          "3600 s so that every check runs beside other work; the verdict reads no ground truth.")
         p()
         for line in checked:
             p(line)
