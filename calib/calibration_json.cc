@@ -563,7 +563,8 @@ nlohmann::json CalibrationToJson(const CalibrationResult& result, const Calibrat
                              {"lidar_azimuth", record.loader.lidar_azimuth},
                              {"poses", record.loader.poses},
                              {"kitti_elevation_correction_deg",
-                              record.loader.kitti_elevation_correction_deg}};
+                              record.loader.kitti_elevation_correction_deg},
+                             {"kitti_oxts_positions", record.loader.kitti_oxts_positions}};
   nlohmann::json lidar_mounts = nlohmann::json::array();
   for (const auto& [name, T_vehicle_lidar] : record.T_vehicle_lidar) {
     lidar_mounts.push_back({{"name", name}, {"T_vehicle_lidar", TransformJson(T_vehicle_lidar)}});
@@ -624,6 +625,9 @@ CalibrationFile ReadCalibrationJson(const std::filesystem::path& file) {
     record.loader.poses = r.GetOr<std::string>(loader, "poses", "");
     record.loader.kitti_elevation_correction_deg =
         r.GetOr<double>(loader, "kitti_elevation_correction_deg", 0.0);
+    // Files written before the option existed were made with the GPS positions.
+    record.loader.kitti_oxts_positions =
+        r.GetOr<std::string>(loader, "kitti_oxts_positions", "gps");
   }
   if (drive.contains("lidars")) {
     for (const nlohmann::json& lidar : drive["lidars"]) {

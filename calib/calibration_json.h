@@ -10,6 +10,7 @@
 #include <string>
 
 #include "calib/calibrator.h"
+#include "calib/io/drive_load_options.h"
 
 namespace roadcalib {
 
@@ -22,6 +23,7 @@ struct DriveLoaderRecord {
   std::string lidar_azimuth;  // "MIN:MAX", empty for no crop
   std::string poses;          // KITTI odometry poses file, empty for the default
   double kitti_elevation_correction_deg = 0.0;
+  std::string kitti_oxts_positions = OxtsPositionsName(DriveLoadOptions{}.oxts_positions);
 };
 
 struct CalibrationRecord {  // what calibration.json holds beyond the result itself

@@ -180,7 +180,8 @@ int RunCalibrate(const CalibrateArguments& arguments) {
   record.version = kVersion;
   record.loader = {arguments.drive.format, arguments.drive.camera, arguments.drive.frames,
                    arguments.drive.lidar_azimuth, arguments.drive.poses,
-                   arguments.drive.kitti_elevation_correction_deg};
+                   arguments.drive.kitti_elevation_correction_deg,
+                   arguments.drive.kitti_oxts_positions};
   record.config_file = arguments.config;
   record.options = options;
   // A run that failed or did not converge does not replace a calibration that converged: its

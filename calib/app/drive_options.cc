@@ -20,13 +20,20 @@ void AddDriveArguments(CLI::App* command, DriveArguments* arguments) {
                       "keep LiDAR points whose azimuth (degrees, LiDAR frame) runs counter-"
                       "clockwise from MIN to MAX, e.g. 90:270 for the rear half");
   command->add_option("--poses", arguments->poses, "KITTI odometry: the poses file (poses/NN.txt)");
-  AddElevationCorrectionArgument(command, &arguments->kitti_elevation_correction_deg);
+  AddKittiArguments(command, arguments);
 }
 
-void AddElevationCorrectionArgument(CLI::App* command, double* degrees) {
-  command->add_option("--kitti-elevation-correction", *degrees,
+void AddKittiArguments(CLI::App* command, DriveArguments* arguments) {
+  command->add_option("--kitti-elevation-correction", arguments->kitti_elevation_correction_deg,
                       "KITTI: degrees added to every scan point's elevation (0: the files as they "
                       "are; the literature finds its HDL-64E reads them 0.205 low)")
+      ->capture_default_str();
+  command->add_option("--kitti-oxts-positions", arguments->kitti_oxts_positions,
+                      "KITTI raw: the trajectory's positions from the OXTS's GPS-blended "
+                      "latitude, longitude and altitude (gps), from its body velocity integrated "
+                      "with its attitude (velocity), or east and north from the velocity and the "
+                      "height from the altitude (velocity-horizontal)")
+      ->check(CLI::IsMember({"gps", "velocity", "velocity-horizontal"}))
       ->capture_default_str();
 }
 
@@ -39,6 +46,7 @@ Drive LoadDriveFromArguments(const DriveArguments& arguments) {
   }
   options.poses_file = arguments.poses;
   options.kitti_elevation_correction_deg = arguments.kitti_elevation_correction_deg;
+  options.oxts_positions = ParseOxtsPositions(arguments.kitti_oxts_positions);
   return LoadDrive(arguments.folder, options, ParseDriveFormat(arguments.format));
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "calib/io/drive.h"
+#include "calib/io/drive_load_options.h"
 
 namespace roadcalib::app {
 
@@ -16,14 +17,16 @@ struct DriveArguments {
   std::string lidar_azimuth;  // "MIN:MAX", empty for no crop
   std::string poses;          // KITTI odometry poses file
   double kitti_elevation_correction_deg = 0.0;
+  std::string kitti_oxts_positions = OxtsPositionsName(DriveLoadOptions{}.oxts_positions);
 };
 
-// Adds DRIVE and --format, --camera, --frames, --lidar-azimuth, --poses and
-// --kitti-elevation-correction to `command`.
+// Adds DRIVE and --format, --camera, --frames, --lidar-azimuth, --poses,
+// --kitti-elevation-correction and --kitti-oxts-positions to `command`.
 void AddDriveArguments(CLI::App* command, DriveArguments* arguments);
 
-// Adds --kitti-elevation-correction alone (for commands that name the drive another way).
-void AddElevationCorrectionArgument(CLI::App* command, double* degrees);
+// Adds --kitti-elevation-correction and --kitti-oxts-positions alone (for commands that name the
+// drive another way).
+void AddKittiArguments(CLI::App* command, DriveArguments* arguments);
 
 // Loads the drive the arguments describe; throws InputError or std::invalid_argument.
 Drive LoadDriveFromArguments(const DriveArguments& arguments);

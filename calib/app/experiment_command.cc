@@ -200,7 +200,7 @@ void AddExperimentCommand(CLI::App* app) {
   command->add_option("--lidar-azimuth", arguments->drive.lidar_azimuth,
                       "keep LiDAR points with azimuth MIN:MAX degrees");
   command->add_option("--poses", arguments->drive.poses, "KITTI odometry: the poses file");
-  AddElevationCorrectionArgument(command, &arguments->drive.kitti_elevation_correction_deg);
+  AddKittiArguments(command, &arguments->drive);
   command->add_option("--config", arguments->config,
                       "YAML options on top of the size's, as for calibrate (costs, optimizer, images)");
   command->add_option(

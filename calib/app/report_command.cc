@@ -59,6 +59,7 @@ void RunReport(const ReportArguments& arguments) {
     loader.lidar_azimuth = file.record.loader.lidar_azimuth;
     loader.poses = file.record.loader.poses;
     loader.kitti_elevation_correction_deg = file.record.loader.kitti_elevation_correction_deg;
+    loader.kitti_oxts_positions = file.record.loader.kitti_oxts_positions;
     try {
       drive = LoadDriveFromArguments(loader);
     } catch (const std::exception& error) {

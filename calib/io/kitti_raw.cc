@@ -143,6 +143,42 @@ Eigen::Isometry3d OxtsPose(const std::filesystem::path& file, double mercator_sc
   return T;
 }
 
+// The OXTS's velocity in its own frame (vf, vl, vu: the 9th to 11th numbers), m/s.
+Eigen::Vector3d OxtsBodyVelocity(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  double skipped = 0.0;
+  for (int i = 0; i < 8; ++i) in >> skipped;
+  Eigen::Vector3d velocity;
+  if (!(in >> velocity.x() >> velocity.y() >> velocity.z()) || !velocity.allFinite()) {
+    throw InputError(file, "expected vf vl vu as the 9th to 11th numbers");
+  }
+  constexpr double kFastestCarMps = 100.0;
+  if (velocity.norm() > kFastestCarMps) {
+    throw InputError(file, "a velocity of " + std::to_string(velocity.norm()) +
+                               " m/s is not a car's");
+  }
+  return velocity;
+}
+
+// Positions by integrating the OXTS's body-frame velocity with its attitude (trapezoids), from
+// the first pose's position: over the seconds between an image and the sweeps that map its road
+// they agree with the attitude, which the GPS-blended positions do not (docs/real-roads.md).
+// `keep_height` keeps each pose's own height (the altitude) and integrates east and north only.
+void IntegrateBodyVelocity(const std::vector<double>& times,
+                           const std::vector<Eigen::Vector3d>& body_velocities, bool keep_height,
+                           std::vector<Eigen::Isometry3d>* poses) {
+  Eigen::Vector3d position = poses->front().translation();
+  for (std::size_t i = 1; i < poses->size(); ++i) {
+    const Eigen::Isometry3d& previous = (*poses)[i - 1];
+    Eigen::Isometry3d& pose = (*poses)[i];
+    const Eigen::Vector3d mean_velocity =
+        0.5 * (previous.linear() * body_velocities[i - 1] + pose.linear() * body_velocities[i]);
+    position += mean_velocity * (times[i] - times[i - 1]);
+    if (keep_height) position.z() = pose.translation().z();
+    pose.translation() = position;
+  }
+}
+
 }  // namespace
 
 bool ParseKittiTimestamp(const std::string& text, double* seconds) {
@@ -254,6 +290,7 @@ Drive LoadKittiRawDrive(const std::filesystem::path& drive_folder,
 
   std::vector<double> pose_times;
   std::vector<Eigen::Isometry3d> poses;
+  std::vector<Eigen::Vector3d> body_velocities;
   double mercator_scale = 0.0;
   Eigen::Isometry3d T_mercator_world = Eigen::Isometry3d::Identity();
   for (std::size_t i = 0; i < frame_times.size(); ++i) {
@@ -269,6 +306,9 @@ Drive LoadKittiRawDrive(const std::filesystem::path& drive_folder,
       }
       pose_times.push_back(TimeOf(oxts_times, i, oxts_times_file, oxts_file));
       poses.push_back(T_mercator_world.inverse() * OxtsPose(oxts_file, mercator_scale, nullptr));
+      if (options.oxts_positions != OxtsPositions::kGps) {
+        body_velocities.push_back(OxtsBodyVelocity(oxts_file));
+      }
     }
     const fs::path image = image_dir / "data" / (name + ".png");
     if (fs::exists(image)) {
@@ -285,6 +325,10 @@ Drive LoadKittiRawDrive(const std::filesystem::path& drive_folder,
     }
   }
   drive.trajectory_file = drive_folder / "oxts" / "data";
+  if (options.oxts_positions != OxtsPositions::kGps) {
+    IntegrateBodyVelocity(pose_times, body_velocities,
+                          options.oxts_positions == OxtsPositions::kVelocityHorizontal, &poses);
+  }
   try {
     drive.trajectory = Trajectory(std::move(pose_times), std::move(poses));
     // The cameras, the scanner and the OXTS run on their own clocks: the first image and scan

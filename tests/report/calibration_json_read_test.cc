@@ -82,7 +82,7 @@ TEST(CalibrationJsonRead, TheReportsInputsSurviveTheRoundTrip) {
   record.drive_name = "sample";
   record.drive_source = "/data/sample";
   record.format = "native";
-  record.loader = {"kitti-raw", 2, "5:50", "90:270", "", 0.205};
+  record.loader = {"kitti-raw", 2, "5:50", "90:270", "", 0.205, "velocity"};
   record.ground_truth_T_cam_vehicle = result.T_cam_vehicle;
   record.T_vehicle_lidar = {{"top", FromXyzRpy(Vector6d::Constant(0.2))}};
   CalibrationOptions options;
@@ -156,6 +156,7 @@ TEST(CalibrationJsonRead, TheReportsInputsSurviveTheRoundTrip) {
   EXPECT_EQ(back.record.loader.frames, "5:50");
   EXPECT_EQ(back.record.loader.lidar_azimuth, "90:270");
   EXPECT_DOUBLE_EQ(back.record.loader.kitti_elevation_correction_deg, 0.205);
+  EXPECT_EQ(back.record.loader.kitti_oxts_positions, "velocity");
   ASSERT_TRUE(back.record.ground_truth_T_cam_vehicle);
   ASSERT_EQ(back.record.T_vehicle_lidar.size(), 1u);
   EXPECT_EQ(back.options.sweep.steps_per_side, 3);

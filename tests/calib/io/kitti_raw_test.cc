@@ -130,6 +130,69 @@ TEST(KittiRaw, ParsesTimestampsAsUtcSeconds) {
 
 // The scanner triggers the cameras as it faces forward: an image was taken at its scan's stamp,
 // not at image_00's, which comes about 17 ms later (docs/frames.md).
+// The direction of travel between two poses, in the first one's frame: (heading, pitch), degrees.
+std::pair<double, double> TravelDirectionDeg(const Trajectory& trajectory, std::size_t from,
+                                             std::size_t to) {
+  const Eigen::Vector3d step =
+      (trajectory.poses()[from].inverse() * trajectory.poses()[to]).translation();
+  return {kRadToDeg * std::atan2(step.y(), step.x()),
+          kRadToDeg * std::atan2(step.z(), std::hypot(step.x(), step.y()))};
+}
+
+Drive Drive0013WithPositions(OxtsPositions positions) {
+  DriveLoadOptions options;
+  options.oxts_positions = positions;
+  return LoadKittiRawDrive(test::KittiRawDrive("0013"), options);
+}
+
+TEST(KittiRaw, PositionsFromTheOxtsVelocityKeepToItsAttitudeOverSeconds) {
+  // Drive 0013's OXTS has no RTK fix: its GPS-blended positions run up to about 2 degrees
+  // across its own heading over 0.4 s; the body velocity integrated with the attitude runs
+  // as its own vl / vf say, within about 1.3 degrees.
+  const Drive gps = Drive0013WithPositions(OxtsPositions::kGps);
+  const Drive velocity = Drive0013WithPositions(OxtsPositions::kVelocity);
+  ASSERT_EQ(gps.trajectory.size(), velocity.trajectory.size());
+  const std::size_t last = gps.trajectory.size() - 1;
+  const double gps_length = gps.trajectory.PathLengthM(gps.trajectory.StartTime(), gps.trajectory.EndTime());
+  const double velocity_length =
+      velocity.trajectory.PathLengthM(velocity.trajectory.StartTime(), velocity.trajectory.EndTime());
+  EXPECT_NEAR(velocity_length / gps_length, 1.0, 0.01);
+  double gps_worst_heading = 0.0, velocity_worst_heading = 0.0;
+  for (std::size_t i = 0; i + 4 <= last; i += 4) {
+    EXPECT_TRUE(gps.trajectory.poses()[i].linear().isApprox(velocity.trajectory.poses()[i].linear()));
+    gps_worst_heading = std::max(gps_worst_heading, std::abs(TravelDirectionDeg(gps.trajectory, i, i + 4).first));
+    const auto [heading, pitch] = TravelDirectionDeg(velocity.trajectory, i, i + 4);
+    velocity_worst_heading = std::max(velocity_worst_heading, std::abs(heading));
+    EXPECT_LT(std::abs(pitch), 1.0) << "from pose " << i;
+  }
+  EXPECT_GT(gps_worst_heading, 2.0);
+  EXPECT_LT(velocity_worst_heading, 1.5);  // the OXTS's own vl / vf
+}
+
+TEST(KittiRaw, HorizontalPositionsFromTheVelocityKeepTheAltitude) {
+  const Drive gps = Drive0013WithPositions(OxtsPositions::kGps);
+  const Drive horizontal = Drive0013WithPositions(OxtsPositions::kVelocityHorizontal);
+  const Drive velocity = Drive0013WithPositions(OxtsPositions::kVelocity);
+  double height_gap = 0.0;
+  for (std::size_t i = 0; i < gps.trajectory.size(); ++i) {
+    const Eigen::Vector3d gps_position = gps.trajectory.poses()[i].translation();
+    const Eigen::Vector3d horizontal_position = horizontal.trajectory.poses()[i].translation();
+    const Eigen::Vector3d velocity_position = velocity.trajectory.poses()[i].translation();
+    EXPECT_DOUBLE_EQ(horizontal_position.z(), gps_position.z());
+    EXPECT_NEAR((horizontal_position - velocity_position).head<2>().norm(), 0.0, 1e-9);
+    height_gap = std::max(height_gap, std::abs(velocity_position.z() - gps_position.z()));
+  }
+  EXPECT_GT(height_gap, 0.1);  // the velocity's height has drifted from the altitude
+}
+
+TEST(KittiRaw, OxtsPositionsAreNamedAsTheCommandLineNamesThem) {
+  for (OxtsPositions positions :
+       {OxtsPositions::kGps, OxtsPositions::kVelocity, OxtsPositions::kVelocityHorizontal}) {
+    EXPECT_EQ(ParseOxtsPositions(OxtsPositionsName(positions)), positions);
+  }
+  EXPECT_THROW(ParseOxtsPositions("lidar"), std::invalid_argument);
+}
+
 TEST(KittiRaw, ImagesTakeTheStampOfTheScanThatTriggeredThem) {
   for (const char* number : {"0002", "0009", "0013"}) {
     const auto folder = test::KittiRawDrive(number);
