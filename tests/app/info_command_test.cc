@@ -23,7 +23,8 @@ TEST(InfoCommand, Drive0002PrintsFramesPathAndGroundTruth) {
   ASSERT_EQ(result.exit_code, 0) << result.output;
   ExpectContains(result, "format         kitti-raw");
   ExpectContains(result, "10 stereo frames (numbers 0 to 9), 10 scans");
-  ExpectContains(result, "path length    8.02");  // between the first and last image's exposure
+  // between the first and last image's exposure, the OXTS velocity integrated (8.02 from its GPS)
+  ExpectContains(result, "path length    8.01");
   ExpectContains(result, "baseline 0.5372 m");
   ExpectContains(result, "1242x375 px");
   // T_cam_lidar = R_rect_00 * [R|T]_velo_to_cam, first row.
