@@ -54,6 +54,23 @@ calibrate "$d13" --lidar-azimuth 90:270 --no-checks --init-perturb 0,0 --kitti-e
     --config "$out/pitch_registration.yaml" --out "$out/0013_from_truth_elevation_pitch_registration"
 calibrate "$d09" --lidar-azimuth 90:270 --no-checks --init-perturb 0,0 --out "$out/0009_from_truth"
 calibrate "$d02" --no-checks --init-perturb 0,0 --config "$out/short_drive.yaml" --out "$out/0002_from_truth"
+# The trajectory's positions as the devkit reads them (the GPS-blended latitude, longitude and
+# altitude), and all three from the OXTS's velocity, against the default (east and north from the
+# velocity, the height from the altitude).
+calibrate "$d13" --lidar-azimuth 90:270 --no-checks --init-perturb 0,0 --kitti-oxts-positions gps \
+    --out "$out/0013_from_truth_gps"
+calibrate "$d09" --lidar-azimuth 90:270 --no-checks --init-perturb 0,0 --kitti-oxts-positions gps \
+    --out "$out/0009_from_truth_gps"
+calibrate "$d02" --no-checks --init-perturb 0,0 --config "$out/short_drive.yaml" --kitti-oxts-positions gps \
+    --out "$out/0002_from_truth_gps"
+calibrate "$d13" --lidar-azimuth 90:270 --no-checks --init-perturb 0,0 --kitti-oxts-positions velocity \
+    --out "$out/0013_from_truth_velocity"
+calibrate "$d09" --lidar-azimuth 90:270 --no-checks --init-perturb 0,0 --kitti-oxts-positions velocity \
+    --out "$out/0009_from_truth_velocity"
+calibrate "$d13" --lidar-azimuth 90:270 --no-checks --init-perturb 0,0 --kitti-oxts-positions velocity \
+    --kitti-elevation-correction 0.205 --out "$out/0013_from_truth_velocity_elevation"
+calibrate "$d02" --no-checks --init-perturb 0,0 --config "$out/short_drive.yaml" --kitti-oxts-positions velocity \
+    --out "$out/0002_from_truth_velocity"
 calibrate "$d02" --no-checks --init-perturb 0,0 --config "$out/short_drive.yaml" --kitti-elevation-correction 0.205 \
     --out "$out/0002_from_truth_elevation"
 run "$bin" experiment sensitivity --drive "$d13" --lidar-azimuth 90:270 --size full \

@@ -67,21 +67,57 @@ def calibration_row(out, name):
         "deg": error["rotation_deg"],
         "axes": [axes[a + ("_m" if UNITS[a] == "m" else "_deg")] for a in AXES],
         "seconds": seconds,
+        # calibration.json files written before the option existed were made with the GPS's
+        "positions": j.get("drive", {}).get("loader", {}).get("kitti_oxts_positions", "gps"),
         "registration": j.get("map", {}).get("scan_registration"),
         "levelling": j.get("map", {}).get("road_levelling"),
     }
 
 
 def calibration_table(rows):
-    lines = ["| run | status | verdict | start (m, deg) | error (m, deg) | x | y | z (m) | roll | pitch | yaw (deg) | time (s) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| run | positions | status | verdict | start (m, deg) | error (m, deg) | x | y | z (m) | roll | pitch | yaw (deg) | time (s) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         a = r["axes"]
         lines.append(
-            f"| {r['name']} | {r['status']} | {r['verdict']} | {r['initial_m']:.3f}, {r['initial_deg']:.2f} "
+            f"| {r['name']} | {r['positions']} | {r['status']} | {r['verdict']} | {r['initial_m']:.3f}, {r['initial_deg']:.2f} "
             f"| {r['m']:.3f}, {r['deg']:.2f} | {a[0]:+.3f} | {a[1]:+.3f} | {a[2]:+.3f} "
             f"| {a[3]:+.2f} | {a[4]:+.2f} | {a[5]:+.2f} | {r['seconds']:.0f} |")
     return "\n".join(lines)
+
+
+def positions_section(out):
+    """Each drive from KITTI's calibration with the OXTS's GPS positions against the default."""
+    pairs = [(calibration_row(out, f"{d}_from_truth_gps"), calibration_row(out, f"{d}_from_truth"),
+              calibration_row(out, f"{d}_from_truth_velocity")) for d in ("0013", "0009", "0002")]
+    pairs = [pair for pair in pairs if pair[0] and pair[1]]
+    if not pairs:
+        return
+    p = print
+    p("### Where the trajectory's positions come from")
+    p()
+    p("KITTI raw drives with the trajectory's east and north from the OXTS's body velocity "
+      "integrated with its attitude and its height from the altitude (`--kitti-oxts-positions "
+      "velocity-horizontal`, the default), and with the GPS-blended latitude, longitude and altitude "
+      "(`gps`, the devkit's way), and all three from the velocity (`velocity`; on 0013 also with "
+      "the scanner's elevations raised by 0.205 deg, `_elevation`). The levelling's spread is the road's height difference between "
+      "scans nine sweeps apart, before and after the levelling (median over their cells): a "
+      "measure of the map's own consistency that needs no ground truth.")
+    p()
+    rows = [r for pair in pairs for r in pair if r]
+    corrected = calibration_row(out, "0013_from_truth_velocity_elevation")
+    if corrected:
+        rows.append(corrected)
+    p(calibration_table(rows))
+    p()
+    p("| run | positions | levelling's spread before -> after (m) | levelling applied |")
+    p("|---|---|---|---|")
+    for r in rows:
+        lev = r["levelling"] or {}
+        if "spread_before_m" in lev:
+            p(f"| {r['name']} | {r['positions']} | {lev['spread_before_m']:.4f} -> "
+              f"{lev['spread_after_m']:.4f} | {lev.get('applied', False)} |")
+    p()
 
 
 def scan_on_map(folder):
@@ -301,6 +337,7 @@ def main():
         p()
         p(calibration_table(rows))
         p()
+    positions_section(out)
     checked = checks_section(out, "0013_from_truth_checked")
     if checked:
         p("### The verdict's checks on drive 0013, started at KITTI's calibration")
