@@ -53,6 +53,8 @@ calibrate "$d13" --lidar-azimuth 90:270 --no-checks --init-perturb 0,0 --kitti-e
 calibrate "$d13" --lidar-azimuth 90:270 --no-checks --init-perturb 0,0 --kitti-elevation-correction 0.205 \
     --config "$out/pitch_registration.yaml" --out "$out/0013_from_truth_elevation_pitch_registration"
 calibrate "$d09" --lidar-azimuth 90:270 --no-checks --init-perturb 0,0 --out "$out/0009_from_truth"
+calibrate "$d09" --lidar-azimuth 90:270 --no-checks --init-perturb 0,0 --kitti-elevation-correction 0.205 \
+    --config "$out/pitch_registration.yaml" --out "$out/0009_from_truth_elevation_pitch_registration"
 calibrate "$d02" --no-checks --init-perturb 0,0 --config "$out/short_drive.yaml" --out "$out/0002_from_truth"
 # The trajectory's positions as the devkit reads them (the GPS-blended latitude, longitude and
 # altitude), and all three from the OXTS's velocity, against the default (east and north from the

@@ -42,7 +42,8 @@ def checks_section(out, name):
     lines.append(f"Verdict: **{verdict_of(j)}**; against KITTI's calibration (not part of the verdict) "
                  f"{error.get('translation_m', float('nan')):.3f} m and "
                  f"{error.get('rotation_deg', float('nan')):.2f} deg; the calibration with its checks took "
-                 f"{j.get('timings_s', {}).get('total', 0.0):.0f} s.")
+                 f"{j.get('timings_s', {}).get('total', 0.0):.0f} s; the trajectory's positions: "
+                 f"{j.get('drive', {}).get('loader', {}).get('kitti_oxts_positions', 'gps')}.")
     return lines
 
 
@@ -376,6 +377,7 @@ def main():
         p()
     variants = [calibration_row(out, n) for n in
                 ["0013_from_truth", "0013_from_truth_elevation", "0013_from_truth_elevation_pitch_registration",
+                 "0009_from_truth", "0009_from_truth_elevation_pitch_registration",
                  "0002_from_truth", "0002_from_truth_elevation"]]
     variants = [r for r in variants if r]
     if any(r["name"].endswith("_elevation") for r in variants):
@@ -383,13 +385,14 @@ def main():
         p()
         p("As published; with every point's elevation raised by 0.205 deg "
           "(`--kitti-elevation-correction 0.205`, the HDL-64E's error the LiDAR-odometry literature "
-          "finds); and, on 0013, so corrected with the scans registered to each other, the pitch of "
+          "finds); and, on 0013 and 0009, so corrected with the scans registered to each other, the pitch of "
           "the correction applied and not its heading (`map: {register_scans: true, "
           "register_scans_heading: false}`).")
         p()
         p(calibration_table(variants))
         p()
-        rows = rows + [r for r in variants if r["name"] not in ("0013_from_truth", "0002_from_truth")]
+        rows = rows + [r for r in variants
+                       if r["name"] not in ("0013_from_truth", "0009_from_truth", "0002_from_truth")]
     registrations = [(r["name"], r["registration"]) for r in rows + seed_rows if r["registration"]]
     for name, reg in registrations[:1]:
         p("### Scan registration")
