@@ -478,9 +478,11 @@ nlohmann::json CalibrationToJson(const CalibrationResult& result, const Calibrat
   json["roadcalib_version"] = record.version;
   json["status"] = ToString(result.status);
   json["message"] = result.message;
-  // The verdict the report shows at its top (calib/verdict.h), with its default thresholds; it
-  // never reads the ground truth ("error" below is reported beside it).
-  json["verdict"] = VerdictJson(JudgeCalibration(result));
+  // The verdict the report shows at its top (calib/verdict.h), with its default thresholds and
+  // the calibration's significant rise; it never reads the ground truth ("error" below is
+  // reported beside it).
+  json["verdict"] = VerdictJson(JudgeCalibration(
+      result, record.options ? VerdictOptionsFor(*record.options) : VerdictOptions{}));
   json["self_checks"] = SelfChecksJson(result.checks);
   json["drive"] = {{"name", record.drive_name},
                    {"source", record.drive_source.string()},

@@ -3,7 +3,6 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <chrono>
 #include <memory>
 #include <stdexcept>
 #include <utility>
@@ -12,18 +11,10 @@
 #include "calib/map/odometry_refinement.h"
 #include "calib/map/road_points.h"
 #include "calib/stereo/stereo_points.h"
+#include "render/common/elapsed.h"
 #include "render/visibility.h"
 
 namespace roadcalib {
-namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double Seconds(Clock::time_point since) {
-  return std::chrono::duration<double>(Clock::now() - since).count();
-}
-
-}  // namespace
 
 CalibrationProblem::CalibrationProblem(const Drive& drive, const CalibrationOptions& options,
                                        const ProgressCallback& progress)
@@ -66,7 +57,7 @@ CalibrationProblem::CalibrationProblem(const CalibrationProblem& whole,
 void CalibrationProblem::Prepare(const Drive& drive, const CalibrationOptions& options,
                                  const ProgressCallback& progress) {
   // 1. Informative images (paper IV-A), among those with road mapped ahead of them.
-  auto start = Clock::now();
+  auto start = SteadyClock::now();
   Drive candidates = drive;
   const double ahead = std::min(options.min_path_ahead_m, options.map.window_ahead_m);
   // The map ends with the last scan (KITTI's OXTS may run on well past it).
@@ -86,14 +77,14 @@ void CalibrationProblem::Prepare(const Drive& drive, const CalibrationOptions& o
     return;
   }
   selection_ = SelectImages(candidates, options.selection, progress);
-  timings_.push_back({"image selection", Seconds(start)});
+  timings_.push_back({"image selection", SecondsSince(start)});
   if (!selection_.IsUsable()) {
     failure_ = "no usable image: " + (selection_.message.empty()
                                           ? std::string("no road or vanishing point found")
                                           : selection_.message);
     return;
   }
-  start = Clock::now();
+  start = SteadyClock::now();
   std::vector<double> times;
   for (std::size_t k : selection_.selected) {
     const ImageAnalysis& chosen = selection_.images[k];
@@ -120,10 +111,10 @@ void CalibrationProblem::Prepare(const Drive& drive, const CalibrationOptions& o
     frames_.push_back(frame->frame_index);
     ReportProgress(progress, "preparing images", images_.size(), selection_.selected.size());
   }
-  timings_.push_back({"image preparation", Seconds(start)});
+  timings_.push_back({"image preparation", SecondsSince(start)});
 
   // 2. The local map and its road (paper III-B, IV-B).
-  start = Clock::now();
+  start = SteadyClock::now();
   const LocalMap map = BuildLocalMap(drive, times, options.map, progress);
   map_points_ = map.points.size();
   if (options.costs.use_geometry) {
@@ -132,13 +123,13 @@ void CalibrationProblem::Prepare(const Drive& drive, const CalibrationOptions& o
     ReportProgress(progress, "indexing the map's surface", 1, 1);
   }
   marking_relief_m_per_intensity_ = map.surface.relief_m_per_intensity;
-  timings_.push_back({"local map", Seconds(start)});
-  start = Clock::now();
+  timings_.push_back({"local map", SecondsSince(start)});
+  start = SteadyClock::now();
   ReportProgress(progress, "finding road points", 0, 1);
   RoadPoints road = ExtractRoadPoints(map.points, drive.trajectory, drive.trajectory.StartTime(),
                                       drive.trajectory.EndTime(), options.road);
   ReportProgress(progress, "finding road points", 1, 1);
-  timings_.push_back({"road points", Seconds(start)});
+  timings_.push_back({"road points", SecondsSince(start)});
   if (road.empty()) {
     failure_ = "no road in the local map: " + road.message;
     return;

@@ -1,7 +1,6 @@
 #include "calib/calibrator.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -12,17 +11,13 @@
 
 #include "calib/optim/extrinsic_perturbation.h"
 #include "calib/optim/parabola_fit.h"
+#include "render/common/elapsed.h"
 
 namespace roadcalib {
 namespace {
 
-using Clock = std::chrono::steady_clock;
 // Takes one evaluation of a stage outside the minimiser's (the probe, the fit) into the trace.
 using SampleRecord = std::function<void(const Vector6d&, const CostBreakdown&)>;
-
-double Seconds(Clock::time_point since) {
-  return std::chrono::duration<double>(Clock::now() - since).count();
-}
 
 CalibrationResult Failed(CalibrationResult result, const std::string& message) {
   result.status = CalibrationResult::Status::kFailed;
@@ -327,7 +322,7 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
   if (!problem.usable()) return Failed(result, problem.failure());
 
   // 3. Coarse to fine (eq. 11-12).
-  auto start = Clock::now();
+  auto start = SteadyClock::now();
   Vector6d delta = Vector6d::Zero();
   int evaluations = 0;
   MinimizerResult last;
@@ -454,14 +449,14 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
                    "restarted from a lower cost along the road");
     }
   }
-  result.timings.push_back({"optimisation", Seconds(start)});
+  result.timings.push_back({"optimisation", SecondsSince(start)});
 
   // 4. Cost curves around the optimum and the width of the basin per axis. A sample lower than
   // the optimum means Nelder-Mead stopped in a side basin (a weak axis, such as x on a road with
   // few transverse markings); the final level then starts again from the lowest sample, and the
   // lower of the two optima is kept and swept again.
   if (options.sweep.enabled) {
-    start = Clock::now();
+    start = SteadyClock::now();
     Vector6d lowest;
     for (int round = 0;; ++round) {
       const double centre =
@@ -494,7 +489,7 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
         SweepCosts(problem, initial_T_cam_vehicle, delta, options, callbacks, &result, &lowest);
       }
     }
-    result.timings.push_back({"cost curves", Seconds(start)});
+    result.timings.push_back({"cost curves", SecondsSince(start)});
   }
   result.evaluations = evaluations;
   result.termination = last.termination;

@@ -1,7 +1,6 @@
 #include "calib/self_checks.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <numeric>
 #include <string>
@@ -9,15 +8,10 @@
 
 #include "calib/optim/extrinsic_perturbation.h"
 #include "render/common/angles.h"
+#include "render/common/elapsed.h"
 
 namespace roadcalib {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double SecondsSince(Clock::time_point since) {
-  return std::chrono::duration<double>(Clock::now() - since).count();
-}
 
 double StageSeconds(const CalibrationResult& result, const std::string& stage) {
   double seconds = 0.0;
@@ -62,7 +56,7 @@ std::string NotInBudget(double needed_s, double budget_s) {
 }
 
 // Whether a check that needs about needed_s more fits the time budget; says why not when not.
-bool FitsBudget(double needed_s, const SelfCheckOptions& options, Clock::time_point began,
+bool FitsBudget(double needed_s, const SelfCheckOptions& options, SteadyClock::time_point began,
                 std::string* not_run) {
   const double overrun = SecondsSince(began) + needed_s - options.time_budget_s;
   if (overrun <= 0.0) return true;
@@ -100,7 +94,7 @@ std::string NotConvergedMessage(const std::string& what, const CalibrationResult
 // The repeatability check's other starts; returns the index of the kept one in check->starts.
 std::size_t RunStarts(const CalibrationProblem& problem, const Eigen::Isometry3d& initial,
                       const CalibrationOptions& options, const CalibrationCallbacks& callbacks,
-                      Clock::time_point began, std::vector<CalibrationResult>* results,
+                      SteadyClock::time_point began, std::vector<CalibrationResult>* results,
                       RepeatabilityCheck* check) {
   const SelfCheckOptions& checks = options.checks;
   const double per_start_s =
@@ -174,7 +168,7 @@ std::string FramesText(const CalibrationProblem& problem, const std::vector<std:
 
 void RunSplit(const CalibrationProblem& problem, const Eigen::Isometry3d& initial,
               const CalibrationOptions& options, const CalibrationCallbacks& callbacks,
-              Clock::time_point began, double full_search_s, ConsistencyCheck* check) {
+              SteadyClock::time_point began, double full_search_s, ConsistencyCheck* check) {
   const auto [first, second] = AlternateHalves(problem);
   if (second.size() < 2) {
     check->not_run = "it needs at least 4 images, the calibration has " +
@@ -185,7 +179,7 @@ void RunSplit(const CalibrationProblem& problem, const Eigen::Isometry3d& initia
   const double needed_s = full_search_s * static_cast<double>(problem.images().size() + 1) /
                           static_cast<double>(problem.images().size());
   if (!FitsBudget(needed_s, options.checks, began, &check->not_run)) return;
-  const auto start = Clock::now();
+  const auto start = SteadyClock::now();
   CalibrationOptions quiet = options;
   quiet.sweep.enabled = false;  // the difference is the measurement, not the halves' curves
   check->first = FramesText(problem, first);
@@ -208,10 +202,10 @@ void RunSplit(const CalibrationProblem& problem, const Eigen::Isometry3d& initia
 
 void RunStereo(const Drive& drive, const Drive& partner, const Eigen::Isometry3d& initial,
                const CalibrationResult& kept, const CalibrationOptions& options,
-               const CalibrationCallbacks& callbacks, Clock::time_point began, double full_s,
+               const CalibrationCallbacks& callbacks, SteadyClock::time_point began, double full_s,
                ConsistencyCheck* check) {
   if (!FitsBudget(full_s, options.checks, began, &check->not_run)) return;
-  const auto start = Clock::now();
+  const auto start = SteadyClock::now();
   CalibrationOptions quiet = options;
   quiet.sweep.enabled = false;
   check->first = drive.camera_name;
@@ -242,7 +236,7 @@ CalibrationResult CalibrateWithChecks(const Drive& drive, const Drive* partner,
                                       const Eigen::Isometry3d& initial_T_cam_vehicle,
                                       const CalibrationOptions& options,
                                       const CalibrationCallbacks& callbacks) {
-  const auto began = Clock::now();
+  const auto began = SteadyClock::now();
   const CalibrationProblem problem(drive, options, callbacks.progress);
   std::vector<CalibrationResult> results;
   results.push_back(Calibrate(problem, initial_T_cam_vehicle, options, callbacks));
@@ -255,9 +249,9 @@ CalibrationResult CalibrateWithChecks(const Drive& drive, const Drive* partner,
   }
   const double full_s = TotalSeconds(results.front());
   const double search_s = StageSeconds(results.front(), "optimisation");
-  const auto checks_began = Clock::now();
+  const auto checks_began = SteadyClock::now();
 
-  auto step = Clock::now();
+  auto step = SteadyClock::now();
   checks.repeatability.starts.push_back(StartOutcome{});  // the initial guess itself
   const std::size_t kept = RunStarts(problem, initial_T_cam_vehicle, options, callbacks, began,
                                      &results, &checks.repeatability);

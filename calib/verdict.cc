@@ -332,9 +332,16 @@ const VerdictCheck* Verdict::Find(const std::string& name) const {
   return nullptr;
 }
 
+VerdictOptions VerdictOptionsFor(const CalibrationOptions& options) {
+  VerdictOptions verdict;
+  verdict.significant_rise = options.sweep.rise;
+  return verdict;
+}
+
 Verdict JudgeCalibration(const CalibrationResult& result, const VerdictOptions& options) {
   Verdict verdict;
-  const SweepOptions sweep;  // the significant rise the uncertainty is defined by
+  SweepOptions sweep;  // the significant rise the uncertainty is defined by
+  sweep.rise = options.significant_rise;
   verdict.checks.push_back(SearchCheck(result));
   verdict.checks.push_back(MarkingsCheck(result));
   if (result.sweeps.empty()) {

@@ -51,13 +51,19 @@ struct VerdictOptions {
   // Split: each half has half the images.
   double max_split_mismatch_m = 0.05;
   double max_split_mismatch_deg = 0.25;
+  // The rise of f_sum the calibration's cost curves and uncertainty were measured with
+  // (CalibrationOptions::sweep.rise); the observability and uncertainty checks word it.
+  double significant_rise = SweepOptions{}.rise;
   bool Check() const {
-    return max_uncertainty_m > 0 && max_uncertainty_deg > 0 && max_term_drop > 0 &&
+    return significant_rise > 0 && max_uncertainty_m > 0 && max_uncertainty_deg > 0 && max_term_drop > 0 &&
            max_optimum_drop > 0 && max_start_spread_m > 0 && max_start_spread_deg > 0 &&
            max_stereo_mismatch_m > 0 && max_stereo_mismatch_deg > 0 &&
            max_split_mismatch_m > 0 && max_split_mismatch_deg > 0;
   }
 };
+
+// The default thresholds with the calibration's own significant rise.
+VerdictOptions VerdictOptionsFor(const CalibrationOptions& options);
 
 // One check of the verdict.
 struct VerdictCheck {

@@ -1,7 +1,6 @@
 #include "report/calibration_report.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <optional>
@@ -10,6 +9,7 @@
 
 #include "calib/io/input_error.h"
 #include "render/common/angles.h"
+#include "render/common/elapsed.h"
 #include "render/geometry/rigid_transform.h"
 #include "report/html.h"
 #include "report/result_plots.h"
@@ -444,7 +444,7 @@ CalibrationReportSummary WriteReport(const Drive* drive, const CalibrationResult
                                      const CalibrationReportOptions& report_options, OutputFolder& out,
                                      const std::string& why_no_drive, const ProgressCallback& progress) {
   if (!report_options.Check()) throw std::invalid_argument("WriteCalibrationReport: invalid options");
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = SteadyClock::now();
   const CalibrationOptions options =
       report_options.calibration ? *report_options.calibration
                                  : (record.options ? *record.options : CalibrationOptions{});
@@ -454,7 +454,9 @@ CalibrationReportSummary WriteReport(const Drive* drive, const CalibrationResult
   fs::create_directories(staging);
 
   CalibrationReportSummary summary;
-  summary.verdict = JudgeCalibration(result, report_options.verdict);
+  VerdictOptions verdict_options = report_options.verdict;
+  verdict_options.significant_rise = options.sweep.rise;
+  summary.verdict = JudgeCalibration(result, verdict_options);
   // The charts from the result alone.
   ReportProgress(progress, "drawing the report's charts", 0, 3);
   WriteUtilityPlot(result.selection, staging / kUtilityPlot);
@@ -533,7 +535,7 @@ CalibrationReportSummary WriteReport(const Drive* drive, const CalibrationResult
                   "image: the estimate in orange, the initial guess in grey.",
               absent_note);
 
-  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  summary.seconds = SecondsSince(start);
   WriteProvenance(result, record, options, report_options.verdict, summary.seconds, drive_note, html);
   html << "</body>\n</html>\n";
 

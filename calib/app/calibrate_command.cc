@@ -252,7 +252,8 @@ int RunCalibrate(const CalibrateArguments& arguments) {
                "replaced by a run that did not\n",
                (out.dir() / kCalibrationName).string());
   }
-  const Verdict verdict = report ? report->verdict : JudgeCalibration(result);
+  const Verdict verdict =
+      report ? report->verdict : JudgeCalibration(result, VerdictOptionsFor(options));
   PrintVerdict(verdict);
   if (report) fmt::print("report         {} ({:.1f} s)\n", report->html.string(), report->seconds);
   return result.IsUsable() ? 0 : 3;

@@ -6,10 +6,10 @@
 #include <fmt/core.h>
 
 #include <algorithm>
-#include <chrono>
 
 #include "experiments/workbench/experiments.h"
 #include "experiments/workbench/run_table.h"
+#include "render/common/elapsed.h"
 
 namespace roadcalib::experiments {
 namespace {
@@ -30,7 +30,7 @@ double Median(std::vector<double> values) {
 }  // namespace
 
 ExperimentOutput RunAccuracy(const ExperimentInput& input) {
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = SteadyClock::now();
   const int runs = input.size == ExperimentSize::kQuick ? 2 : 20;
   const CalibrationOptions options = BaseOptions(input);
   const CalibrationProblem problem(*input.drive, options, input.progress);
@@ -110,7 +110,7 @@ ExperimentOutput RunAccuracy(const ExperimentInput& input) {
       worst_m * 100.0, worst_rad * kRadToDeg, median_m * 100.0, median_rad * kRadToDeg,
       met ? "met" : "not met"));
   output.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      SecondsSince(start);
   return output;
 }
 

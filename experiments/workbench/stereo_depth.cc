@@ -10,7 +10,6 @@
 #include <algorithm>
 #include <array>
 #include <utility>
-#include <chrono>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -22,6 +21,7 @@
 #include "experiments/workbench/experiments.h"
 #include "experiments/workbench/output.h"
 #include "experiments/workbench/workbench.h"
+#include "render/common/elapsed.h"
 #include "report/plots/line_plot.h"
 
 namespace roadcalib::experiments {
@@ -183,7 +183,7 @@ double Quantile(std::vector<double> values, double fraction) {
 }  // namespace
 
 ExperimentOutput RunStereoDepth(const ExperimentInput& input) {
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = SteadyClock::now();
   const Drive& drive = *input.drive;
   if (!drive.ground_truth_T_cam_vehicle) {
     throw std::invalid_argument("stereo-depth: drive " + drive.name +
@@ -321,7 +321,7 @@ ExperimentOutput RunStereoDepth(const ExperimentInput& input) {
   page.Write(output.html);
   output.summary.push_back(fmt::format("{} points compared over {} frames", points, frames.size()));
   output.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      SecondsSince(start);
   return output;
 }
 

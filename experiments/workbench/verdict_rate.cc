@@ -7,7 +7,6 @@
 #include <fmt/core.h>
 
 #include <algorithm>
-#include <chrono>
 #include <functional>
 #include <optional>
 
@@ -19,6 +18,7 @@
 #include "experiments/workbench/experiments.h"
 #include "experiments/workbench/output.h"
 #include "experiments/workbench/workbench.h"
+#include "render/common/elapsed.h"
 #include "report/plots/line_plot.h"
 
 namespace roadcalib::experiments {
@@ -136,7 +136,7 @@ std::vector<std::string> VerdictVariants(const ExperimentInput&) {
 }
 
 ExperimentOutput RunVerdict(const ExperimentInput& input) {
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = SteadyClock::now();
   if (!input.drive->ground_truth_T_cam_vehicle) {
     throw InputError(input.drive->source, "verdict: the drive has no ground truth to judge against");
   }
@@ -161,13 +161,13 @@ ExperimentOutput RunVerdict(const ExperimentInput& input) {
     for (int i = 0; i < runs; ++i) {
       ReportProgress(input.progress, fmt::format("verdict, {}: run {} of {}", variant.name, i + 1, runs),
                      static_cast<std::size_t>(i), static_cast<std::size_t>(runs));
-      const auto run_start = std::chrono::steady_clock::now();
+      const auto run_start = SteadyClock::now();
       const CalibrationResult result =
           CalibrateWithChecks(drive, partner ? &*partner : nullptr,
                               PerturbExtrinsic(truth, offsets[i]), options, {input.progress, {}});
       const double seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
-      const Verdict verdict = JudgeCalibration(result);
+          SecondsSince(run_start);
+      const Verdict verdict = JudgeCalibration(result, VerdictOptionsFor(options));
       const ExtrinsicError error = ErrorAgainst(truth, result.T_cam_vehicle);
       const double deg = error.rotation_rad * kRadToDeg;
       const bool usable = verdict.level == Verdict::Level::kUsable;
@@ -231,7 +231,7 @@ ExperimentOutput RunVerdict(const ExperimentInput& input) {
                                          "usable",
                                          row[0], row[1], row[2], row[4], row[6], row[5]));
   }
-  output.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  output.seconds = SecondsSince(start);
   return output;
 }
 

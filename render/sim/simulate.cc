@@ -1,7 +1,6 @@
 #include "render/sim/simulate.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -9,6 +8,7 @@
 
 #include "calib/io/native_drive.h"
 #include "render/common/angles.h"
+#include "render/common/elapsed.h"
 #include "render/geometry/rigid_transform.h"
 #include "render/sim/lidar_model.h"
 #include "render/sim/sim_random.h"
@@ -104,7 +104,7 @@ Eigen::Isometry3d PerturbedGuess(const Eigen::Isometry3d& T_cam_vehicle, std::ui
 }
 
 SimulationResult Simulate(const SimulationOptions& options, const ProgressCallback& progress) {
-  const auto started = std::chrono::steady_clock::now();
+  const auto started = SteadyClock::now();
   if (const std::string problem = options.Problem(); !problem.empty()) {
     throw std::invalid_argument("simulation options: " + problem);
   }
@@ -222,7 +222,7 @@ SimulationResult Simulate(const SimulationOptions& options, const ProgressCallba
   result.T_cam_vehicle = T_cam_vehicle;
   result.initial_T_cam_vehicle = drive.initial_T_cam_vehicle;
   result.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      SecondsSince(started);
   return result;
 }
 

@@ -91,6 +91,18 @@ TEST(Verdict, FailedAndNotConvergedFailWithTheirReason) {
   EXPECT_TRUE(Mentions(verdict, "did not converge"));
 }
 
+TEST(Verdict, WordsTheUncertaintyWithTheCalibrationsOwnSignificantRise) {
+  CalibrationOptions options;
+  options.sweep.rise = 1.5;
+  const Verdict verdict = JudgeCalibration(Converged(), VerdictOptionsFor(options));
+  const VerdictCheck* uncertainty = verdict.Find("uncertainty");
+  ASSERT_NE(uncertainty, nullptr);
+  EXPECT_NE(uncertainty->detail.find("f_sum has risen by 1.5"), std::string::npos) << uncertainty->detail;
+  EXPECT_NE(verdict.Find("observability")->detail.find("significant rise (1.5)"), std::string::npos);
+  EXPECT_EQ(JudgeCalibration(Converged()).Find("uncertainty")->detail.find("risen by 1.5"),
+            std::string::npos);
+}
+
 TEST(Verdict, AFlatAxisFewMarkingsOrALargeUncertaintyAreDoubtfulAndNamed) {
   CalibrationResult flat = Converged();
   flat.uncertainty[0] = 0.3;  // the sweep's range: never rose
