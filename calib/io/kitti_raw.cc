@@ -167,6 +167,7 @@ Eigen::Vector3d OxtsBodyVelocity(const std::filesystem::path& file) {
 void IntegrateBodyVelocity(const std::vector<double>& times,
                            const std::vector<Eigen::Vector3d>& body_velocities, bool keep_height,
                            std::vector<Eigen::Isometry3d>* poses) {
+  if (poses->empty()) return;  // the trajectory's own check names the missing samples
   Eigen::Vector3d position = poses->front().translation();
   for (std::size_t i = 1; i < poses->size(); ++i) {
     const Eigen::Isometry3d& previous = (*poses)[i - 1];

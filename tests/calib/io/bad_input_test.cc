@@ -112,6 +112,18 @@ TEST(BadInput, PosesThatDoNotCoverAScan) {
   ExpectInputError([&] { Load(drive_dir); }, {"oxts", "do not cover", "0000000000"});
 }
 
+TEST(BadInput, NoOxtsSamplesAtAllIsAnErrorNotACrash) {
+  const auto drive_dir = test::MakeKittiRawCopy("bad_no_oxts", "0002", 3);
+  for (const auto& entry : fs::directory_iterator(drive_dir / "oxts/data")) fs::remove(entry.path());
+  EXPECT_THROW(Load(drive_dir), InputError);
+}
+
+TEST(BadInput, AnOxtsSampleWithoutItsVelocityIsNamed) {
+  const auto drive_dir = test::MakeKittiRawCopy("bad_oxts_velocity", "0002", 3);
+  WriteText(drive_dir / "oxts/data/0000000001.txt", "49.0 8.4 114.0 0.0 0.0 1.8 1.0 2.0\n");
+  ExpectInputError([&] { Load(drive_dir); }, {"0000000001.txt", "vf vl vu"});
+}
+
 TEST(BadInput, NativePosesThatDoNotCoverAScan) {
   const auto folder = test::MakeSyntheticNativeDrive("bad_native_cover", 3);
   // Keep the header and the first 20 poses (0.2 s): the last frame and its scans fall outside.
