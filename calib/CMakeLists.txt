@@ -14,6 +14,7 @@ roadcalib_add_library(roadcalib_calib SOURCES
   cost/plane_fitting_cost.cc
   cost/geometry_alignment_cost.cc
   io/drive.cc
+  io/drive_load_options.cc
   io/drive_summary.cc
   io/extrinsic_file.cc
   io/key_value_file.cc

@@ -126,29 +126,25 @@ Eigen::Isometry3d RigidFromKeys(const KeyValueFile& calib) {
   return T;
 }
 
-// One OXTS sample as a pose in the Mercator frame of the devkit (x east, y north, z up).
-Eigen::Isometry3d OxtsPose(const std::filesystem::path& file, double mercator_scale,
-                           double* latitude_deg) {
+// One OXTS sample: its first six numbers, and its body-frame velocity (vf, vl, vu: the 9th to
+// 11th numbers, m/s) when `with_velocity`.
+struct OxtsSample {
+  double latitude_deg = 0, longitude_deg = 0, altitude_m = 0, roll = 0, pitch = 0, yaw = 0;
+  Eigen::Vector3d body_velocity = Eigen::Vector3d::Zero();
+};
+
+OxtsSample ReadOxtsSample(const std::filesystem::path& file, bool with_velocity) {
   std::ifstream in(file);
   if (!in) throw InputError(file, "OXTS file is missing or unreadable");
-  double lat = 0, lon = 0, alt = 0, roll = 0, pitch = 0, yaw = 0;
-  if (!(in >> lat >> lon >> alt >> roll >> pitch >> yaw)) {
+  OxtsSample sample;
+  if (!(in >> sample.latitude_deg >> sample.longitude_deg >> sample.altitude_m >> sample.roll >>
+        sample.pitch >> sample.yaw)) {
     throw InputError(file, "expected lat lon alt roll pitch yaw as the first six numbers");
   }
-  if (latitude_deg) *latitude_deg = lat;
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation() << mercator_scale * lon * M_PI * kEarthRadiusM / 180.0,
-      mercator_scale * kEarthRadiusM * std::log(std::tan((90.0 + lat) * M_PI / 360.0)), alt;
-  T.linear() = RotationFromRpy(roll, pitch, yaw);
-  return T;
-}
-
-// The OXTS's velocity in its own frame (vf, vl, vu: the 9th to 11th numbers), m/s.
-Eigen::Vector3d OxtsBodyVelocity(const std::filesystem::path& file) {
-  std::ifstream in(file);
+  if (!with_velocity) return sample;
   double skipped = 0.0;
-  for (int i = 0; i < 8; ++i) in >> skipped;
-  Eigen::Vector3d velocity;
+  in >> skipped >> skipped;  // vn, ve
+  Eigen::Vector3d& velocity = sample.body_velocity;
   if (!(in >> velocity.x() >> velocity.y() >> velocity.z()) || !velocity.allFinite()) {
     throw InputError(file, "expected vf vl vu as the 9th to 11th numbers");
   }
@@ -157,7 +153,18 @@ Eigen::Vector3d OxtsBodyVelocity(const std::filesystem::path& file) {
     throw InputError(file, "a velocity of " + std::to_string(velocity.norm()) +
                                " m/s is not a car's");
   }
-  return velocity;
+  return sample;
+}
+
+// A sample as a pose in the Mercator frame of the devkit (x east, y north, z up).
+Eigen::Isometry3d MercatorPose(const OxtsSample& sample, double mercator_scale) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() << mercator_scale * sample.longitude_deg * M_PI * kEarthRadiusM / 180.0,
+      mercator_scale * kEarthRadiusM *
+          std::log(std::tan((90.0 + sample.latitude_deg) * M_PI / 360.0)),
+      sample.altitude_m;
+  T.linear() = RotationFromRpy(sample.roll, sample.pitch, sample.yaw);
+  return T;
 }
 
 // Positions by integrating the OXTS's body-frame velocity with its attitude (trapezoids), from
@@ -292,6 +299,7 @@ Drive LoadKittiRawDrive(const std::filesystem::path& drive_folder,
   std::vector<double> pose_times;
   std::vector<Eigen::Isometry3d> poses;
   std::vector<Eigen::Vector3d> body_velocities;
+  const bool with_velocity = options.oxts_positions != OxtsPositions::kGps;
   double mercator_scale = 0.0;
   Eigen::Isometry3d T_mercator_world = Eigen::Isometry3d::Identity();
   for (std::size_t i = 0; i < frame_times.size(); ++i) {
@@ -299,17 +307,14 @@ Drive LoadKittiRawDrive(const std::filesystem::path& drive_folder,
     const std::string name = KittiFrameName(number, kNameDigits);
     const fs::path oxts_file = drive_folder / "oxts" / "data" / (name + ".txt");
     if (fs::exists(oxts_file)) {
+      const OxtsSample sample = ReadOxtsSample(oxts_file, with_velocity);
       if (poses.empty()) {
-        double latitude_deg = 0.0;
-        OxtsPose(oxts_file, 1.0, &latitude_deg);
-        mercator_scale = std::cos(latitude_deg * M_PI / 180.0);
-        T_mercator_world = OxtsPose(oxts_file, mercator_scale, nullptr);
+        mercator_scale = std::cos(sample.latitude_deg * M_PI / 180.0);
+        T_mercator_world = MercatorPose(sample, mercator_scale);
       }
       pose_times.push_back(TimeOf(oxts_times, i, oxts_times_file, oxts_file));
-      poses.push_back(T_mercator_world.inverse() * OxtsPose(oxts_file, mercator_scale, nullptr));
-      if (options.oxts_positions != OxtsPositions::kGps) {
-        body_velocities.push_back(OxtsBodyVelocity(oxts_file));
-      }
+      poses.push_back(T_mercator_world.inverse() * MercatorPose(sample, mercator_scale));
+      if (with_velocity) body_velocities.push_back(sample.body_velocity);
     }
     const fs::path image = image_dir / "data" / (name + ".png");
     if (fs::exists(image)) {
@@ -326,7 +331,7 @@ Drive LoadKittiRawDrive(const std::filesystem::path& drive_folder,
     }
   }
   drive.trajectory_file = drive_folder / "oxts" / "data";
-  if (options.oxts_positions != OxtsPositions::kGps) {
+  if (with_velocity) {
     IntegrateBodyVelocity(pose_times, body_velocities,
                           options.oxts_positions == OxtsPositions::kVelocityHorizontal, &poses);
   }

@@ -19,24 +19,6 @@ std::optional<DriveFormat> ParseDriveFormat(const std::string& text) {
                               "' is not one of auto, native, kitti-raw, kitti-odometry");
 }
 
-OxtsPositions ParseOxtsPositions(const std::string& text) {
-  for (OxtsPositions positions :
-       {OxtsPositions::kGps, OxtsPositions::kVelocity, OxtsPositions::kVelocityHorizontal}) {
-    if (text == OxtsPositionsName(positions)) return positions;
-  }
-  throw std::invalid_argument("OXTS positions '" + text +
-                              "' is not one of gps, velocity, velocity-horizontal");
-}
-
-const char* OxtsPositionsName(OxtsPositions positions) {
-  switch (positions) {
-    case OxtsPositions::kVelocity: return "velocity";
-    case OxtsPositions::kVelocityHorizontal: return "velocity-horizontal";
-    case OxtsPositions::kGps: break;
-  }
-  return "gps";
-}
-
 DriveFormat DetectDriveFormat(const std::filesystem::path& folder) {
   if (!std::filesystem::is_directory(folder)) {
     throw InputError(folder, "drive folder does not exist");
