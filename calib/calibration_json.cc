@@ -160,6 +160,7 @@ nlohmann::json OptionsJson(const CalibrationOptions& o, const std::string& confi
   return {{"config_file", config_file},
           {"images", o.selection.choice.count},
           {"random_selection", o.selection.choice.random},
+          {"road_mask_fill_holes", o.selection.analysis.road.mask_fill_holes_fraction},
           {"min_spacing_s", o.selection.choice.min_spacing_s},
           {"min_spacing_m", o.selection.choice.min_spacing_m},
           {"costs",
@@ -201,6 +202,7 @@ nlohmann::json OptionsJson(const CalibrationOptions& o, const std::string& confi
             {"min_range_m", o.map.min_range_m},
             {"max_range_m", o.map.max_range_m},
             {"voxel_m", o.map.voxel_m},
+            {"disc_radius_factor", o.map.discs.radius_factor},
             {"keep_marking_relief", o.map.discs.keep_marking_relief},
             {"stretch_road_intensity", o.stretch_road_intensity},
             {"remove_moving_objects", o.map.free_space.enabled},
@@ -354,6 +356,8 @@ CalibrationOptions ReadOptions(const nlohmann::json& c, const Reader& r) {
   CalibrationOptions o;
   o.selection.choice.count = r.GetOr<int>(c, "images", o.selection.choice.count);
   o.selection.choice.random = r.GetOr<bool>(c, "random_selection", o.selection.choice.random);
+  o.selection.analysis.road.mask_fill_holes_fraction = r.GetOr<double>(
+      c, "road_mask_fill_holes", o.selection.analysis.road.mask_fill_holes_fraction);
   o.selection.choice.min_spacing_s = r.GetOr<double>(c, "min_spacing_s", o.selection.choice.min_spacing_s);
   o.selection.choice.min_spacing_m = r.GetOr<double>(c, "min_spacing_m", o.selection.choice.min_spacing_m);
   if (c.contains("costs")) {
@@ -429,6 +433,7 @@ CalibrationOptions ReadOptions(const nlohmann::json& c, const Reader& r) {
     o.map.min_range_m = r.GetOr<double>(k, "min_range_m", o.map.min_range_m);
     o.map.max_range_m = r.GetOr<double>(k, "max_range_m", o.map.max_range_m);
     o.map.voxel_m = r.GetOr<double>(k, "voxel_m", o.map.voxel_m);
+    o.map.discs.radius_factor = r.GetOr<double>(k, "disc_radius_factor", o.map.discs.radius_factor);
     o.map.discs.keep_marking_relief =
         r.GetOr<bool>(k, "keep_marking_relief", o.map.discs.keep_marking_relief);
     o.stretch_road_intensity = r.GetOr<bool>(k, "stretch_road_intensity", o.stretch_road_intensity);

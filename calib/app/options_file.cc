@@ -124,6 +124,8 @@ std::vector<Setting> OptimizerSettings(CalibrationOptions* options) {
 
 std::vector<Setting> MapSettings(CalibrationOptions* options) {
   return {
+      {"disc_radius_factor",
+       [options](const YamlField& f) { options->map.discs.radius_factor = PositiveNumber(f); }},
       {"keep_marking_relief",
        [options](const YamlField& f) { options->map.discs.keep_marking_relief = f.Flag(); }},
       {"min_path_ahead_m", [options](const YamlField& f) { options->min_path_ahead_m = f.Number(); }},
@@ -189,6 +191,12 @@ void ApplyOptionsFile(const std::string& file, CalibrationOptions* options) {
        [options](const YamlField& f) { options->selection.choice.count = f.WholeNumber(1); }},
       {"random_selection",
        [options](const YamlField& f) { options->selection.choice.random = f.Flag(); }},
+      {"road_mask_fill_holes",
+       [options](const YamlField& f) {
+         const double fraction = NonNegativeNumber(f);
+         if (fraction >= 1.0) f.Fail("expected a fraction of the image below 1");
+         options->selection.analysis.road.mask_fill_holes_fraction = fraction;
+       }},
   };
   ApplySection(YamlField::Load(file), top);
   if (!options->Check()) throw InputError(file, "the options it sets are not valid together");

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "calib/app/drive_options.h"
+#include "calib/app/options_file.h"
 #include "calib/app/terminal_progress.h"
 #include "calib/io/extrinsic_file.h"
 #include "calib/io/input_error.h"
@@ -22,10 +23,28 @@ struct QaArguments {
   bool initial = false;
   std::string out;
   bool overwrite = false;
+  std::string config;  // its map: block, as calibrate reads it
   QaOptions options;
 };
 
-void RunQa(const QaArguments& arguments) {
+// The map options: the --config file's `map:` block, then the map flags given on the command
+// line on top of it, so that qa renders the map a calibration with that file compares with.
+LocalMapOptions MapOptions(const QaArguments& arguments, const CLI::App& command) {
+  if (arguments.config.empty()) return arguments.options.map;
+  CalibrationOptions calibration;
+  ApplyOptionsFile(arguments.config, &calibration);
+  LocalMapOptions map = calibration.map;
+  const LocalMapOptions& flags = arguments.options.map;
+  if (command.count("--keep-moving-objects") > 0) map.free_space.enabled = flags.free_space.enabled;
+  if (command.count("--window-behind") > 0) map.window_behind_m = flags.window_behind_m;
+  if (command.count("--window-ahead") > 0) map.window_ahead_m = flags.window_ahead_m;
+  if (command.count("--voxel") > 0) map.voxel_m = flags.voxel_m;
+  return map;
+}
+
+void RunQa(const QaArguments& arguments, const CLI::App& command) {
+  QaOptions options = arguments.options;
+  options.map = MapOptions(arguments, command);
   // The output folder before any work (docs/output-rule.md).
   OutputFolderOptions rule;
   rule.command = "qa";
@@ -50,7 +69,7 @@ void RunQa(const QaArguments& arguments) {
   }
   TerminalProgress progress;
   const QaResult result =
-      WriteQaReport(drive, T_cam_vehicle, label, arguments.options, out, progress.Callback());
+      WriteQaReport(drive, T_cam_vehicle, label, options, out, progress.Callback());
   progress.Finish();
   fmt::print("qa: {} frames rendered with the {}, map of {} points from {} scans\n",
              result.frames.size(), label, result.map_points, result.scans_used);
@@ -94,7 +113,10 @@ void AddQaCommand(CLI::App* app) {
       ->capture_default_str();
   command->add_option("--voxel", arguments->options.map.voxel_m, "voxel size for the map, m (0: off)")
       ->capture_default_str();
-  command->callback([arguments]() { RunQa(*arguments); });
+  command->add_option("--config", arguments->config,
+                      "YAML options as for calibrate: its map: block builds the map rendered here "
+                      "(the flags above override it)");
+  command->callback([arguments, command]() { RunQa(*arguments, *command); });
 }
 
 }  // namespace roadcalib::app

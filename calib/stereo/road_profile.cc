@@ -12,7 +12,8 @@ namespace roadcalib {
 bool RoadProfileOptions::Check() const {
   return max_disparity >= 16 && min_cell_count >= 1 && min_slope > 0.0 && max_slope > min_slope &&
          ransac_iterations >= 1 && inlier_tolerance_px > 0.0 && mask_tolerance_px >= 0.0 &&
-         mask_relative_tolerance >= 0.0 && mask_close_px >= 0 && min_road_fraction >= 0.0 &&
+         mask_relative_tolerance >= 0.0 && mask_close_px >= 0 && mask_fill_holes_fraction >= 0.0 &&
+         mask_fill_holes_fraction < 1.0 && min_road_fraction >= 0.0 &&
          min_road_fraction < 1.0;
 }
 
@@ -143,6 +144,34 @@ RoadProfile FitRoadProfile(const cv::Mat& v_disparity, const RoadProfileOptions&
   return profile;
 }
 
+namespace {
+
+// Sets the mask's holes that touch neither the left, the right nor the top border of the image
+// and cover at most `max_fraction` of it.
+void FillSurroundedHoles(double max_fraction, cv::Mat* mask) {
+  cv::Mat holes;
+  cv::bitwise_not(*mask, holes);
+  cv::Mat labels, stats, centroids;
+  const int count = cv::connectedComponentsWithStats(holes, labels, stats, centroids, 4, CV_32S);
+  const double max_area = max_fraction * static_cast<double>(mask->total());
+  std::vector<std::uint8_t> fill(static_cast<std::size_t>(count), 0);
+  for (int i = 1; i < count; ++i) {
+    const int left = stats.at<int>(i, cv::CC_STAT_LEFT);
+    const int top = stats.at<int>(i, cv::CC_STAT_TOP);
+    const int right = left + stats.at<int>(i, cv::CC_STAT_WIDTH);
+    const bool surrounded = left > 0 && top > 0 && right < mask->cols;
+    fill[static_cast<std::size_t>(i)] =
+        surrounded && stats.at<int>(i, cv::CC_STAT_AREA) <= max_area ? 255 : 0;
+  }
+  for (int v = 0; v < mask->rows; ++v) {
+    const int* label = labels.ptr<int>(v);
+    std::uint8_t* out = mask->ptr<std::uint8_t>(v);
+    for (int u = 0; u < mask->cols; ++u) out[u] |= fill[static_cast<std::size_t>(label[u])];
+  }
+}
+
+}  // namespace
+
 cv::Mat ComputeRoadMask(const cv::Mat& disparity, const RoadProfile& profile,
                         const RoadProfileOptions& options) {
   cv::Mat mask = cv::Mat::zeros(disparity.size(), CV_8U);
@@ -180,6 +209,7 @@ cv::Mat ComputeRoadMask(const cv::Mat& disparity, const RoadProfile& profile,
     std::uint8_t* out = mask.ptr<std::uint8_t>(v);
     for (int u = 0; u < mask.cols; ++u) out[u] = keep[label[u]];
   }
+  if (options.mask_fill_holes_fraction > 0.0) FillSurroundedHoles(options.mask_fill_holes_fraction, &mask);
   return mask;
 }
 

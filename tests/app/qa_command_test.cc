@@ -34,6 +34,32 @@ TEST(QaCommand, TakesAnExtrinsicFromAFile) {
   EXPECT_NE(result.output.find("extrinsic.yaml"), std::string::npos) << result.output;
 }
 
+// The map of a --config file's `map:` block, as calibrate builds it: with the moving-object filter
+// off there, nothing is removed; --keep-moving-objects is not needed. A bad file is named, and
+// nothing is written.
+TEST(QaCommand, BuildsTheMapOfAConfigFile) {
+  const auto dir = test::ScratchDir("qa_command_config");
+  std::ofstream(dir / "keep.yaml") << "map:\n  remove_moving_objects: false\n";
+  const std::string drive = test::KittiRawDrive("0002").string();
+  auto result = RunRoadcalib("qa " + drive + " --frames 0:1 --config " + (dir / "keep.yaml").string() +
+                             " --out " + (dir / "qa").string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("qa: 0 points of moving objects removed"), std::string::npos)
+      << result.output;
+  result = RunRoadcalib("qa " + drive + " --frames 0:1 --out " + (dir / "qa_default").string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_EQ(result.output.find("qa: 0 points of moving objects removed"), std::string::npos)
+      << result.output;
+
+  std::ofstream(dir / "bad.yaml") << "map:\n  disc_radius_factor: -1\n";
+  result = RunRoadcalib("qa " + drive + " --frames 0:1 --config " + (dir / "bad.yaml").string() +
+                        " --out " + (dir / "qa_bad").string());
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("bad.yaml"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("disc_radius_factor"), std::string::npos) << result.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "qa_bad"));
+}
+
 TEST(QaCommand, BadExtrinsicFileExitsWithStatusTwo) {
   const auto dir = test::ScratchDir("qa_command_bad");
   std::ofstream(dir / "extrinsic.yaml") << "T_cam_vehicle: {xyz_m: [1, 2]}\n";

@@ -64,6 +64,33 @@ TEST(RoadMask, OverlapsTheSimulatorsRoad) {
   }
 }
 
+// A flat road's disparity (d = 0.3 (v - 40)) with no disparity in a blob inside the road, in one
+// at the image's left border and in a larger one inside: with the filling on, the hole the road
+// surrounds becomes road; the one at the border and the one above the size limit stay out.
+TEST(RoadMask, FillsTheHolesTheRoadSurroundsWhenAsked) {
+  cv::Mat disparity(200, 300, CV_32F, cv::Scalar(kInvalidDisparity));
+  for (int v = 41; v < disparity.rows; ++v) disparity.row(v).setTo(0.3f * (v - 40));
+  const cv::Rect inside(100, 120, 20, 20), at_border(0, 150, 20, 20), large(180, 90, 60, 60);
+  for (const cv::Rect& hole : {inside, at_border, large}) disparity(hole).setTo(kInvalidDisparity);
+  RoadProfile profile;
+  profile.found = true;
+  profile.slope = 0.3;
+  profile.intercept = -12.0;
+  profile.horizon_v = 40.0;
+  RoadProfileOptions options;
+  const auto road_in = [](const cv::Mat& mask, const cv::Rect& r) {
+    return cv::countNonZero(mask(r)) / static_cast<double>(r.area());
+  };
+  const cv::Mat as_matched = ComputeRoadMask(disparity, profile, options);
+  EXPECT_LT(road_in(as_matched, inside), 0.5);
+  options.mask_fill_holes_fraction = 0.02;  // 1200 pixels: the 400 inside, not the 3600
+  const cv::Mat filled = ComputeRoadMask(disparity, profile, options);
+  EXPECT_EQ(road_in(filled, inside), 1.0);
+  EXPECT_LT(road_in(filled, at_border), 0.5);
+  EXPECT_LT(road_in(filled, large), 0.5);
+  EXPECT_EQ(cv::countNonZero(filled.rowRange(0, 40)), 0) << "above the horizon";
+}
+
 TEST(RoadProfile, NoRoadIsAResultNotACrash) {
   const RoadProfileOptions options;
   const cv::Mat nothing(100, 200, CV_32F, cv::Scalar(kInvalidDisparity));
