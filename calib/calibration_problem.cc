@@ -159,6 +159,7 @@ CalibrationObjective::CalibrationObjective(const CalibrationProblem& problem,
   level_options.scale = level.scale;
   level_options.blur_sigma_px = level.blur_sigma_px;
   level_options.marking_edges = costs.edge.camera_marking_edges;
+  level_options.marking_regions = costs.edge.edges == EdgeAlignmentOptions::Edges::kPaint;
   for (std::size_t i : image_indices) {
     if (i >= problem.images().size()) {
       throw std::out_of_range("CalibrationObjective: no image " + std::to_string(i));

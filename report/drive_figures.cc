@@ -129,6 +129,7 @@ DriveFigures WriteDriveFigures(const Drive& input_drive, const CalibrationResult
     level_options.scale = figure_options.edge_scale > 0 ? figure_options.edge_scale : finest.scale;
     level_options.blur_sigma_px = finest.blur_sigma_px;
     level_options.marking_edges = options.costs.edge.camera_marking_edges;  // as the cost's
+    level_options.marking_regions = options.costs.edge.edges == EdgeAlignmentOptions::Edges::kPaint;
     for (std::size_t k = 0; k < chosen.size(); ++k) {
       const StereoFrame& frame = *chosen[k];
       const ChosenImageFigures names = ChosenImageFigureNames(frame.frame_index);

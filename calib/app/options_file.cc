@@ -57,7 +57,7 @@ std::vector<Setting> CostSettings(CostOptions* costs) {
       {"edges",
        [costs](const YamlField& f) {
          const auto edges = EdgesFromString(f.Text());
-         if (!edges) f.Fail("expected gradient or canny");
+         if (!edges) f.Fail("expected gradient, canny or paint");
          costs->edge.edges = *edges;
        }},
       // The paper's raw edge sum (false) against the mean distance per LiDAR edge (eq. 8).

@@ -71,7 +71,9 @@ CostLevelImage PrepareCostLevel(const CostImage& image, const PinholeCamera& cam
   // so are the LiDAR's (edge_alignment_cost.cc), or a LiDAR edge near the border (a curb, an edge
   // line) would meet no camera edge and pull the pose sideways.
   cv::Mat edges;
-  if (options.marking_edges) {
+  if (options.marking_regions) {
+    edges = MarkingMask(level.grey, level.camera.cy, options);
+  } else if (options.marking_edges) {
     cv::Canny(MarkingMask(level.grey, level.camera.cy, options), edges, 1, 1);
   } else {
     cv::Canny(level.grey, edges, options.canny_low, options.canny_high);

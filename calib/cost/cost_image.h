@@ -39,6 +39,9 @@ struct CostLevelOptions {
   // so that every LiDAR edge lies near a camera edge wherever it falls, and the nearest shadow
   // pulls the pose.
   bool marking_edges = false;
+  // The paint mask itself as the camera's "edges" (EdgeAlignmentOptions::Edges::kPaint): G is
+  // the distance to the paint, 0 on it. Takes precedence over marking_edges.
+  bool marking_regions = false;
   double marking_contrast = 40.0;  // grey levels a marking stands above the opening
   int min_marking_px = 6;          // smaller bright specks (the asphalt's grain) are not paint
   bool Check() const {

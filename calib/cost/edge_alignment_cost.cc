@@ -7,21 +7,40 @@
 
 namespace roadcalib {
 
+namespace {
+
+// Normalised convolution: blur(I * valid) / blur(valid), so empty pixels do not darken the
+// render's intensity.
+cv::Mat SmoothOverValid(const RenderedView& view, double sigma) {
+  if (!(sigma > 0)) return view.intensity;
+  cv::Mat valid, weighted, weight, smooth;
+  view.valid.convertTo(valid, CV_32F, 1.0 / 255.0);
+  cv::GaussianBlur(view.intensity, weighted, cv::Size(), sigma);
+  cv::GaussianBlur(valid, weight, cv::Size(), sigma);
+  cv::divide(weighted, cv::max(weight, 1e-3), smooth);
+  return smooth;
+}
+
+}  // namespace
+
 cv::Mat LidarEdgeWeights(const RenderedView& view, const CostLevelImage& image,
                          const EdgeAlignmentOptions& options) {
-  const int border_px = options.border_px;
-  // Normalised convolution: blur(I * valid) / blur(valid), so empty pixels do not darken edges.
+  // Paint is found over the valid pixels only (SmoothOverValid), so the render's empty pixels
+  // leave no false paint beside them, and eroding around them would drop the paint between the
+  // thin gaps of a real road's render.
+  const int border_px =
+      options.edges == EdgeAlignmentOptions::Edges::kPaint ? 0 : options.border_px;
   const double sigma = std::hypot(options.lidar_smoothing_px, image.options.blur_sigma_px);
-  cv::Mat smooth = view.intensity;
-  if (sigma > 0) {
-    cv::Mat valid, weighted, weight;
-    view.valid.convertTo(valid, CV_32F, 1.0 / 255.0);
-    cv::GaussianBlur(view.intensity, weighted, cv::Size(), sigma);
-    cv::GaussianBlur(valid, weight, cv::Size(), sigma);
-    cv::divide(weighted, cv::max(weight, 1e-3), smooth);
-  }
+  const cv::Mat smooth = SmoothOverValid(view, sigma);
   cv::Mat edges;
-  if (options.edges == EdgeAlignmentOptions::Edges::kCanny) {
+  if (options.edges == EdgeAlignmentOptions::Edges::kPaint) {
+    const cv::Mat background =
+        SmoothOverValid(view, options.paint_background_px * image.options.scale);
+    const double span = options.paint_high - options.paint_low;
+    cv::Mat above = smooth - background;
+    above.convertTo(edges, CV_32F, 1.0 / span, -options.paint_low / span);
+    edges = cv::min(cv::max(edges, 0.0), 1.0);
+  } else if (options.edges == EdgeAlignmentOptions::Edges::kCanny) {
     cv::Mat intensity, binary;
     smooth.convertTo(intensity, CV_8U, 255.0);
     cv::Canny(intensity, binary, options.lidar_canny_low, options.lidar_canny_high);
@@ -83,12 +102,18 @@ double EdgeAlignmentCost::WorstValue(const CostLevelImage& image) const {
 }
 
 const char* ToString(EdgeAlignmentOptions::Edges edges) {
-  return edges == EdgeAlignmentOptions::Edges::kCanny ? "canny" : "gradient";
+  switch (edges) {
+    case EdgeAlignmentOptions::Edges::kCanny: return "canny";
+    case EdgeAlignmentOptions::Edges::kPaint: return "paint";
+    case EdgeAlignmentOptions::Edges::kGradientRamp: break;
+  }
+  return "gradient";
 }
 
 std::optional<EdgeAlignmentOptions::Edges> EdgesFromString(const std::string& name) {
   for (const auto edges :
-       {EdgeAlignmentOptions::Edges::kGradientRamp, EdgeAlignmentOptions::Edges::kCanny}) {
+       {EdgeAlignmentOptions::Edges::kGradientRamp, EdgeAlignmentOptions::Edges::kCanny,
+        EdgeAlignmentOptions::Edges::kPaint}) {
     if (name == ToString(edges)) return edges;
   }
   return std::nullopt;

@@ -19,7 +19,12 @@
 namespace roadcalib {
 
 struct EdgeAlignmentOptions {
-  enum class Edges { kGradientRamp, kCanny };
+  // kPaint: not edges but the road's paint on both sides. The LiDAR's is where the render stands
+  // above its own surroundings (paint_low..paint_high below); the camera's is its paint mask
+  // (MarkingMask, cost_image.h), and G the distance to it, 0 on the paint. A render's returns
+  // are noisy and its gradients weak where the paint's are strong: on a real road the ramp finds
+  // few LiDAR edges on the markings, while the paint itself stands 0.2-0.3 above the asphalt.
+  enum class Edges { kGradientRamp, kCanny, kPaint };
   Edges edges = Edges::kGradientRamp;
   // The camera's side: Canny of the grey image (false) or the edges of its paint only
   // (CostLevelOptions::marking_edges, cost_image.h).
@@ -29,7 +34,7 @@ struct EdgeAlignmentOptions {
   // LiDAR edges this close to the render's empty pixels are ignored. The eroded border moves by
   // whole pixels as holes in the render open and close with the pose, which makes f_edge jump by
   // 0.01-0.02 between poses 2.5 mm apart; 0 (the smoothing below already ignores empty pixels)
-  // removes those jumps, and is measured with blending only (README).
+  // removes those jumps, and is measured with blending only (README). kPaint ignores it.
   int border_px = 2;
   // Each pixel of a render shows one disc, whose intensity is one noisy LiDAR return: the render
   // is smoothed (a Gaussian over the valid pixels only, sigma in level pixels) before Canny.
@@ -44,10 +49,16 @@ struct EdgeAlignmentOptions {
   // smoothing peaks near 0.3; asphalt's return noise stays under 0.05.
   double gradient_low = 0.06;
   double gradient_high = 0.2;
+  // kPaint: the render smoothed as above less its mean over a Gaussian of this sigma (full-scale
+  // pixels: a lane's width of asphalt around a marking near the camera) weighs 0 below `low`
+  // and 1 above `high` (normalised intensity).
+  double paint_background_px = 8.0;
+  double paint_low = 0.08;
+  double paint_high = 0.2;
   bool Check() const {
     return min_edge_pixels > 0 && border_px >= 0 && lidar_smoothing_px >= 0 &&
            lidar_canny_high >= lidar_canny_low && gradient_low >= 0 &&
-           gradient_high > gradient_low;
+           gradient_high > gradient_low && paint_background_px > 0 && paint_high > paint_low;
   }
 };
 
@@ -62,7 +73,7 @@ class EdgeAlignmentCost : public CostTerm {
   EdgeAlignmentOptions options_;
 };
 
-// The edge choices' names in options files and calibration.json: "gradient", "canny".
+// The edge choices' names in options files and calibration.json: "gradient", "canny", "paint".
 const char* ToString(EdgeAlignmentOptions::Edges edges);
 std::optional<EdgeAlignmentOptions::Edges> EdgesFromString(const std::string& name);
 

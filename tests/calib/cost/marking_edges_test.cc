@@ -6,6 +6,8 @@
 #include <random>
 
 #include "calib/cost/cost_image.h"
+#include "calib/cost/edge_alignment_cost.h"
+#include "render/rendered_view.h"
 #include "tests/test_support.h"
 
 namespace roadcalib {
@@ -54,6 +56,77 @@ TEST(MarkingEdges, ThePaintIsFoundAndTheShadowAndTheGrainAreNot) {
   cv::Mat canny;
   cv::Canny(grey, canny, 30, 90);
   EXPECT_GT(cv::countNonZero(canny(cv::Rect(140, 125, 20, 70))), 30);
+}
+
+// EdgeAlignmentOptions::Edges::kPaint: on a render whose asphalt is noisy (sigma 0.05) and holed
+// (every fifth row empty, as between a real scanner's rings), the LiDAR's paint is the bright
+// stripe and hardly anything else; against a camera image with the same stripe, the mean
+// distance of the LiDAR's paint to the camera's is lowest where the two lie on each other.
+TEST(PaintAlignment, TheLidarsPaintIsTheStripeAndAlignsWithTheCamerasPaint) {
+  const int width = 300;
+  const int height = 120;
+  // The horizon far above the image: the camera's paint mask opens each row with a line a
+  // quarter of v - cy long, longer than the stripe's 9 px on every row.
+  const double cy = -40.0;
+  std::mt19937& random = test::Random();
+  std::normal_distribution<double> noise(0.0, 0.05);
+  const auto stripe = [](int u, int shift) { return std::abs(u - (150 + shift)) < 5; };
+  const auto render = [&](int shift) {
+    RenderedView view = MakeEmptyView(width, height);
+    for (int v = 0; v < height; ++v) {
+      if (v % 5 == 0) continue;
+      for (int u = 0; u < width; ++u) {
+        view.intensity.at<float>(v, u) =
+            static_cast<float>((stripe(u, shift) ? 0.65 : 0.35) + noise(random));
+        view.valid.at<std::uint8_t>(v, u) = 255;
+        view.point_index.at<std::int32_t>(v, u) = v * width + u;
+      }
+    }
+    return view;
+  };
+  CostImage image;
+  image.grey = cv::Mat(height, width, CV_8U, cv::Scalar(90));
+  for (int v = 0; v < height; ++v) {
+    for (int u = 0; u < width; ++u) {
+      if (stripe(u, 0)) image.grey.at<std::uint8_t>(v, u) = 200;
+    }
+  }
+  image.road_mask = cv::Mat(height, width, CV_8U, cv::Scalar(255));
+  const PinholeCamera camera{width, height, 300.0, 300.0, 149.5, cy};
+  CostLevelOptions level_options;
+  level_options.scale = 1.0;
+  level_options.marking_regions = true;
+  const CostLevelImage level = PrepareCostLevel(image, camera, level_options);
+  EXPECT_EQ(level.edge_distance_px.at<float>(60, 150), 0.0F) << "G is 0 on the camera's paint";
+
+  EdgeAlignmentOptions options;
+  options.edges = EdgeAlignmentOptions::Edges::kPaint;
+  const cv::Mat weights = LidarEdgeWeights(render(0), level, options);
+  double on_stripe = 0.0;
+  double elsewhere = 0.0;
+  for (int v = 20; v < height - 5; ++v) {
+    for (int u = 20; u < width - 20; ++u) {
+      const double w = weights.at<float>(v, u);
+      if (stripe(u, 0)) on_stripe += w;
+      if (std::abs(u - 150) > 8) elsewhere += w;
+    }
+  }
+  EXPECT_GT(on_stripe, 0.5 * 9 * 95) << "the stripe, holes and all";
+  EXPECT_LT(elsewhere, 0.05 * on_stripe) << "the asphalt's noise taken for paint";
+
+  const EdgeAlignmentCost cost(options);
+  const auto distance = [&](int shift) {
+    const RenderedView view = render(shift);
+    const Eigen::Isometry3d identity = Eigen::Isometry3d::Identity();
+    return *cost.Evaluate(CostInput{level, view, identity, identity});
+  };
+  const double aligned = distance(0);
+  EXPECT_LT(aligned, 0.1);
+  for (int side : {-1, 1}) {  // a third of the stripe off the camera's paint, then two thirds
+    const double third = distance(3 * side);
+    EXPECT_GT(third, aligned + 0.3) << "side " << side;
+    EXPECT_GT(distance(6 * side), third + 1.0) << "side " << side;
+  }
 }
 
 }  // namespace
