@@ -75,6 +75,24 @@ calibrate "$d02" --no-checks --init-perturb 0,0 --config "$out/short_drive.yaml"
     --out "$out/0002_from_truth_velocity"
 calibrate "$d02" --no-checks --init-perturb 0,0 --config "$out/short_drive.yaml" --kitti-elevation-correction 0.205 \
     --out "$out/0002_from_truth_elevation"
+# The camera's road mask with its surrounded holes filled, from KITTI's calibration and from the
+# seeded starts, and so with the road's paint compared in place of the image's edges.
+printf 'road_mask_fill_holes: 0.02\n' > "$out/filled.yaml"
+printf 'road_mask_fill_holes: 0.02\nmap:\n  min_path_ahead_m: 0\n' > "$out/short_filled.yaml"
+printf 'road_mask_fill_holes: 0.02\ncosts:\n  edges: paint\n' > "$out/paint.yaml"
+printf 'road_mask_fill_holes: 0.02\ncosts:\n  edges: paint\nmap:\n  min_path_ahead_m: 0\n' > "$out/short_paint.yaml"
+for d in 13 09; do
+  calibrate "$kitti/2011_09_26_drive_00${d}_sync" --lidar-azimuth 90:270 --no-checks --init-perturb 0,0 \
+      --config "$out/filled.yaml" --out "$out/00${d}_from_truth_filled"
+done
+calibrate "$d02" --no-checks --init-perturb 0,0 --config "$out/short_filled.yaml" --out "$out/0002_from_truth_filled"
+for s in $(seq 1 "$seeds"); do
+  calibrate "$d13" --lidar-azimuth 90:270 --no-checks --init-perturb 0.3,3 --seed "$s" \
+      --config "$out/filled.yaml" --out "$out/0013_filled_seed_$s"
+done
+calibrate "$d13" --lidar-azimuth 90:270 --no-checks --init-perturb 0,0 --config "$out/paint.yaml" \
+    --out "$out/0013_from_truth_paint"
+calibrate "$d02" --no-checks --init-perturb 0,0 --config "$out/short_paint.yaml" --out "$out/0002_from_truth_paint"
 run "$bin" experiment sensitivity --drive "$d13" --lidar-azimuth 90:270 --size full \
     --out "$out/0013_sensitivity"
 run "$bin" experiment stereo --drive "$d13" --lidar-azimuth 90:270 --camera 0 --size full \

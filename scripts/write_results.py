@@ -71,17 +71,21 @@ def calibration_row(out, name):
         # calibration.json files written before the option existed were made with the GPS's
         "positions": j.get("drive", {}).get("loader", {}).get("kitti_oxts_positions", "gps"),
         "registration": j.get("map", {}).get("scan_registration"),
+        # a configuration written before the option existed ran without it
+        "road_mask": "filled" if j.get("configuration", {}).get("road_mask_fill_holes", 0) > 0
+                     else "as matched",
+        "edges": j.get("configuration", {}).get("costs", {}).get("edges", "gradient"),
         "levelling": j.get("map", {}).get("road_levelling"),
     }
 
 
 def calibration_table(rows):
-    lines = ["| run | positions | status | verdict | start (m, deg) | error (m, deg) | x | y | z (m) | roll | pitch | yaw (deg) | time (s) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| run | positions | road mask | status | verdict | start (m, deg) | error (m, deg) | x | y | z (m) | roll | pitch | yaw (deg) | time (s) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         a = r["axes"]
         lines.append(
-            f"| {r['name']} | {r['positions']} | {r['status']} | {r['verdict']} | {r['initial_m']:.3f}, {r['initial_deg']:.2f} "
+            f"| {r['name']} | {r['positions']} | {r['road_mask']} | {r['status']} | {r['verdict']} | {r['initial_m']:.3f}, {r['initial_deg']:.2f} "
             f"| {r['m']:.3f}, {r['deg']:.2f} | {a[0]:+.3f} | {a[1]:+.3f} | {a[2]:+.3f} "
             f"| {a[3]:+.2f} | {a[4]:+.2f} | {a[5]:+.2f} | {r['seconds']:.0f} |")
     return "\n".join(lines)
@@ -119,6 +123,47 @@ def positions_section(out):
             p(f"| {r['name']} | {r['positions']} | {lev['spread_before_m']:.4f} -> "
               f"{lev['spread_after_m']:.4f} | {lev.get('applied', False)} |")
     p()
+
+
+def road_mask_section(out):
+    """Each drive from KITTI's calibration with the camera's road mask as stereo matched it (the
+    default), with its surrounded holes filled, and so with the paint compared instead of edges;
+    drive 0013 from the seeded starts with the mask filled."""
+    rows = [calibration_row(out, f"{d}_from_truth{v}") for d in ("0013", "0009", "0002")
+            for v in ("", "_filled", "_paint")]
+    rows = [r for r in rows if r]
+    if not any(r["name"].endswith("_filled") for r in rows):
+        return
+    p = print
+    p("### The camera's road mask and the image terms")
+    p()
+    p("From KITTI's calibration with the camera's road mask as stereo matched it (the default), "
+      "with the holes the road surrounds filled (`road_mask_fill_holes: 0.02`, `_filled`), and so "
+      "with the road's paint compared in place of edges (`costs: {edges: paint}`, `_paint`; the "
+      "edges column); then 0013 from the seeded starts with the mask filled.")
+    p()
+
+    def with_edges(table_rows):
+        lines = calibration_table(table_rows).split("\n")
+        lines[0] += " edges |"
+        lines[1] += "---|"
+        for k, r in enumerate(table_rows):
+            lines[k + 2] += f" {r['edges']} |"
+        return "\n".join(lines)
+
+    p(with_edges(rows))
+    p()
+    seeds = sorted((s for s in glob.glob(os.path.join(out, "0013_filled_seed_*")) if os.path.isdir(s)),
+                   key=lambda s: int(s.rsplit("_", 1)[1]))
+    seed_rows = [r for r in (calibration_row(out, os.path.basename(s)) for s in seeds) if r]
+    if seed_rows:
+        m = [r["m"] for r in seed_rows]
+        d = [r["deg"] for r in seed_rows]
+        p(f"Drive 0013 from {len(seed_rows)} seeded starts with the mask filled: median "
+          f"{median(m):.3f} m and {median(d):.2f} deg, worst {max(m):.3f} m and {max(d):.2f} deg.")
+        p()
+        p(with_edges(seed_rows))
+        p()
 
 
 def scan_on_map(folder):
@@ -339,6 +384,7 @@ def main():
         p(calibration_table(rows))
         p()
     positions_section(out)
+    road_mask_section(out)
     checked = checks_section(out, "0013_from_truth_checked")
     if checked:
         p("### The verdict's checks on drive 0013, started at KITTI's calibration")

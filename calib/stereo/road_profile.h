@@ -30,7 +30,8 @@ struct RoadProfileOptions {
   // Holes in the mask that the road surrounds (they touch no image border but the bottom) and
   // that cover at most this fraction of the image become road: where the stereo matcher finds
   // no disparity on smooth asphalt the road is still there, and with it the markings through
-  // it. Obstacles on the road (a car ahead) reach above the road and are not surrounded. 0: off.
+  // it. Obstacles on the road (a car ahead) reach above the road and are not surrounded; a hole
+  // larger than this (a junction's island) stays out. 0: off.
   double mask_fill_holes_fraction = 0.0;
   double min_road_fraction = 0.02;  // of the image: less means "no road found"
   std::uint64_t seed = 1;           // RANSAC sampling (deterministic)

@@ -93,6 +93,8 @@ TEST(CalibrationJsonRead, TheReportsInputsSurviveTheRoundTrip) {
   options.splat.blend = !options.splat.blend;
   options.ray_cast = !options.ray_cast;
   options.visibility_oversampling = 1.75;
+  options.selection.analysis.road.mask_fill_holes_fraction = 0.03;
+  options.map.discs.radius_factor = 1.1;
   options.costs.edge.border_px = 3;
   options.costs.edge.normalise = false;
   options.costs.edge.edges = EdgeAlignmentOptions::Edges::kCanny;
@@ -167,6 +169,9 @@ TEST(CalibrationJsonRead, TheReportsInputsSurviveTheRoundTrip) {
   EXPECT_EQ(back.options.splat.blend, options.splat.blend);
   EXPECT_EQ(back.options.ray_cast, options.ray_cast);
   EXPECT_DOUBLE_EQ(back.options.visibility_oversampling, 1.75);
+  EXPECT_DOUBLE_EQ(back.options.selection.analysis.road.mask_fill_holes_fraction, 0.03);
+  EXPECT_DOUBLE_EQ(back.options.map.discs.radius_factor, 1.1);
+
   EXPECT_EQ(back.options.costs.edge.border_px, 3);
   EXPECT_FALSE(back.options.costs.edge.normalise);
   EXPECT_EQ(back.options.costs.edge.edges, EdgeAlignmentOptions::Edges::kCanny);
