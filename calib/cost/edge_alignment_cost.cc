@@ -10,15 +10,38 @@ namespace roadcalib {
 namespace {
 
 // Normalised convolution: blur(I * valid) / blur(valid), so empty pixels do not darken the
-// render's intensity.
-cv::Mat SmoothOverValid(const RenderedView& view, double sigma) {
-  if (!(sigma > 0)) return view.intensity;
-  cv::Mat valid, weighted, weight, smooth;
+// render's intensity. Written into *smooth: a new image when it is empty, else its own buffer
+// (which may be the view's intensity, then smoothed in place).
+void SmoothOverValid(const RenderedView& view, double sigma, cv::Mat* smooth) {
+  if (!(sigma > 0)) {
+    if (smooth->empty()) *smooth = view.intensity;
+    return;
+  }
+  cv::Mat valid, weighted, weight;
   view.valid.convertTo(valid, CV_32F, 1.0 / 255.0);
   cv::GaussianBlur(view.intensity, weighted, cv::Size(), sigma);
   cv::GaussianBlur(valid, weight, cv::Size(), sigma);
-  cv::divide(weighted, cv::max(weight, 1e-3), smooth);
-  return smooth;
+  cv::divide(weighted, cv::max(weight, 1e-3), *smooth);
+}
+
+// Canny's binary edges or the gradient ramp of the smoothed render (EdgeAlignmentOptions).
+cv::Mat GradientOrCannyEdges(const cv::Mat& smooth, const EdgeAlignmentOptions& options) {
+  cv::Mat edges;
+  if (options.edges == EdgeAlignmentOptions::Edges::kCanny) {
+    cv::Mat intensity, binary;
+    smooth.convertTo(intensity, CV_8U, 255.0);
+    cv::Canny(intensity, binary, options.lidar_canny_low, options.lidar_canny_high);
+    binary.convertTo(edges, CV_32F, 1.0 / 255.0);
+    return edges;
+  }
+  cv::Mat gx, gy, magnitude;
+  // Sobel's 3x3 kernel sums to 8x the central difference: divided back to intensity per px.
+  cv::Sobel(smooth, gx, CV_32F, 1, 0, 3, 1.0 / 8.0);
+  cv::Sobel(smooth, gy, CV_32F, 0, 1, 3, 1.0 / 8.0);
+  cv::magnitude(gx, gy, magnitude);
+  const double span = options.gradient_high - options.gradient_low;
+  magnitude.convertTo(edges, CV_32F, 1.0 / span, -options.gradient_low / span);
+  return cv::min(cv::max(edges, 0.0), 1.0);
 }
 
 }  // namespace
@@ -31,29 +54,21 @@ cv::Mat LidarEdgeWeights(const RenderedView& view, const CostLevelImage& image,
   const int border_px =
       options.edges == EdgeAlignmentOptions::Edges::kPaint ? 0 : options.border_px;
   const double sigma = std::hypot(options.lidar_smoothing_px, image.options.blur_sigma_px);
-  const cv::Mat smooth = SmoothOverValid(view, sigma);
   cv::Mat edges;
   if (options.edges == EdgeAlignmentOptions::Edges::kPaint) {
-    const cv::Mat background =
-        SmoothOverValid(view, options.paint_background_px * image.options.scale);
+    cv::Mat smooth, background;
+    SmoothOverValid(view, sigma, &smooth);
+    SmoothOverValid(view, options.paint_background_px * image.options.scale, &background);
     const double span = options.paint_high - options.paint_low;
     cv::Mat above = smooth - background;
     above.convertTo(edges, CV_32F, 1.0 / span, -options.paint_low / span);
     edges = cv::min(cv::max(edges, 0.0), 1.0);
-  } else if (options.edges == EdgeAlignmentOptions::Edges::kCanny) {
-    cv::Mat intensity, binary;
-    smooth.convertTo(intensity, CV_8U, 255.0);
-    cv::Canny(intensity, binary, options.lidar_canny_low, options.lidar_canny_high);
-    binary.convertTo(edges, CV_32F, 1.0 / 255.0);
   } else {
-    cv::Mat gx, gy, magnitude;
-    // Sobel's 3x3 kernel sums to 8x the central difference: divided back to intensity per px.
-    cv::Sobel(smooth, gx, CV_32F, 1, 0, 3, 1.0 / 8.0);
-    cv::Sobel(smooth, gy, CV_32F, 0, 1, 3, 1.0 / 8.0);
-    cv::magnitude(gx, gy, magnitude);
-    const double span = options.gradient_high - options.gradient_low;
-    magnitude.convertTo(edges, CV_32F, 1.0 / span, -options.gradient_low / span);
-    edges = cv::min(cv::max(edges, 0.0), 1.0);
+    // The view's intensity smoothed in place: `smooth` shares its buffer, so the terms after
+    // this one (NID) see the smoothed render too. Every figure so far was measured so.
+    cv::Mat smooth = view.intensity;
+    SmoothOverValid(view, sigma, &smooth);
+    edges = GradientOrCannyEdges(smooth, options);
   }
   cv::Mat keep;
   if (border_px > 0) {
