@@ -140,7 +140,7 @@ def road_mask_section(out):
     p("From KITTI's calibration with the camera's road mask as stereo matched it (the default), "
       "with the holes the road surrounds filled (`road_mask_fill_holes: 0.02`, `_filled`), and so "
       "with the road's paint compared in place of edges (`costs: {edges: paint}`, `_paint`; the "
-      "edges column); then 0013 from the seeded starts with the mask filled.")
+      "edges column).")
     p()
 
     def with_edges(table_rows):
