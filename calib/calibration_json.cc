@@ -383,7 +383,7 @@ CalibrationOptions ReadOptions(const nlohmann::json& c, const Reader& r) {
     if (k.contains("edges")) {
       const std::string name = r.Get<std::string>(k, "edges", "configuration.costs.");
       const auto edges = EdgesFromString(name);
-      if (!edges) r.Fail("configuration.costs.edges", "is '" + name + "', not gradient or canny");
+      if (!edges) r.Fail("configuration.costs.edges", "is '" + name + "', not gradient, canny or paint");
       o.costs.edge.edges = *edges;
     }
     if (k.contains("plane_form")) {

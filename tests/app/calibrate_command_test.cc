@@ -197,7 +197,7 @@ TEST(CalibrateCommand, BadArgumentsExitWithStatusTwo) {
     EXPECT_NE(bad.output.find(message), std::string::npos) << bad.output;
   };
   expect_config_error("costs: {preset: mine}\n", "field 'costs.preset': expected default or paper");
-  expect_config_error("costs: {edges: sobel}\n", "field 'costs.edges': expected gradient or canny");
+  expect_config_error("costs: {edges: sobel}\n", "field 'costs.edges': expected gradient, canny or paint");
   expect_config_error("costs: {plane_form: signed}\n",
                       "field 'costs.plane_form': expected huber, absolute or signed_sum");
   expect_config_error("optimizer: {restarts_from_cost_curves: -1}\n",

@@ -40,7 +40,7 @@ TEST(ExperimentCommand, AMalformedConfigStopsItAtOnceNamingTheFileAndField) {
       RunRoadcalib("experiment accuracy --out " + (out / "run").string() + " --config " + config.string());
   EXPECT_EQ(result.exit_code, 2) << result.output;
   EXPECT_NE(result.output.find(config.string()), std::string::npos) << result.output;
-  EXPECT_NE(result.output.find("field 'costs.edges': expected gradient or canny"), std::string::npos)
+  EXPECT_NE(result.output.find("field 'costs.edges': expected gradient, canny or paint"), std::string::npos)
       << result.output;
   // Nothing was simulated or written for the run.
   EXPECT_FALSE(std::filesystem::exists(out / "run"));
