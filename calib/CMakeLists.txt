@@ -25,6 +25,7 @@ roadcalib_add_library(roadcalib_calib SOURCES
   io/load_drive.cc
   io/native_drive.cc
   io/output_folder.cc
+  io/plausibility.cc
   io/pcd_scan.cc
   io/scan_file.cc
   io/trajectory.cc

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "calib/io/input_error.h"
+#include "calib/io/plausibility.h"
 #include "calib/io/output_folder.h"
 #include "calib/optim/extrinsic_perturbation.h"
 #include "calib/verdict.h"
@@ -176,6 +177,8 @@ nlohmann::json OptionsJson(const CalibrationOptions& o, const std::string& confi
             {"k_nid", o.costs.k_nid},
             {"k_plane", o.costs.k_plane},
             {"edge_border_px", o.costs.edge.border_px},
+            {"edge_gap_close_px", o.costs.edge.gap_close_px},
+            {"nid_smoothed_render", o.costs.nid.smoothed_render},
             {"edges", ToString(o.costs.edge.edges)},
             {"edge_normalise", o.costs.edge.normalise},
             {"camera_marking_edges", o.costs.edge.camera_marking_edges},
@@ -257,8 +260,13 @@ class Reader {
   Eigen::Isometry3d Transform(const nlohmann::json& node, const std::string& where) const {
     const std::vector<double> m = Get<std::vector<double>>(node, "matrix", where + ".");
     if (m.size() != 16) Fail(where + ".matrix", "must hold 16 numbers");
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    for (int k = 0; k < 12; ++k) T.matrix()(k / 4, k % 4) = m[static_cast<std::size_t>(k)];
+    Eigen::Matrix4d matrix;
+    for (int k = 0; k < 16; ++k) matrix(k / 4, k % 4) = m[static_cast<std::size_t>(k)];
+    Eigen::Isometry3d T;
+    if (!TryMakeIsometry(matrix, &T)) Fail(where + ".matrix", "is not a rigid transform");
+    if (const std::string problem = RigTransformProblem(T); !problem.empty()) {
+      Fail(where + ".matrix", "is not a sensor's pose on a vehicle: " + problem);
+    }
     return T;
   }
   Vector6d Axes(const nlohmann::json& node, const std::string& where) const {
@@ -377,6 +385,9 @@ CalibrationOptions ReadOptions(const nlohmann::json& c, const Reader& r) {
     o.costs.geometry.points.max_height_m =
         r.GetOr<double>(k, "geometry_max_height_m", o.costs.geometry.points.max_height_m);
     o.costs.edge.border_px = r.GetOr<int>(k, "edge_border_px", o.costs.edge.border_px);
+    o.costs.edge.gap_close_px = r.GetOr<int>(k, "edge_gap_close_px", o.costs.edge.gap_close_px);
+    o.costs.nid.smoothed_render =
+        r.GetOr<bool>(k, "nid_smoothed_render", o.costs.nid.smoothed_render);
     o.costs.edge.normalise = r.GetOr<bool>(k, "edge_normalise", o.costs.edge.normalise);
     o.costs.edge.camera_marking_edges =
         r.GetOr<bool>(k, "camera_marking_edges", o.costs.edge.camera_marking_edges);

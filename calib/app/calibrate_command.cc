@@ -11,6 +11,7 @@
 #include <optional>
 #include <sstream>
 
+#include "calib/app/cli_checks.h"
 #include "calib/app/drive_options.h"
 #include "calib/app/options_file.h"
 #include "calib/app/terminal_progress.h"
@@ -120,9 +121,11 @@ int RunCalibrate(const CalibrateArguments& arguments) {
   if (!arguments.init_perturb.empty()) {
     char comma = 0;
     std::istringstream text(arguments.init_perturb);
-    if (!(text >> t_m >> comma >> r_deg) || comma != ',' || t_m < 0 || r_deg < 0) {
+    std::string rest;
+    if (!(text >> t_m >> comma >> r_deg) || comma != ',' || (text >> rest) ||
+        !(t_m >= 0 && t_m <= 10) || !(r_deg >= 0 && r_deg <= 90)) {
       throw std::invalid_argument("--init-perturb '" + arguments.init_perturb +
-                                  "' is not T_M,R_DEG (for example 0.3,3)");
+                                  "' is not T_M,R_DEG, two numbers within 0-10 m and 0-90 deg (for example 0.3,3)");
     }
   }
   // The output folder before any work (docs/output-rule.md): refused, unwritable or in use, the
@@ -273,15 +276,15 @@ void AddCalibrateCommand(CLI::App* app) {
   command->add_option("--init-perturb", arguments->init_perturb,
                       "start from the ground truth moved by a seeded offset within T_M,R_DEG per axis")
       ->excludes(init);
-  command->add_option("--seed", arguments->seed, "seed of --init-perturb")->capture_default_str();
+  command->add_option("--seed", arguments->seed, "seed of --init-perturb")->check(Seed())->capture_default_str();
   command->add_option("--images", arguments->images, "number of images K (default 5)")
-      ->check(CLI::PositiveNumber);
+      ->check(Count());
   command->add_option("--threads", arguments->threads, "worker threads (default: all cores)")
-      ->check(CLI::PositiveNumber);
+      ->check(Count());
   command->add_option("--starts", arguments->starts,
                       "calibrations from different starts around the initial guess, the lowest "
                       "cost kept (default 3; 1: the initial guess alone)")
-      ->check(CLI::PositiveNumber);
+      ->check(Count());
   command->add_flag("--no-stereo-check", arguments->no_stereo_check,
                     "do not calibrate the stereo partner on its own (the verdict cannot be usable)");
   command->add_flag("--no-split-check", arguments->no_split_check,

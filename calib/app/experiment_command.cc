@@ -7,6 +7,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "calib/app/cli_checks.h"
 #include "calib/app/drive_options.h"
 #include "calib/app/options_file.h"
 #include "calib/app/terminal_progress.h"
@@ -208,7 +209,7 @@ void AddExperimentCommand(CLI::App* app) {
       "an ablation's variants (the basin's offset sizes) to run, numbered as --list shows them: "
       "1-4,9 (default: all)");
   command->add_option("--threads", arguments->threads, "worker threads (default: all cores)")
-      ->check(CLI::PositiveNumber);
+      ->check(Count());
   command->callback([arguments]() {
     const int code = RunExperiment(*arguments);
     if (code != 0) throw CLI::RuntimeError(code);

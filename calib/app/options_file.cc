@@ -28,6 +28,26 @@ void ApplySection(const YamlField& section, const std::vector<Setting>& settings
   }
 }
 
+double PositiveNumber(const YamlField& f) {
+  const double value = f.Number();
+  if (!(value > 0)) f.Fail("expected a number above 0");
+  return value;
+}
+
+double NonNegativeNumber(const YamlField& f) {
+  const double value = f.Number();
+  if (!(value >= 0)) f.Fail("expected a number of 0 or more");
+  return value;
+}
+
+// A cost term's weight: terms are summed, so one weight far above the others (1e308) leaves the
+// sum nothing but that term, and overflows.
+double Weight(const YamlField& f) {
+  const double value = f.Number();
+  if (!(value >= 0 && value <= kMaxCostWeight)) f.Fail("expected a weight from 0 to 1e6");
+  return value;
+}
+
 std::vector<Setting> CostSettings(CostOptions* costs) {
   return {
       {"preset",
@@ -39,14 +59,14 @@ std::vector<Setting> CostSettings(CostOptions* costs) {
            f.Fail("expected default or paper");
          }
        }},
-      {"k_edge", [costs](const YamlField& f) { costs->k_edge = f.Number(); }},
-      {"k_nid", [costs](const YamlField& f) { costs->k_nid = f.Number(); }},
-      {"k_plane", [costs](const YamlField& f) { costs->k_plane = f.Number(); }},
+      {"k_edge", [costs](const YamlField& f) { costs->k_edge = Weight(f); }},
+      {"k_nid", [costs](const YamlField& f) { costs->k_nid = Weight(f); }},
+      {"k_plane", [costs](const YamlField& f) { costs->k_plane = Weight(f); }},
       {"use_edge", [costs](const YamlField& f) { costs->use_edge = f.Flag(); }},
       {"use_nid", [costs](const YamlField& f) { costs->use_nid = f.Flag(); }},
       {"use_plane", [costs](const YamlField& f) { costs->use_plane = f.Flag(); }},
       {"use_geometry", [costs](const YamlField& f) { costs->use_geometry = f.Flag(); }},
-      {"k_geometry", [costs](const YamlField& f) { costs->k_geometry = f.Number(); }},
+      {"k_geometry", [costs](const YamlField& f) { costs->k_geometry = Weight(f); }},
       {"geometry_truncation_m",
        [costs](const YamlField& f) { costs->geometry.truncation_m = f.Number(); }},
       {"geometry_max_depth_m",
@@ -54,6 +74,10 @@ std::vector<Setting> CostSettings(CostOptions* costs) {
       {"geometry_max_height_m",
        [costs](const YamlField& f) { costs->geometry.points.max_height_m = f.Number(); }},
       {"edge_border_px", [costs](const YamlField& f) { costs->edge.border_px = f.WholeNumber(0); }},
+      {"edge_gap_close_px",
+       [costs](const YamlField& f) { costs->edge.gap_close_px = f.WholeNumber(0); }},
+      {"nid_smoothed_render",
+       [costs](const YamlField& f) { costs->nid.smoothed_render = f.Flag(); }},
       {"edges",
        [costs](const YamlField& f) {
          const auto edges = EdgesFromString(f.Text());
@@ -71,12 +95,6 @@ std::vector<Setting> CostSettings(CostOptions* costs) {
          costs->plane.form = *form;
        }},
   };
-}
-
-double PositiveNumber(const YamlField& f) {
-  const double value = f.Number();
-  if (!(value > 0)) f.Fail("expected a number above 0");
-  return value;
 }
 
 // +-bound on the three axes from `first` (0: translation, 3: rotation).
@@ -161,12 +179,6 @@ std::vector<Setting> RenderSettings(CalibrationOptions* options) {
            }}};
 }
 
-double NonNegativeNumber(const YamlField& f) {
-  const double value = f.Number();
-  if (!(value >= 0)) f.Fail("expected a number of 0 or more");
-  return value;
-}
-
 // The self-checks (calib/self_checks.h).
 std::vector<Setting> CheckSettings(SelfCheckOptions* checks) {
   return {{"starts", [checks](const YamlField& f) { checks->starts = f.WholeNumber(1); }},
@@ -199,6 +211,9 @@ void ApplyOptionsFile(const std::string& file, CalibrationOptions* options) {
        }},
   };
   ApplySection(YamlField::Load(file), top);
+  if (!options->costs.AnyWeightedTerm()) {
+    throw InputError(file, "every cost term is off or weighted 0: there is nothing to minimise");
+  }
   if (!options->Check()) throw InputError(file, "the options it sets are not valid together");
 }
 

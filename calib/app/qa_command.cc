@@ -5,6 +5,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "calib/app/cli_checks.h"
 #include "calib/app/drive_options.h"
 #include "calib/app/options_file.h"
 #include "calib/app/terminal_progress.h"
@@ -101,7 +102,7 @@ void AddQaCommand(CLI::App* app) {
                     "(only the files it writes are replaced; never the input drive)");
   command->add_option("--images", arguments->options.max_images, "frames to render, spread evenly")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(Count());
   command->add_flag("!--keep-moving-objects",
                     arguments->options.map.free_space.enabled,
                     "keep the points that other sweeps see through (by default they are removed)");

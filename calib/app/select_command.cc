@@ -9,6 +9,7 @@
 #include <set>
 #include <string>
 
+#include "calib/app/cli_checks.h"
 #include "calib/app/drive_options.h"
 #include "calib/app/terminal_progress.h"
 #include "calib/io/input_error.h"
@@ -168,7 +169,7 @@ void AddSelectCommand(CLI::App* app) {
                     "(only the files it writes are replaced; never the input drive)");
   command->add_option("--count", options.choice.count, "images to select (K)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(Count());
   command->add_option("--min-spacing-s", options.choice.min_spacing_s,
                       "minimum time between selected images, s (0: the paper's top K)")
       ->capture_default_str();
@@ -176,14 +177,14 @@ void AddSelectCommand(CLI::App* app) {
                       "minimum path distance between selected images, m")
       ->capture_default_str();
   command->add_flag("--random", options.choice.random, "choose at random (the paper's ablation)");
-  command->add_option("--seed", options.choice.seed, "seed of --random")->capture_default_str();
+  command->add_option("--seed", options.choice.seed, "seed of --random")->check(Seed())->capture_default_str();
   command->add_option("--downscale", options.analysis.disparity.downscale,
                       "match the stereo pair at 1/N resolution (speed)")
       ->capture_default_str()
       ->check(CLI::Range(1, 8));
   command->add_option("--frame-step", options.frame_step, "analyse every N-th frame")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(Count());
   command->callback([arguments]() {
     if (!arguments->options.Check()) throw std::invalid_argument("select: invalid options");
     RunSelect(*arguments);

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "calib/app/cli_checks.h"
 #include "calib/app/terminal_progress.h"
 #include "calib/app/transform_text.h"
 #include "calib/io/output_folder.h"
@@ -48,7 +49,7 @@ void AddSimulateCommand(CLI::App* app) {
       ->required();
   command->add_option("--out", options->out_folder, "Drive folder to write")->required();
   command->add_option("--seed", options->seed, "Seed of noise and the initial guess offset")
-      ->capture_default_str();
+      ->check(Seed())->capture_default_str();
   command->add_option("--duration", options->duration_s, "Length of the drive, seconds")
       ->capture_default_str();
   command

@@ -18,10 +18,16 @@ CostOptions CostOptions::Paper() {
   return options;
 }
 
+bool CostOptions::AnyWeightedTerm() const {
+  return (use_edge && k_edge > 0) || (use_nid && k_nid > 0) || (use_plane && k_plane > 0) ||
+         (use_geometry && k_geometry > 0);
+}
+
 bool CostOptions::Check() const {
-  return (use_edge || use_nid || use_plane || use_geometry) && k_edge >= 0 && k_nid >= 0 &&
-         k_plane >= 0 && k_geometry >= 0 && edge.Check() && nid.Check() && plane.Check() &&
-         geometry.Check();
+  for (double k : {k_edge, k_nid, k_plane, k_geometry}) {
+    if (!(k >= 0 && k <= kMaxCostWeight)) return false;
+  }
+  return AnyWeightedTerm() && edge.Check() && nid.Check() && plane.Check() && geometry.Check();
 }
 
 const TermValue* CostBreakdown::Find(const std::string& name) const {
@@ -35,6 +41,7 @@ CostFunction::CostFunction(const CostOptions& options,
                            const std::vector<Eigen::Vector3f>& road_voxels_world,
                            const DiscIndex* disc_index) {
   if (!options.Check()) throw std::invalid_argument("CostFunction: invalid options");
+  smoothing_ = options.edge;
   if (options.use_edge) AddTerm(std::make_unique<EdgeAlignmentCost>(options.edge), options.k_edge);
   if (options.use_nid) AddTerm(std::make_unique<NidCost>(options.nid), options.k_nid);
   if (options.use_plane) {
@@ -65,8 +72,10 @@ CostBreakdown CostFunction::Evaluate(const std::vector<CostLevelImage>& images,
   std::vector<std::vector<std::optional<double>>> values(images.size());
   tbb::parallel_for(std::size_t{0}, images.size(), [&](std::size_t i) {
     const Eigen::Isometry3d T_cam_world = T_cam_vehicle * images[i].source->T_vehicle_world;
+    const cv::Mat smoothed = SmoothedRenderIntensity(views[i], images[i], smoothing_);
     for (const auto& term : terms_) {
-      values[i].push_back(term->Evaluate(CostInput{images[i], views[i], T_cam_vehicle, T_cam_world}));
+      values[i].push_back(
+          term->Evaluate(CostInput{images[i], views[i], smoothed, T_cam_vehicle, T_cam_world}));
     }
   });
   CostBreakdown breakdown;

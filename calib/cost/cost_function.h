@@ -44,8 +44,14 @@ struct CostOptions {
   // The paper's k = (2.0, 500.0, 0.1) with its raw edge sum and signed plane sum, and its three
   // costs only.
   static CostOptions Paper();
+  // At least one term on with a weight above 0: something to minimise.
+  bool AnyWeightedTerm() const;
+  // Weights within 0..kMaxCostWeight, some term weighted, every term's options valid.
   bool Check() const;
 };
+
+// A weight far above the others leaves f_sum nothing but that term (and 1e308 overflows).
+inline constexpr double kMaxCostWeight = 1e6;
 
 struct TermValue {
   std::string name;
@@ -78,6 +84,7 @@ class CostFunction {
  private:
   std::vector<std::unique_ptr<CostTerm>> terms_;
   std::vector<double> weights_;
+  EdgeAlignmentOptions smoothing_;  // how the render is smoothed for the image terms
 };
 
 }  // namespace roadcalib

@@ -16,6 +16,9 @@ namespace roadcalib {
 struct CostInput {
   const CostLevelImage& image;
   const RenderedView& view;               // the road map rendered at the image's level
+  // view.intensity smoothed over its valid pixels (SmoothedRenderIntensity, edge_alignment_cost.h),
+  // once for every term: the edges are taken from it, and NID compares the camera with it.
+  const cv::Mat& smoothed_intensity;
   const Eigen::Isometry3d& T_cam_vehicle;  // the candidate extrinsic
   const Eigen::Isometry3d& T_cam_world;    // = T_cam_vehicle * image.source->T_vehicle_world
 };

@@ -10,18 +10,15 @@ namespace roadcalib {
 namespace {
 
 // Normalised convolution: blur(I * valid) / blur(valid), so empty pixels do not darken the
-// render's intensity. Written into *smooth: a new image when it is empty, else its own buffer
-// (which may be the view's intensity, then smoothed in place).
-void SmoothOverValid(const RenderedView& view, double sigma, cv::Mat* smooth) {
-  if (!(sigma > 0)) {
-    if (smooth->empty()) *smooth = view.intensity;
-    return;
-  }
-  cv::Mat valid, weighted, weight;
+// render's intensity.
+cv::Mat SmoothOverValid(const RenderedView& view, double sigma) {
+  if (!(sigma > 0)) return view.intensity.clone();
+  cv::Mat valid, weighted, weight, smooth;
   view.valid.convertTo(valid, CV_32F, 1.0 / 255.0);
   cv::GaussianBlur(view.intensity, weighted, cv::Size(), sigma);
   cv::GaussianBlur(valid, weight, cv::Size(), sigma);
-  cv::divide(weighted, cv::max(weight, 1e-3), *smooth);
+  cv::divide(weighted, cv::max(weight, 1e-3), smooth);
+  return smooth;
 }
 
 // Canny's binary edges or the gradient ramp of the smoothed render (EdgeAlignmentOptions).
@@ -46,40 +43,48 @@ cv::Mat GradientOrCannyEdges(const cv::Mat& smooth, const EdgeAlignmentOptions& 
 
 }  // namespace
 
-cv::Mat LidarEdgeWeights(const RenderedView& view, const CostLevelImage& image,
-                         const EdgeAlignmentOptions& options) {
-  // Paint is found over the valid pixels only (SmoothOverValid), so the render's empty pixels
-  // leave no false paint beside them, and eroding around them would drop the paint between the
-  // thin gaps of a real road's render.
-  const int border_px =
-      options.edges == EdgeAlignmentOptions::Edges::kPaint ? 0 : options.border_px;
-  const double sigma = std::hypot(options.lidar_smoothing_px, image.options.blur_sigma_px);
+cv::Mat SmoothedRenderIntensity(const RenderedView& view, const CostLevelImage& image,
+                                const EdgeAlignmentOptions& options) {
+  return SmoothOverValid(view, std::hypot(options.lidar_smoothing_px, image.options.blur_sigma_px));
+}
+
+cv::Mat LidarEdgeWeights(const RenderedView& view, const cv::Mat& smoothed_intensity,
+                         const CostLevelImage& image, const EdgeAlignmentOptions& options) {
+  const bool paint = options.edges == EdgeAlignmentOptions::Edges::kPaint;
+  // Paint is found over the valid pixels only (the smoothing and its surroundings both are), so
+  // the render's empty pixels leave no false paint beside them, and eroding around them would
+  // drop the paint between the thin gaps of a real road's render.
+  const int border_px = paint ? 0 : options.border_px;
   cv::Mat edges;
-  if (options.edges == EdgeAlignmentOptions::Edges::kPaint) {
-    cv::Mat smooth, background;
-    SmoothOverValid(view, sigma, &smooth);
-    SmoothOverValid(view, options.paint_background_px * image.options.scale, &background);
+  if (paint) {
+    const cv::Mat background = SmoothOverValid(view, options.paint_background_px * image.options.scale);
     const double span = options.paint_high - options.paint_low;
-    cv::Mat above = smooth - background;
+    cv::Mat above = smoothed_intensity - background;
     above.convertTo(edges, CV_32F, 1.0 / span, -options.paint_low / span);
     edges = cv::min(cv::max(edges, 0.0), 1.0);
   } else {
-    // The view's intensity smoothed in place: `smooth` shares its buffer, so the terms after
-    // this one (NID) see the smoothed render too. Every figure so far was measured so.
-    cv::Mat smooth = view.intensity;
-    SmoothOverValid(view, sigma, &smooth);
-    edges = GradientOrCannyEdges(smooth, options);
+    edges = GradientOrCannyEdges(smoothed_intensity, options);
+  }
+  cv::Mat covered = view.valid;
+  if (options.gap_close_px > 0) {
+    const int size = 2 * options.gap_close_px + 1;
+    cv::morphologyEx(view.valid, covered, cv::MORPH_CLOSE, cv::Mat::ones(size, size, CV_8U));
   }
   cv::Mat keep;
   if (border_px > 0) {
-    cv::erode(view.valid, keep, cv::Mat::ones(2 * border_px + 1, 2 * border_px + 1, CV_8U));
+    cv::erode(covered, keep, cv::Mat::ones(2 * border_px + 1, 2 * border_px + 1, CV_8U));
   } else {
-    keep = view.valid.clone();
+    keep = covered.clone();
   }
   cv::bitwise_and(keep, image.edge_region, keep);
   cv::Mat kept = cv::Mat::zeros(edges.size(), CV_32F);
   edges.copyTo(kept, keep);
   return kept;
+}
+
+cv::Mat LidarEdgeWeights(const RenderedView& view, const CostLevelImage& image,
+                         const EdgeAlignmentOptions& options) {
+  return LidarEdgeWeights(view, SmoothedRenderIntensity(view, image, options), image, options);
 }
 
 cv::Mat LidarEdges(const RenderedView& view, const CostLevelImage& image,
@@ -94,7 +99,7 @@ EdgeAlignmentCost::EdgeAlignmentCost(EdgeAlignmentOptions options) : options_(op
 }
 
 std::optional<double> EdgeAlignmentCost::Evaluate(const CostInput& input) const {
-  const cv::Mat edges = LidarEdgeWeights(input.view, input.image, options_);
+  const cv::Mat edges = LidarEdgeWeights(input.view, input.smoothed_intensity, input.image, options_);
   double sum = 0.0;
   double weight = 0.0;
   for (int v = 0; v < edges.rows; ++v) {

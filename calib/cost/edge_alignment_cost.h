@@ -36,6 +36,10 @@ struct EdgeAlignmentOptions {
   // 0.01-0.02 between poses 2.5 mm apart; 0 (the smoothing below already ignores empty pixels)
   // removes those jumps, and is measured with blending only (README). kPaint ignores it.
   int border_px = 2;
+  // Before that border is taken, gaps in the render up to twice this many pixels wide are closed
+  // (a morphological closing of its valid pixels): the thin gaps between a real scanner's rings,
+  // across which the smoothing already carries the intensity, then leave the edges beside them.
+  int gap_close_px = 0;
   // Each pixel of a render shows one disc, whose intensity is one noisy LiDAR return: the render
   // is smoothed (a Gaussian over the valid pixels only, sigma in level pixels) before Canny.
   double lidar_smoothing_px = 0.7;
@@ -56,7 +60,7 @@ struct EdgeAlignmentOptions {
   double paint_low = 0.08;
   double paint_high = 0.2;
   bool Check() const {
-    return min_edge_pixels > 0 && border_px >= 0 && lidar_smoothing_px >= 0 &&
+    return min_edge_pixels > 0 && border_px >= 0 && gap_close_px >= 0 && lidar_smoothing_px >= 0 &&
            lidar_canny_high >= lidar_canny_low && gradient_low >= 0 &&
            gradient_high > gradient_low && paint_background_px > 0 && paint_high > paint_low;
   }
@@ -77,8 +81,17 @@ class EdgeAlignmentCost : public CostTerm {
 const char* ToString(EdgeAlignmentOptions::Edges edges);
 std::optional<EdgeAlignmentOptions::Edges> EdgesFromString(const std::string& name);
 
+// A render's intensity smoothed by a Gaussian over its valid pixels only (normalised
+// convolution), so its empty pixels do not darken it: sigma = lidar_smoothing_px and the level's
+// own blur together (a new image; the view is left as it is).
+cv::Mat SmoothedRenderIntensity(const RenderedView& view, const CostLevelImage& image,
+                                const EdgeAlignmentOptions& options);
+
 // E_L of a rendered view as weights in 0..1 (CV_32F, level size): the ramp or Canny on its
-// smoothed intensity, kept inside the road mask and away from the render's empty pixels.
+// smoothed intensity (SmoothedRenderIntensity), or its paint, kept inside the road mask and away
+// from the render's empty pixels.
+cv::Mat LidarEdgeWeights(const RenderedView& view, const cv::Mat& smoothed_intensity,
+                         const CostLevelImage& image, const EdgeAlignmentOptions& options);
 cv::Mat LidarEdgeWeights(const RenderedView& view, const CostLevelImage& image,
                          const EdgeAlignmentOptions& options);
 // The same as an 8-bit image (weight 1 = 255), for the report.

@@ -35,6 +35,7 @@ NidCost::NidCost(NidOptions options) : options_(options) {
 }
 
 std::optional<double> NidCost::Evaluate(const CostInput& input) const {
+  const cv::Mat& rendered = options_.smoothed_render ? input.smoothed_intensity : input.view.intensity;
   std::vector<int> camera, lidar;
   camera.reserve(static_cast<std::size_t>(input.view.valid.total()));
   lidar.reserve(camera.capacity());
@@ -42,7 +43,7 @@ std::optional<double> NidCost::Evaluate(const CostInput& input) const {
     const std::uint8_t* valid = input.view.valid.ptr<std::uint8_t>(v);
     const std::uint8_t* road = input.image.road_mask.ptr<std::uint8_t>(v);
     const std::uint8_t* grey = input.image.grey.ptr<std::uint8_t>(v);
-    const float* intensity = input.view.intensity.ptr<float>(v);
+    const float* intensity = rendered.ptr<float>(v);
     for (int u = 0; u < input.view.valid.cols; ++u) {
       if (!valid[u] || !road[u]) continue;
       camera.push_back(grey[u] * options_.camera_bins / 256);

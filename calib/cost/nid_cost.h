@@ -13,6 +13,10 @@ struct NidOptions {
   int camera_bins = 32;  // grey levels 0..255 into this many bins
   int lidar_bins = 32;   // normalised intensity 0..1 into this many bins
   int min_pixels = 500;  // fewer overlapping road pixels: not enough overlap
+  // The render compared: smoothed over its valid pixels as the edge term smooths it
+  // (CostInput::smoothed_intensity; each pixel of a render is one noisy LiDAR return), or as it
+  // was drawn.
+  bool smoothed_render = true;
   bool Check() const { return camera_bins >= 2 && lidar_bins >= 2 && min_pixels > 0; }
 };
 

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "calib/io/input_error.h"
+#include "calib/io/plausibility.h"
 
 namespace roadcalib {
 namespace {
@@ -149,6 +150,22 @@ void ValidateDrive(const Drive& drive) {
     }
   }
   if (drive.trajectory.empty()) throw InputError(drive.trajectory_file, "no poses");
+  CheckTrajectoryPlausible(drive.trajectory, drive.trajectory_file);
+  for (const LidarSensor& lidar : drive.lidars) {
+    if (const std::string problem = RigTransformProblem(lidar.T_vehicle_lidar); !problem.empty()) {
+      throw InputError(drive.source, "LiDAR " + lidar.name + "'s T_vehicle_lidar: " + problem);
+    }
+  }
+  if (const std::string problem = RigTransformProblem(drive.initial_T_cam_vehicle);
+      !problem.empty()) {
+    throw InputError(drive.source, "the initial guess (" + drive.initial_guess_source + "): " + problem);
+  }
+  if (drive.ground_truth_T_cam_vehicle) {
+    if (const std::string problem = RigTransformProblem(*drive.ground_truth_T_cam_vehicle);
+        !problem.empty()) {
+      throw InputError(drive.source, "the ground truth: " + problem);
+    }
+  }
   for (const StereoFrame& frame : drive.frames) CheckCovered(drive, frame.timestamp_s, frame.image);
   for (const ScanRecord& scan : drive.scans) CheckCovered(drive, scan.timestamp_s, scan.file);
 }

@@ -5,7 +5,7 @@
 namespace roadcalib {
 
 Eigen::Isometry3d ReadExtrinsicFile(const std::filesystem::path& file) {
-  return YamlField::Load(file)["T_cam_vehicle"].Transform();
+  return YamlField::Load(file)["T_cam_vehicle"].RigTransform();
 }
 
 }  // namespace roadcalib

@@ -22,7 +22,11 @@ KeyValueFile KeyValueFile::Read(const std::filesystem::path& file) {
     if (colon == std::string::npos || colon == 0) {
       throw InputError(file, "line " + std::to_string(line_number) + " is not 'key: values'");
     }
-    result.values_[line.substr(0, colon)] = line.substr(colon + 1);
+    const std::string key = line.substr(0, colon);
+    if (!result.values_.emplace(key, line.substr(colon + 1)).second) {
+      throw InputError(file, "key '" + key + "' appears twice (again at line " +
+                                 std::to_string(line_number) + ")");
+    }
   }
   return result;
 }

@@ -10,7 +10,8 @@ namespace roadcalib {
 
 class KeyValueFile {
  public:
-  // Reads the file; throws InputError when it is missing or has a line without "key:".
+  // Reads the file; throws InputError when it is missing, has a line without "key:" or names a
+  // key twice (which of the two would count is not the file's to say).
   static KeyValueFile Read(const std::filesystem::path& file);
 
   bool Has(const std::string& key) const { return values_.count(key) > 0; }

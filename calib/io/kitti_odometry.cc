@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "calib/io/input_error.h"
+#include "calib/io/plausibility.h"
 #include "calib/io/key_value_file.h"
 #include "calib/io/kitti_common.h"
 #include "render/geometry/rigid_transform.h"
@@ -42,6 +43,9 @@ Eigen::Isometry3d RigidFromRows(const Eigen::Matrix<double, 3, 4>& rows,
   matrix.topRows<3>() = rows;
   Eigen::Isometry3d T;
   if (!TryMakeIsometry(matrix, &T)) throw InputError(file, what + " is not a rigid transform");
+  if (const std::string problem = RigTransformProblem(T); !problem.empty()) {
+    throw InputError(file, what + ": " + problem);
+  }
   return T;
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "calib/io/input_error.h"
+#include "calib/io/plausibility.h"
 #include "calib/io/key_value_file.h"
 #include "calib/io/kitti_common.h"
 #include "render/geometry/rigid_transform.h"
@@ -123,6 +124,9 @@ Eigen::Isometry3d RigidFromKeys(const KeyValueFile& calib) {
   matrix.topRightCorner<3, 1>() = calib.Matrix("T", 3, 1);
   Eigen::Isometry3d T;
   if (!TryMakeIsometry(matrix, &T)) throw InputError(calib.file(), "R is not a rotation matrix");
+  if (const std::string problem = RigTransformProblem(T); !problem.empty()) {
+    throw InputError(calib.file(), "R, T: " + problem);
+  }
   return T;
 }
 
@@ -140,6 +144,15 @@ OxtsSample ReadOxtsSample(const std::filesystem::path& file, bool with_velocity)
   if (!(in >> sample.latitude_deg >> sample.longitude_deg >> sample.altitude_m >> sample.roll >>
         sample.pitch >> sample.yaw)) {
     throw InputError(file, "expected lat lon alt roll pitch yaw as the first six numbers");
+  }
+  if (!(std::abs(sample.latitude_deg) < 90.0) || !(std::abs(sample.longitude_deg) <= 180.0)) {
+    throw InputError(file, "latitude " + std::to_string(sample.latitude_deg) + " and longitude " +
+                               std::to_string(sample.longitude_deg) +
+                               " degrees: expected -90 < lat < 90 and -180 <= lon <= 180");
+  }
+  if (!std::isfinite(sample.altitude_m) || !std::isfinite(sample.roll) ||
+      !std::isfinite(sample.pitch) || !std::isfinite(sample.yaw)) {
+    throw InputError(file, "altitude, roll, pitch and yaw must be finite numbers");
   }
   if (!with_velocity) return sample;
   double skipped = 0.0;

@@ -153,10 +153,10 @@ AzimuthRange AzimuthRange::Parse(const std::string& text) {
     throw std::invalid_argument("azimuth range '" + text +
                                 "' is not MIN:MAX in degrees (for example 90:270)");
   }
-  if (range.max_deg == range.min_deg || std::abs(range.min_deg) > 360.0 ||
-      std::abs(range.max_deg) > 360.0 || range.max_deg - range.min_deg > 360.0) {
+  if (!(std::abs(range.min_deg) <= 360.0) || !(std::abs(range.max_deg) <= 360.0) ||
+      range.max_deg == range.min_deg || range.max_deg - range.min_deg > 360.0) {
     throw std::invalid_argument("azimuth range '" + text +
-                                "' must have MIN != MAX, both within +-360 degrees");
+                                "' must have MIN != MAX, both numbers within +-360 degrees");
   }
   return range;
 }

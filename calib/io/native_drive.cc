@@ -93,8 +93,26 @@ Trajectory ReadPoses(const fs::path& file) {
   return Trajectory(std::move(times), std::move(poses));
 }
 
+// A path the drive's files name, which must stay inside the drive's folder: an absolute path or
+// one through ".." would read whatever the file's author chose.
+bool StaysInside(const std::string& relative) {
+  const fs::path path = fs::path(relative).lexically_normal();
+  return !relative.empty() && path.is_relative() && !path.has_root_name() &&
+         (path.empty() || *path.begin() != "..");
+}
+
+fs::path InsideDrive(const fs::path& folder, const YamlField& field) {
+  const std::string relative = field.Text();
+  if (!StaysInside(relative)) field.Fail("'" + relative + "' lies outside the drive's folder");
+  return folder / relative;
+}
+
 fs::path ResolveExisting(const fs::path& folder, const std::string& relative,
                          const fs::path& list_file, int line) {
+  if (!StaysInside(relative)) {
+    throw InputError(list_file, "line " + std::to_string(line) + " names '" + relative +
+                                    "', which lies outside the drive's folder");
+  }
   const fs::path path = folder / relative;
   if (!fs::exists(path)) {
     throw InputError(path, "listed at line " + std::to_string(line) + " of " + list_file.string() +
@@ -145,22 +163,22 @@ Drive LoadNativeDrive(const fs::path& folder, const DriveLoadOptions& options) {
   std::vector<bool> point_time;
   for (std::size_t i = 0; i < lidars.size(); ++i) {
     const YamlField lidar = lidars[i];
-    drive.lidars.push_back({lidar["name"].Text(), lidar["T_vehicle_lidar"].Transform()});
+    drive.lidars.push_back({lidar["name"].Text(), lidar["T_vehicle_lidar"].RigTransform()});
     point_time.push_back(lidar.Has("point_time") && lidar["point_time"].Flag());
     if (!lidar_index.emplace(drive.lidars.back().name, i).second) {
       lidar["name"].Fail("LiDAR name '" + drive.lidars.back().name + "' is used twice");
     }
   }
-  drive.initial_T_cam_vehicle = manifest["initial_guess"]["T_cam_vehicle"].Transform();
+  drive.initial_T_cam_vehicle = manifest["initial_guess"]["T_cam_vehicle"].RigTransform();
   drive.initial_guess_source = manifest["initial_guess"].Has("source")
                                    ? manifest["initial_guess"]["source"].Text()
                                    : "drive manifest";
   if (manifest.Has("ground_truth")) {
-    drive.ground_truth_T_cam_vehicle = manifest["ground_truth"]["T_cam_vehicle"].Transform();
+    drive.ground_truth_T_cam_vehicle = manifest["ground_truth"]["T_cam_vehicle"].RigTransform();
   }
   drive.lidar_azimuth_deg = options.lidar_azimuth_deg;
 
-  drive.trajectory_file = folder / manifest["poses"].Text();
+  drive.trajectory_file = InsideDrive(folder, manifest["poses"]);
   try {
     drive.trajectory = ReadPoses(drive.trajectory_file);
   } catch (const std::invalid_argument& error) {
@@ -174,7 +192,7 @@ Drive LoadNativeDrive(const fs::path& folder, const DriveLoadOptions& options) {
     drive.trajectory.set_end_tolerance_s(tolerance);
   }
 
-  const fs::path frames_file = folder / manifest["frames"].Text();
+  const fs::path frames_file = InsideDrive(folder, manifest["frames"]);
   std::ifstream frames_in = OpenList(frames_file, "frame list");
   for (const auto& [number, line] : DataLines(frames_in)) {
     std::istringstream fields(line);
@@ -190,7 +208,7 @@ Drive LoadNativeDrive(const fs::path& folder, const DriveLoadOptions& options) {
     drive.frames.push_back(frame);
   }
 
-  const fs::path scans_file = folder / manifest["scans"].Text();
+  const fs::path scans_file = InsideDrive(folder, manifest["scans"]);
   std::ifstream scans_in = OpenList(scans_file, "scan list");
   for (const auto& [number, line] : DataLines(scans_in)) {
     std::istringstream fields(line);

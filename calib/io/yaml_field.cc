@@ -5,10 +5,40 @@
 #include <limits>
 
 #include "calib/io/input_error.h"
+#include "calib/io/plausibility.h"
 #include "render/common/angles.h"
 #include "render/geometry/rigid_transform.h"
 
 namespace roadcalib {
+
+namespace {
+
+std::string Child(const std::string& parent, const std::string& key) {
+  return parent.empty() ? key : parent + "." + key;
+}
+
+// YAML leaves a key given twice in one map to the reader, which would take the first and drop
+// the second without a word: an error instead, naming the field.
+void RejectRepeatedKeys(const YAML::Node& node, const std::string& name,
+                        const std::filesystem::path& file) {
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      RejectRepeatedKeys(node[i], name + "[" + std::to_string(i) + "]", file);
+    }
+  }
+  if (!node.IsMap()) return;
+  std::vector<std::string> keys;
+  for (const auto& entry : node) {
+    const std::string key = entry.first.Scalar();
+    if (std::find(keys.begin(), keys.end(), key) != keys.end()) {
+      throw InputError(file, "field '" + Child(name, key) + "' is given twice");
+    }
+    keys.push_back(key);
+    RejectRepeatedKeys(entry.second, Child(name, key), file);
+  }
+}
+
+}  // namespace
 
 YamlField::YamlField(YAML::Node node, std::string name, std::filesystem::path file)
     : node_(std::move(node)), name_(std::move(name)), file_(std::move(file)) {}
@@ -16,7 +46,9 @@ YamlField::YamlField(YAML::Node node, std::string name, std::filesystem::path fi
 YamlField YamlField::Load(const std::filesystem::path& file) {
   if (!std::filesystem::is_regular_file(file)) throw InputError(file, "file is missing");
   try {
-    return YamlField(YAML::LoadFile(file.string()), "", file);
+    const YAML::Node root = YAML::LoadFile(file.string());
+    RejectRepeatedKeys(root, "", file);
+    return YamlField(root, "", file);
   } catch (const YAML::BadFile&) {
     throw InputError(file, "file is unreadable");
   } catch (const YAML::Exception& error) {
@@ -40,13 +72,13 @@ void YamlField::ExpectOnlyKeys(const std::vector<std::string>& known) const {
     if (std::find(known.begin(), known.end(), key) != known.end()) continue;
     std::string list;
     for (const std::string& name : known) list += (list.empty() ? "" : ", ") + name;
-    const std::string field = name_.empty() ? key : name_ + "." + key;
+    const std::string field = Child(name_, key);
     throw InputError(file_, "unknown field '" + field + "' (expected one of: " + list + ")");
   }
 }
 
 YamlField YamlField::operator[](const std::string& key) const {
-  const std::string child = name_.empty() ? key : name_ + "." + key;
+  const std::string child = Child(name_, key);
   if (!Has(key)) throw InputError(file_, "missing field '" + child + "'");
   return YamlField(node_[key], child, file_);
 }
@@ -62,6 +94,11 @@ T YamlField::As(const char* expected) const {
   } catch (const YAML::Exception&) {
     Fail(std::string("expected ") + expected);
   }
+}
+
+Eigen::Isometry3d YamlField::Plausible(const Eigen::Isometry3d& T) const {
+  if (const std::string problem = RigTransformProblem(T); !problem.empty()) Fail(problem);
+  return T;
 }
 
 double YamlField::Number() const {
@@ -92,21 +129,21 @@ std::vector<double> YamlField::Numbers(std::size_t count) const {
   return values;
 }
 
-Eigen::Isometry3d YamlField::Transform() const {
+Eigen::Isometry3d YamlField::RigTransform() const {
   if (Has("matrix")) {
     const std::vector<double> v = (*this)["matrix"].Numbers(16);
     Eigen::Matrix4d matrix;
     for (int k = 0; k < 16; ++k) matrix(k / 4, k % 4) = v[static_cast<std::size_t>(k)];
     Eigen::Isometry3d T;
     if (!TryMakeIsometry(matrix, &T)) Fail("matrix is not a rigid transform");
-    return T;
+    return Plausible(T);
   }
   if (Has("xyz_m") && Has("rpy_deg")) {
     const std::vector<double> xyz = (*this)["xyz_m"].Numbers(3);
     const std::vector<double> rpy = (*this)["rpy_deg"].Numbers(3);
     Vector6d v;
     v << xyz[0], xyz[1], xyz[2], rpy[0] * kDegToRad, rpy[1] * kDegToRad, rpy[2] * kDegToRad;
-    return FromXyzRpy(v);
+    return Plausible(FromXyzRpy(v));
   }
   Fail("expected a transform {matrix: [16 numbers]} or {xyz_m: [3], rpy_deg: [3]}");
 }

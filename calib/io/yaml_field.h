@@ -14,7 +14,8 @@ namespace roadcalib {
 class YamlField {
  public:
   YamlField(YAML::Node node, std::string name, std::filesystem::path file);
-  // Parses a whole file (YAML or JSON); throws InputError when it is missing or malformed.
+  // Parses a whole file (YAML or JSON); throws InputError when it is missing or malformed, or
+  // gives a key twice in one map.
   static YamlField Load(const std::filesystem::path& file);
 
   [[noreturn]] void Fail(const std::string& problem) const;
@@ -34,14 +35,16 @@ class YamlField {
   std::string Text() const;
   bool Flag() const;
   std::vector<double> Numbers(std::size_t count) const;
-  // A transform written as {matrix: [16 numbers, row-major]} or {xyz_m: [3], rpy_deg: [3]}.
-  Eigen::Isometry3d Transform() const;
+  // A sensor's pose on its vehicle written as {matrix: [16 numbers, row-major]} or
+  // {xyz_m: [3], rpy_deg: [3]}; fails unless it is plausible (RigTransformProblem).
+  Eigen::Isometry3d RigTransform() const;
 
   const std::string& name() const { return name_; }
 
  private:
   template <typename T>
   T As(const char* expected) const;
+  Eigen::Isometry3d Plausible(const Eigen::Isometry3d& T) const;
 
   YAML::Node node_;
   std::string name_;

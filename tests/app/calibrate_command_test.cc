@@ -183,18 +183,24 @@ TEST(CalibrateCommand, ChecksBeyondTheTimeBudgetDoNotRunAndTheVerdictIsNotUsable
 
 TEST(CalibrateCommand, BadArgumentsExitWithStatusTwo) {
   const auto out = test::ScratchDir("calibrate_command_bad");
-  auto result = RunRoadcalib("calibrate " + test::KittiRawDrive("0002").string() + " --out " +
-                             out.string() + " --init-perturb 0.3");
-  EXPECT_EQ(result.exit_code, 2);
-  EXPECT_NE(result.output.find("--init-perturb '0.3' is not T_M,R_DEG"), std::string::npos)
-      << result.output;
-  // A configuration with a bad value: exit status 2 and a message naming the field.
-  const auto expect_config_error = [&out](const std::string& yaml, const std::string& message) {
-    std::ofstream(out / "config.yaml") << yaml;
+  // Values of the wrong length or range, each named (none reaches the drive).
+  const auto expect_argument_error = [&out](const std::string& arguments, const std::string& message) {
     const auto bad = RunRoadcalib("calibrate " + test::KittiRawDrive("0002").string() + " --out " +
-                                  out.string() + " --config " + (out / "config.yaml").string());
-    EXPECT_EQ(bad.exit_code, 2) << yaml;
+                                  out.string() + " " + arguments);
+    EXPECT_EQ(bad.exit_code, 2) << arguments;
     EXPECT_NE(bad.output.find(message), std::string::npos) << bad.output;
+  };
+  expect_argument_error("--init-perturb 0.3", "--init-perturb '0.3' is not T_M,R_DEG");
+  expect_argument_error("--init-perturb 1,2,3", "--init-perturb '1,2,3' is not T_M,R_DEG");
+  expect_argument_error("--init-perturb 1e9,3", "is not T_M,R_DEG");
+  expect_argument_error("--init-perturb 0.1,1 --seed -1",
+                        "--seed: expected a whole number, 0 or more, not '-1'");
+  expect_argument_error("--images 0", "--images: expected a whole number, 1 or more, not '0'");
+  expect_argument_error("--lidar-azimuth nan:10", "azimuth range 'nan:10' must have MIN != MAX");
+  // A configuration with a bad value: exit status 2 and a message naming the field.
+  const auto expect_config_error = [&](const std::string& yaml, const std::string& message) {
+    std::ofstream(out / "config.yaml") << yaml;
+    expect_argument_error("--config " + (out / "config.yaml").string(), message);
   };
   expect_config_error("costs: {preset: mine}\n", "field 'costs.preset': expected default or paper");
   expect_config_error("costs: {edges: sobel}\n", "field 'costs.edges': expected gradient, canny or paint");
@@ -226,6 +232,14 @@ TEST(CalibrateCommand, BadArgumentsExitWithStatusTwo) {
                       "unknown field 'render.blnd' (expected one of: blend, ray_cast, "
                       "visibility_oversampling)");
   expect_config_error("image: 3\n", "unknown field 'image'");
+  // Weights: none so large that it alone is the sum, and something left to minimise.
+  expect_config_error("costs: {k_nid: 1e308}\n",
+                      "field 'costs.k_nid': expected a weight from 0 to 1e6");
+  expect_config_error("costs: {k_edge: 0, k_nid: 0, k_plane: 0, use_geometry: false}\n",
+                      "every cost term is off or weighted 0: there is nothing to minimise");
+  // A section or key given twice is an error, not the first silently kept.
+  expect_config_error("costs: {k_nid: 10}\ncosts: {k_edge: 3}\n", "field 'costs' is given twice");
+  expect_config_error("costs: {k_nid: 10, k_nid: 20}\n", "field 'costs.k_nid' is given twice");
 }
 
 }  // namespace

@@ -96,6 +96,8 @@ TEST(CalibrationJsonRead, TheReportsInputsSurviveTheRoundTrip) {
   options.selection.analysis.road.mask_fill_holes_fraction = 0.03;
   options.map.discs.radius_factor = 1.1;
   options.costs.edge.border_px = 3;
+  options.costs.nid.smoothed_render = false;
+  options.costs.edge.gap_close_px = 2;
   options.costs.edge.normalise = false;
   options.costs.edge.edges = EdgeAlignmentOptions::Edges::kCanny;
   options.costs.plane.form = PlaneFittingOptions::Form::kAbsolute;
@@ -173,6 +175,8 @@ TEST(CalibrationJsonRead, TheReportsInputsSurviveTheRoundTrip) {
   EXPECT_DOUBLE_EQ(back.options.map.discs.radius_factor, 1.1);
 
   EXPECT_EQ(back.options.costs.edge.border_px, 3);
+  EXPECT_FALSE(back.options.costs.nid.smoothed_render);
+  EXPECT_EQ(back.options.costs.edge.gap_close_px, 2);
   EXPECT_FALSE(back.options.costs.edge.normalise);
   EXPECT_EQ(back.options.costs.edge.edges, EdgeAlignmentOptions::Edges::kCanny);
   EXPECT_EQ(back.options.costs.plane.form, PlaneFittingOptions::Form::kAbsolute);
@@ -232,6 +236,24 @@ TEST(CalibrationJsonRead, ABrokenFileNamesTheFileAndTheField) {
   } catch (const InputError& error) {
     EXPECT_NE(std::string(error.what()).find("missing.json"), std::string::npos) << error.what();
     EXPECT_NE(std::string(error.what()).find("T_cam_vehicle"), std::string::npos) << error.what();
+  }
+}
+
+TEST(CalibrationJsonRead, AMatrixThatIsNoSensorsPoseIsRefused) {
+  // Read unchecked, a translation of 1e30 m would reach the ray caster, which aborts on it.
+  const std::filesystem::path dir = test::ScratchDir("json_far_matrix");
+  nlohmann::json json = CalibrationToJson(SampleResult(), CalibrationRecord{});
+  json["T_cam_vehicle"]["matrix"][3] = 1e30;
+  WriteJsonFile(json, dir / "far.json");
+  try {
+    ReadCalibrationJson(dir / "far.json");
+    FAIL() << "no exception";
+  } catch (const InputError& error) {
+    const std::string what = error.what();
+    EXPECT_NE(what.find("far.json"), std::string::npos) << what;
+    EXPECT_NE(what.find("'T_cam_vehicle.matrix' is not a sensor's pose on a vehicle"),
+              std::string::npos)
+        << what;
   }
 }
 

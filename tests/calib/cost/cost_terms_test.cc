@@ -81,6 +81,23 @@ TEST_F(CostTerms, NidIsLowestAtTheTruth) {
   ExpectMinimumAtTruth(only_nid, "nid", {0, 1, 2, 3, 4, 5});
 }
 
+TEST_F(CostTerms, NidComparesTheSmoothedRenderWhetherOrNotTheEdgeTermIsOn) {
+  // The render is smoothed once for all image terms, so NID does not depend on which other
+  // terms are on; as drawn, each pixel one noisy return, the render shares less with the image.
+  CostOptions all;
+  all.use_geometry = false;  // this scene's images carry no stereo points
+  CostOptions only_nid;
+  only_nid.use_edge = only_nid.use_plane = only_nid.use_geometry = false;
+  CostOptions raw = only_nid;
+  raw.nid.smoothed_render = false;
+  const auto nid = [&](const CostOptions& options) {
+    return At(CostFunction(options, scene_->road.voxels_world), Vector6d::Zero()).Find("nid")->value;
+  };
+  const double with_edges = nid(all);
+  EXPECT_DOUBLE_EQ(nid(only_nid), with_edges);
+  EXPECT_GT(std::abs(nid(raw) - with_edges), 1e-4) << "the raw render is not the smoothed one";
+}
+
 TEST_F(CostTerms, PlaneFittingIsLowestAtTheTruthAlongTheAxesItObserves) {
   // A road plane constrains height, roll and pitch; sliding along it changes nothing.
   CostOptions only_plane;

@@ -133,7 +133,7 @@ TEST(GeometryAlignmentCost, IsZeroOnTheMapAndGrowsAsTheCameraMovesAcross) {
   const auto at = [&](const Eigen::Vector3d& camera_moved_by) {
     Eigen::Isometry3d T_cam_world = Eigen::Isometry3d::Identity();
     T_cam_world.translation() = -camera_moved_by;
-    return *cost.Evaluate(CostInput{level, view, Eigen::Isometry3d::Identity(), T_cam_world});
+    return *cost.Evaluate(CostInput{level, view, view.intensity, Eigen::Isometry3d::Identity(), T_cam_world});
   };
   const double truth = at(Eigen::Vector3d::Zero());
   EXPECT_LT(truth, 0.03);  // the voxel means at the wall's foot lie between road and wall
@@ -147,7 +147,7 @@ TEST(GeometryAlignmentCost, IsZeroOnTheMapAndGrowsAsTheCameraMovesAcross) {
   CostImage bare;
   CostLevelImage bare_level;
   bare_level.source = &bare;
-  EXPECT_FALSE(cost.Evaluate(CostInput{bare_level, view, Eigen::Isometry3d::Identity(),
+  EXPECT_FALSE(cost.Evaluate(CostInput{bare_level, view, view.intensity, Eigen::Isometry3d::Identity(),
                                        Eigen::Isometry3d::Identity()}));
   EXPECT_DOUBLE_EQ(cost.WorstValue(bare_level), 1.0);
 }

@@ -118,7 +118,8 @@ TEST(PaintAlignment, TheLidarsPaintIsTheStripeAndAlignsWithTheCamerasPaint) {
   const auto distance = [&](int shift) {
     const RenderedView view = render(shift);
     const Eigen::Isometry3d identity = Eigen::Isometry3d::Identity();
-    return *cost.Evaluate(CostInput{level, view, identity, identity});
+    const cv::Mat smoothed = SmoothedRenderIntensity(view, level, options);
+    return *cost.Evaluate(CostInput{level, view, smoothed, identity, identity});
   };
   const double aligned = distance(0);
   EXPECT_LT(aligned, 0.1);
@@ -127,6 +128,43 @@ TEST(PaintAlignment, TheLidarsPaintIsTheStripeAndAlignsWithTheCamerasPaint) {
     EXPECT_GT(third, aligned + 0.3) << "side " << side;
     EXPECT_GT(distance(6 * side), third + 1.0) << "side " << side;
   }
+}
+
+// EdgeAlignmentOptions::gap_close_px: a render whose every fifth row is empty (the gaps between
+// a real scanner's rings) keeps no edge 2 px from its empty pixels; with its 1-2 px gaps closed
+// first, the stripe's edges on every row are kept, and the large empty part stays empty.
+TEST(EdgeGaps, ClosingTheGapsBetweenRingsKeepsTheEdgesBesideThem) {
+  const int width = 200;
+  const int height = 100;
+  RenderedView view = MakeEmptyView(width, height);
+  for (int v = 0; v < height; ++v) {
+    if (v % 5 == 0) continue;
+    for (int u = 0; u < 150; ++u) {  // columns 150.. are a large hole
+      view.intensity.at<float>(v, u) = std::abs(u - 80) < 5 ? 0.7F : 0.3F;
+      view.valid.at<std::uint8_t>(v, u) = 255;
+      view.point_index.at<std::int32_t>(v, u) = v * width + u;
+    }
+  }
+  CostImage image;
+  image.grey = cv::Mat(height, width, CV_8U, cv::Scalar(90));
+  image.road_mask = cv::Mat(height, width, CV_8U, cv::Scalar(255));
+  const PinholeCamera camera{width, height, 200.0, 200.0, 99.5, -40.0};
+  CostLevelOptions level_options;
+  level_options.scale = 1.0;
+  const CostLevelImage level = PrepareCostLevel(image, camera, level_options);
+  const auto stripe_edges = [&](int gap_close_px) {
+    EdgeAlignmentOptions options;
+    options.gap_close_px = gap_close_px;
+    const cv::Mat weights = LidarEdgeWeights(view, level, options);
+    return std::make_pair(cv::sum(weights(cv::Rect(70, 5, 20, 90)))[0],
+                          cv::sum(weights(cv::Rect(146, 0, 54, height)))[0]);
+  };
+  const auto [open_stripe, open_hole] = stripe_edges(0);
+  const auto [closed_stripe, closed_hole] = stripe_edges(1);
+  EXPECT_LT(open_stripe, 1.0) << "every row lies within 2 px of a gap";
+  EXPECT_GT(closed_stripe, 2 * 0.8 * 90) << "both sides of the stripe on most rows";
+  EXPECT_EQ(closed_hole, 0.0) << "the large hole and the border beside it stay out";
+  EXPECT_EQ(open_hole, 0.0);
 }
 
 }  // namespace

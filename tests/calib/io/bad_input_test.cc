@@ -7,6 +7,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
+#include "calib/io/extrinsic_file.h"
 #include "calib/io/input_error.h"
 #include "calib/io/load_drive.h"
 #include "calib/io/native_drive.h"
@@ -189,6 +190,86 @@ TEST(BadInput, KittiCameraThatDoesNotExist) {
   options.camera = 5;
   ExpectInputError([&] { LoadDrive(test::KittiRawDrive("0002"), options); },
                    {"camera 5", "0 to 3"});
+}
+
+// Plausibility, not only finiteness: values no real rig or drive has are errors naming the file.
+
+TEST(BadInput, KittiCalibrationThatPutsTheLidarFarFromTheCar) {
+  const auto drive_dir = test::MakeKittiRawCopy("bad_far_lidar", "0002", 2);
+  EditFile(drive_dir.parent_path() / "calib_velo_to_cam.txt", "T: -4.069766e-03", "T: 1e30");
+  ExpectInputError([&] { Load(drive_dir); },
+                   {"calib_velo_to_cam.txt", "1e+30 m is not a sensor on a vehicle"});
+}
+
+TEST(BadInput, KittiCalibrationKeyGivenTwice) {
+  const auto drive_dir = test::MakeKittiRawCopy("bad_repeated_key", "0002", 2);
+  const fs::path file = drive_dir.parent_path() / "calib_cam_to_cam.txt";
+  WriteText(file, ReadText(file) + "P_rect_00: 500 0 600 0 0 500 170 0 0 0 1 0\n");
+  ExpectInputError([&] { Load(drive_dir); },
+                   {"calib_cam_to_cam.txt", "key 'P_rect_00' appears twice"});
+}
+
+TEST(BadInput, OxtsLatitudeBeyondThePole) {
+  const auto drive_dir = test::MakeKittiRawCopy("bad_latitude", "0002", 3);
+  EditFile(drive_dir / "oxts/data/0000000001.txt", "49.0", "91.0");
+  ExpectInputError([&] { Load(drive_dir); }, {"0000000001.txt", "latitude 91", "-90 < lat < 90"});
+}
+
+TEST(BadInput, AGpsJumpBetweenTwoFramesIsNamed) {
+  const auto drive_dir = test::MakeKittiRawCopy("bad_gps_jump", "0002", 3);
+  EditFile(drive_dir / "oxts/data/0000000001.txt", "49.0", "49.01");  // about 1 km north
+  DriveLoadOptions options;
+  options.oxts_positions = OxtsPositions::kGps;
+  ExpectInputError([&] { LoadDrive(drive_dir, options); },
+                   {"oxts", "pose 1", "faster than any vehicle", "a jump in the positions"});
+}
+
+TEST(BadInput, NativeInitialGuessFarFromTheCar) {
+  const auto folder = test::MakeSyntheticNativeDrive("bad_native_far_guess", 2);
+  const fs::path manifest = folder / kNativeManifestName;
+  const std::string text = ReadText(manifest);
+  const auto guess = text.find("matrix: [", text.find("initial_guess:"));
+  ASSERT_NE(guess, std::string::npos);
+  std::string edited = text;
+  // The 4th number of the row-major matrix is the translation's x.
+  std::size_t at = guess + 9;
+  for (int comma = 0; comma < 3; ++comma) at = edited.find(',', at) + 1;
+  edited.replace(at, edited.find(',', at) - at, " 1e30");
+  WriteText(manifest, edited);
+  ExpectInputError([&] { Load(folder); },
+                   {"drive.yaml", "field 'initial_guess.T_cam_vehicle'", "not a sensor on a vehicle"});
+}
+
+TEST(BadInput, NativePathsOutsideTheDriveAreRefused) {
+  const auto folder = test::MakeSyntheticNativeDrive("bad_native_outside", 2);
+  const std::string scans = ReadText(folder / "scans.txt");
+  EditFile(folder / "scans.txt", "scans/lidar_left/000000.bin", "../../../../etc/passwd");
+  ExpectInputError([&] { Load(folder); }, {"scans.txt", "'../../../../etc/passwd'", "outside the drive"});
+  WriteText(folder / "scans.txt", scans);
+  EditFile(folder / "scans.txt", "scans/lidar_left/000000.bin", "/etc/passwd");
+  ExpectInputError([&] { Load(folder); }, {"scans.txt", "'/etc/passwd'", "outside the drive"});
+  WriteText(folder / "scans.txt", scans);
+  EditFile(folder / kNativeManifestName, "poses: poses.txt", "poses: /etc/passwd");
+  ExpectInputError([&] { Load(folder); }, {"drive.yaml", "field 'poses'", "outside the drive"});
+}
+
+TEST(BadInput, NativeManifestFieldGivenTwice) {
+  const auto folder = test::MakeSyntheticNativeDrive("bad_native_repeated", 2);
+  const fs::path manifest = folder / kNativeManifestName;
+  WriteText(manifest, ReadText(manifest) + "name: another\n");
+  ExpectInputError([&] { Load(folder); }, {"drive.yaml", "field 'name' is given twice"});
+}
+
+TEST(BadInput, AnExtrinsicFileFarFromTheCar) {
+  const auto dir = test::ScratchDir("bad_extrinsic_far");
+  WriteText(dir / "extrinsic.yaml", "T_cam_vehicle:\n  xyz_m: [1e20, 0, 0]\n  rpy_deg: [0, 0, 0]\n");
+  ExpectInputError([&] { ReadExtrinsicFile(dir / "extrinsic.yaml"); },
+                   {"extrinsic.yaml", "1e+20 m is not a sensor on a vehicle"});
+}
+
+TEST(BadInput, AnAzimuthRangeThatIsNotANumber) {
+  EXPECT_THROW(AzimuthRange::Parse("nan:10"), std::invalid_argument);
+  EXPECT_THROW(AzimuthRange::Parse("10:inf"), std::invalid_argument);
 }
 
 }  // namespace
