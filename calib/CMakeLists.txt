@@ -17,6 +17,7 @@ roadcalib_add_library(roadcalib_calib SOURCES
   io/drive_load_options.cc
   io/drive_summary.cc
   io/extrinsic_file.cc
+  io/extrinsic_formats.cc
   io/key_value_file.cc
   io/kitti_common.cc
   io/kitti_odometry.cc
@@ -58,5 +59,5 @@ roadcalib_add_library(roadcalib_calib SOURCES
 target_link_libraries(roadcalib_calib
   PUBLIC roadcalib_render Eigen3::Eigen opencv_core
   PRIVATE opencv_imgcodecs opencv_imgproc opencv_calib3d yaml-cpp pcl_common pcl_io pcl_features
-          pcl_search pcl_kdtree pcl_segmentation pcl_registration TBB::tbb NLopt::nlopt
+          pcl_search pcl_kdtree pcl_segmentation pcl_registration TBB::tbb NLopt::nlopt fmt::fmt
   PUBLIC nlohmann_json::nlohmann_json)

@@ -511,6 +511,7 @@ nlohmann::json CalibrationToJson(const CalibrationResult& result, const Calibrat
     lidars[name] = TransformJson(result.T_cam_vehicle * T_vehicle_lidar);
   }
   json["T_cam_lidar"] = lidars;
+  json["frame_names"] = {{"vehicle", record.frames.vehicle}, {"camera", record.frames.camera}};
   json["initial_guess"] = {{"source", record.initial_guess_source},
                            {"T_cam_vehicle", TransformJson(result.initial_T_cam_vehicle)},
                            {"T_vehicle_cam", TransformJson(result.initial_T_cam_vehicle.inverse())}};
@@ -655,6 +656,11 @@ CalibrationFile ReadCalibrationJson(const std::filesystem::path& file) {
     }
   }
   result.T_cam_vehicle = r.Transform(r.At(json, "T_cam_vehicle", ""), "T_cam_vehicle");
+  if (json.contains("frame_names")) {  // files written before the frames were named: the defaults
+    const nlohmann::json& names = json["frame_names"];
+    record.frames.vehicle = r.GetOr<std::string>(names, "vehicle", record.frames.vehicle);
+    record.frames.camera = r.GetOr<std::string>(names, "camera", record.frames.camera);
+  }
   const nlohmann::json& initial = r.At(json, "initial_guess", "");
   record.initial_guess_source = r.GetOr<std::string>(initial, "source", "");
   result.initial_T_cam_vehicle =

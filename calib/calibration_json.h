@@ -11,6 +11,7 @@
 
 #include "calib/calibrator.h"
 #include "calib/io/drive_load_options.h"
+#include "calib/io/extrinsic_formats.h"
 
 namespace roadcalib {
 
@@ -37,6 +38,7 @@ struct CalibrationRecord {  // what calibration.json holds beyond the result its
   std::string version;
   DriveLoaderRecord loader;
   std::string config_file;  // --config, empty when none
+  ExtrinsicFrames frames;   // the frames' names in the ready-to-paste outputs
   // The options the calibration ran with (the report's configuration section); when unset the
   // JSON has no "configuration" and a reader gets the defaults.
   std::optional<CalibrationOptions> options;

@@ -71,7 +71,8 @@ constexpr const char* kStyle = R"(<style>
 .verdict-usable { background: #1b7f3b; } .verdict-doubtful { background: #9a5b00; }
 .verdict-failed { background: #b3261e; }
 nav { font-size: 0.95em; } nav a { margin-right: 1em; }
-.grid2 { display: grid; grid-template-columns: repeat(auto-fit, minmax(420px, 1fr)); gap: 0.8em; }
+.grid2 { display: grid; grid-template-columns: repeat(2, minmax(0, 1fr)); gap: 0.8em; }
+@media (max-width: 900px) { .grid2 { grid-template-columns: minmax(0, 1fr); } }
 .grid3 { display: grid; grid-template-columns: repeat(auto-fit, minmax(300px, 1fr)); gap: 0.8em; }
 .grid2 figure, .grid3 figure { margin: 0; }
 table.matrix td { font-family: ui-monospace, monospace; font-size: 0.9em; text-align: right; }
@@ -80,6 +81,7 @@ table.numbers td:first-child { text-align: left; }
 .transform h3 { margin: 0.5em 0 0.2em 0; font-size: 1em; }
 .note { background: #fff6d6; padding: 0.4em 0.8em; border-left: 4px solid #d9a400; }
 details { margin: 0.6em 0; }
+pre.paste { background: #f4f4f4; padding: 0.5em 0.8em; overflow-x: auto; font-size: 0.85em; }
 </style>
 )";
 
@@ -263,6 +265,22 @@ void WriteResultSection(const CalibrationResult& result, const CalibrationRecord
          << Fixed(initial_error->rotation_rad * kRadToDeg, 4) << " deg).</p>\n";
   } else {
     html << "<p><b>Error against the ground truth</b>: unknown, the drive has no ground truth.</p>\n";
+  }
+}
+
+// The extrinsic in the forms other stacks read (calib/io/extrinsic_formats.h), as `calibrate`
+// writes them beside calibration.json.
+void WritePasteSection(const CalibrationResult& result, const CalibrationRecord& record,
+                       std::ostringstream& html) {
+  html << "<h2 id=\"paste\">Ready to paste</h2>\n<p>The estimate as " << HtmlEscape(record.frames.camera)
+       << "'s pose in " << HtmlEscape(record.frames.vehicle)
+       << " (the vehicle frame: x forward, y left, z up; the camera's optical frame: x right, y down, "
+          "z forward), each form also a file beside calibration.json.</p>\n";
+  for (const ExtrinsicFormat& format :
+       ExtrinsicFormats(result.T_cam_vehicle.inverse(), record.T_vehicle_lidar, record.frames)) {
+    html << "<h3>" << HtmlEscape(format.title) << " <small><a href=\"" << HtmlEscape(format.file)
+         << "\">" << HtmlEscape(format.file) << "</a></small></h3>\n<pre class=\"paste\">"
+         << HtmlEscape(format.text) << "</pre>\n";
   }
 }
 
@@ -500,16 +518,18 @@ CalibrationReportSummary WriteReport(const Drive* drive, const CalibrationResult
   std::string head = HtmlHead("roadcalib calibration: " + record.drive_name);
   head.insert(head.rfind("</head>"), kStyle);
   html << head << "<body>\n<h1>Calibration report: " << HtmlEscape(record.drive_name) << "</h1>\n"
-       << "<nav><a href=\"#result\">Result</a><a href=\"#checks\">Self-checks</a><a href=\"#selection\">Image selection</a>"
-          "<a href=\"#overlays\">Overlays</a><a href=\"#curves\">Cost curves</a>"
-          "<a href=\"#convergence\">Convergence</a><a href=\"#map\">3D map</a>"
+       << "<nav><a href=\"#result\">Result</a><a href=\"#overlays\">Overlays</a>"
+          "<a href=\"#paste\">Ready to paste</a><a href=\"#curves\">Cost curves</a>"
+          "<a href=\"#checks\">Self-checks</a><a href=\"#convergence\">Convergence</a>"
+          "<a href=\"#map\">3D map</a><a href=\"#selection\">Image selection</a>"
           "<a href=\"#provenance\">Provenance</a></nav>\n";
   WriteVerdict(summary.verdict, result, record, html);
   if (!drive_note.empty()) html << "<p class=\"note\">" << HtmlEscape(drive_note) << ".</p>\n";
+  // The result first, then the pictures that show whether it is right; the diagnostics of how it
+  // was found last.
   WriteResultSection(result, record, options, html);
-  WriteSelfCheckSection(result, html);
-  WriteSelectionSection(result, options, absent_note, page);
   WriteOverlaySection(result, figures ? &*figures : nullptr, absent_note, page);
+  WritePasteSection(result, record, html);
 
   html << "<h2 id=\"curves\">Cost curves around the optimum</h2>\n";
   page.Figure(kCostCurves, "cost curves of the six parameters",
@@ -520,6 +540,7 @@ CalibrationReportSummary WriteReport(const Drive* drive, const CalibrationResult
               "curve, that it is not.",
               result.sweeps.empty() ? "no cost curves were computed" : "not drawn");
   WriteSweepRises(result, html);
+  WriteSelfCheckSection(result, html);
   html << "<h2 id=\"convergence\">Convergence</h2>\n";
   page.Figure(kConvergence, "convergence of the optimiser",
               "f_sum at every cost evaluation of the optimiser, one colour per pyramid level (levels "
@@ -534,6 +555,7 @@ CalibrationReportSummary WriteReport(const Drive* drive, const CalibrationResult
                   "coloured by intensity), the vehicle's path (red line) and the camera at each chosen "
                   "image: the estimate in orange, the initial guess in grey.",
               absent_note);
+  WriteSelectionSection(result, options, absent_note, page);
 
   summary.seconds = SecondsSince(start);
   WriteProvenance(result, record, options, report_options.verdict, summary.seconds, drive_note, html);

@@ -41,6 +41,7 @@ roadcalib_add_test_program(calib_io_tests
     calib/io/kitti_odometry_test.cc
     calib/io/native_drive_test.cc
     calib/io/output_folder_test.cc
+    calib/io/extrinsic_formats_test.cc
     calib/io/bad_input_test.cc
     calib/io/drive_fixtures.cc
   LIBRARIES roadcalib_calib roadcalib_report opencv_imgcodecs opencv_imgproc)

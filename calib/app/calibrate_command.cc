@@ -17,6 +17,7 @@
 #include "calib/app/terminal_progress.h"
 #include "calib/calibration_json.h"
 #include "calib/io/extrinsic_file.h"
+#include "calib/io/extrinsic_formats.h"
 #include "calib/io/input_error.h"
 #include "calib/io/output_folder.h"
 #include "calib/optim/extrinsic_perturbation.h"
@@ -45,9 +46,18 @@ struct CalibrateArguments {
   bool no_sweep = false;
   bool no_report = false;
   bool overwrite = false;
+  std::string vehicle_frame = ExtrinsicFrames{}.vehicle;
+  std::string camera_frame;  // empty: the drive's camera name + "_optical_frame"
 };
 
 constexpr const char* kCalibrationName = "calibration.json";
+
+void WriteTextFile(const std::string& text, const std::filesystem::path& file) {
+  std::ofstream out(file, std::ios::trunc);
+  out << text;
+  out.close();
+  if (!out) throw InputError(file, "could not be written");
+}
 constexpr const char* kFailedCalibrationName = "calibration.failed.json";
 
 // Whether FILE is a calibration.json of a run that converged (what a failed run must not replace).
@@ -186,12 +196,21 @@ int RunCalibrate(const CalibrateArguments& arguments) {
                    arguments.drive.kitti_elevation_correction_deg,
                    arguments.drive.kitti_oxts_positions};
   record.config_file = arguments.config;
+  record.frames.vehicle = arguments.vehicle_frame;
+  record.frames.camera =
+      arguments.camera_frame.empty() ? drive.camera_name + "_optical_frame" : arguments.camera_frame;
   record.options = options;
   // A run that failed or did not converge does not replace a calibration that converged: its
   // record goes to calibration.failed.json and the earlier calibration.json and report stay.
   const bool keep_earlier = !result.IsUsable() && HoldsConvergedCalibration(out.dir() / kCalibrationName);
   const std::filesystem::path file = out.dir() / (keep_earlier ? kFailedCalibrationName : kCalibrationName);
   WriteJsonFile(CalibrationToJson(result, record), out.Stage() / file.filename());
+  if (!keep_earlier) {
+    for (const ExtrinsicFormat& format :
+         ExtrinsicFormats(result.T_cam_vehicle.inverse(), record.T_vehicle_lidar, record.frames)) {
+      WriteTextFile(format.text, out.Stage() / format.file);
+    }
+  }
   std::optional<CalibrationReportSummary> report;
   if (keep_earlier) {
     out.Commit("failed-calibration");
@@ -276,6 +295,11 @@ void AddCalibrateCommand(CLI::App* app) {
   command->add_option("--init-perturb", arguments->init_perturb,
                       "start from the ground truth moved by a seeded offset within T_M,R_DEG per axis")
       ->excludes(init);
+  command->add_option("--vehicle-frame", arguments->vehicle_frame,
+                      "the vehicle frame's name in the ready-to-paste outputs (extrinsic_*.txt)")
+      ->capture_default_str();
+  command->add_option("--camera-frame", arguments->camera_frame,
+                      "the camera frame's name there (default: the camera's name + _optical_frame)");
   command->add_option("--seed", arguments->seed, "seed of --init-perturb")->check(Seed())->capture_default_str();
   command->add_option("--images", arguments->images, "number of images K (default 5)")
       ->check(Count());

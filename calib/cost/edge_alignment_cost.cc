@@ -12,7 +12,8 @@ namespace {
 // Normalised convolution: blur(I * valid) / blur(valid), so empty pixels do not darken the
 // render's intensity.
 cv::Mat SmoothOverValid(const RenderedView& view, double sigma) {
-  if (!(sigma > 0)) return view.intensity.clone();
+  // A view that was not drawn (no image term needs it) has nothing to smooth.
+  if (view.intensity.empty() || !(sigma > 0)) return view.intensity.clone();
   cv::Mat valid, weighted, weight, smooth;
   view.valid.convertTo(valid, CV_32F, 1.0 / 255.0);
   cv::GaussianBlur(view.intensity, weighted, cv::Size(), sigma);

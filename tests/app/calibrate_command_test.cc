@@ -5,6 +5,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "calib/io/key_value_file.h"
 #include "calib/optim/extrinsic_perturbation.h"
 #include "render/common/angles.h"
 #include "tests/app/run_roadcalib.h"
@@ -103,6 +104,16 @@ TEST(CalibrateCommand, CalibratesASimulatedDriveAndWritesTheResult) {
     EXPECT_EQ(matrix[i].get<double>(), start.matrix()(i / 4, i % 4)) << "element " << i;
   }
   EXPECT_LT(json["costs"]["final"]["total"].get<double>(), json["costs"]["initial"]["total"].get<double>());
+  // The ready-to-paste forms beside it, of the same estimate: KITTI's Tr is T_cam_lidar.
+  EXPECT_EQ(json["frame_names"]["camera"], "cam_left_optical_frame");
+  const KeyValueFile kitti = KeyValueFile::Read(out / "extrinsic_kitti.txt");
+  const Eigen::MatrixXd Tr = kitti.Matrix("Tr_lidar_left", 3, 4);
+  const nlohmann::json& T_cam_lidar = json["T_cam_lidar"]["lidar_left"]["matrix"];
+  for (int i = 0; i < 12; ++i) EXPECT_NEAR(Tr(i / 4, i % 4), T_cam_lidar[i].get<double>(), 1e-9) << i;
+  for (const char* file : {"extrinsic.txt", "extrinsic_ros.txt", "extrinsic_urdf.xml",
+                           "extrinsic_autoware.yaml"}) {
+    EXPECT_TRUE(std::filesystem::is_regular_file(out / file)) << file;
+  }
 }
 
 // A short search (few evaluations, no probe or fit along the road) so that the checks' five

@@ -85,6 +85,7 @@ TEST(CalibrationJsonRead, TheReportsInputsSurviveTheRoundTrip) {
   record.loader = {"kitti-raw", 2, "5:50", "90:270", "", 0.205, "velocity"};
   record.ground_truth_T_cam_vehicle = result.T_cam_vehicle;
   record.T_vehicle_lidar = {{"top", FromXyzRpy(Vector6d::Constant(0.2))}};
+  record.frames = {"chassis", "front_cam"};
   CalibrationOptions options;
   options.sweep.steps_per_side = 3;
   options.costs.k_nid = 42.0;
@@ -155,6 +156,8 @@ TEST(CalibrationJsonRead, TheReportsInputsSurviveTheRoundTrip) {
   ASSERT_EQ(back.result.timings.size(), 2u);
   EXPECT_EQ(back.result.timings[0].stage, "image selection");
   EXPECT_EQ(back.record.drive_source, "/data/sample");
+  EXPECT_EQ(back.record.frames.vehicle, "chassis");
+  EXPECT_EQ(back.record.frames.camera, "front_cam");
   EXPECT_EQ(back.record.loader.format, "kitti-raw");
   EXPECT_EQ(back.record.loader.camera, 2);
   EXPECT_EQ(back.record.loader.frames, "5:50");

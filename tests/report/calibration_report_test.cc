@@ -29,10 +29,17 @@ TEST(CalibrationReport, ShowsEverySectionAndFigureOfACalibration) {
   }
   EXPECT_TRUE(summary.drive_figures_rendered);
   const std::string html = ReadText(dir / "report.html");
-  for (const char* id : {"verdict", "result", "selection", "overlays", "curves", "convergence", "map",
-                         "provenance", "verdict-rule"}) {
-    EXPECT_NE(html.find(std::string("id=\"") + id + "\""), std::string::npos) << id;
+  // The result and the pictures that show whether it is right first, how it was found last.
+  std::size_t previous = 0;
+  for (const char* id : {"verdict", "result", "overlays", "paste", "curves", "checks",
+                         "convergence", "map", "selection", "provenance"}) {
+    const std::size_t at = html.find(std::string("id=\"") + id + "\"");
+    ASSERT_NE(at, std::string::npos) << id;
+    EXPECT_GT(at, previous) << id << " out of order";
+    previous = at;
   }
+  EXPECT_NE(html.find("id=\"verdict-rule\""), std::string::npos);
+  EXPECT_NE(html.find("ros2 run tf2_ros static_transform_publisher"), std::string::npos);
   // Every figure: utility, cost curves, convergence, the map, and seven per chosen image.
   EXPECT_EQ(summary.figures.size(), 4 + 7 * c.result.frames.size());
   EXPECT_EQ(ImageSources(html).size(), summary.figures.size());
