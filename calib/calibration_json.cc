@@ -512,6 +512,10 @@ nlohmann::json CalibrationToJson(const CalibrationResult& result, const Calibrat
   }
   json["T_cam_lidar"] = lidars;
   json["frame_names"] = {{"vehicle", record.frames.vehicle}, {"camera", record.frames.camera}};
+  const RunProvenance& run = record.provenance;
+  json["provenance"] = {{"command_line", run.command_line}, {"commit", run.commit},
+                        {"dependencies", run.dependencies}, {"date_utc", run.date_utc},
+                        {"machine", run.machine}};
   json["initial_guess"] = {{"source", record.initial_guess_source},
                            {"T_cam_vehicle", TransformJson(result.initial_T_cam_vehicle)},
                            {"T_vehicle_cam", TransformJson(result.initial_T_cam_vehicle.inverse())}};
@@ -656,6 +660,15 @@ CalibrationFile ReadCalibrationJson(const std::filesystem::path& file) {
     }
   }
   result.T_cam_vehicle = r.Transform(r.At(json, "T_cam_vehicle", ""), "T_cam_vehicle");
+  if (json.contains("provenance")) {
+    const nlohmann::json& run = json["provenance"];
+    RunProvenance& p = record.provenance;
+    p.command_line = r.GetOr<std::string>(run, "command_line", "");
+    p.commit = r.GetOr<std::string>(run, "commit", "");
+    p.dependencies = r.GetOr<std::string>(run, "dependencies", "");
+    p.date_utc = r.GetOr<std::string>(run, "date_utc", "");
+    p.machine = r.GetOr<std::string>(run, "machine", "");
+  }
   if (json.contains("frame_names")) {  // files written before the frames were named: the defaults
     const nlohmann::json& names = json["frame_names"];
     record.frames.vehicle = r.GetOr<std::string>(names, "vehicle", record.frames.vehicle);

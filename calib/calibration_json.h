@@ -27,6 +27,15 @@ struct DriveLoaderRecord {
   std::string kitti_oxts_positions = OxtsPositionsName(DriveLoadOptions{}.oxts_positions);
 };
 
+// Where a result comes from, for the report's provenance.
+struct RunProvenance {
+  std::string command_line;  // as typed, each argument quoted where it needs it
+  std::string commit;        // `git describe` of roadcalib's sources when the build was configured
+  std::string dependencies;  // the libraries' versions the build found
+  std::string date_utc;      // when the run ended, ISO 8601
+  std::string machine;       // host name and cores
+};
+
 struct CalibrationRecord {  // what calibration.json holds beyond the result itself
   std::string drive_name;
   std::filesystem::path drive_source;
@@ -39,6 +48,7 @@ struct CalibrationRecord {  // what calibration.json holds beyond the result its
   DriveLoaderRecord loader;
   std::string config_file;  // --config, empty when none
   ExtrinsicFrames frames;   // the frames' names in the ready-to-paste outputs
+  RunProvenance provenance;
   // The options the calibration ran with (the report's configuration section); when unset the
   // JSON has no "configuration" and a reader gets the defaults.
   std::optional<CalibrationOptions> options;

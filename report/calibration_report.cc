@@ -379,6 +379,7 @@ void WriteOverlaySection(const CalibrationResult& result, const DriveFigures* fi
 void WriteProvenance(const CalibrationResult& result, const CalibrationRecord& record,
                      const CalibrationOptions& options, const VerdictOptions& verdict_options,
                      double report_s, const std::string& drive_note, std::ostringstream& html) {
+  const RunProvenance& run = record.provenance;
   html << "<h2 id=\"provenance\">Provenance</h2>\n<table>\n"
        << "<tr><th>drive</th><td>" << HtmlEscape(record.drive_name) << ": <code>"
        << HtmlEscape(record.drive_source.string()) << "</code> (" << HtmlEscape(record.format) << ")</td></tr>\n"
@@ -417,7 +418,14 @@ void WriteProvenance(const CalibrationResult& result, const CalibrationRecord& r
        << " m ahead; sweep &plusmn;" << options.sweep.range_m << " m, &plusmn;"
        << Fixed(options.sweep.range_rad * kRadToDeg, 2) << " deg in " << options.sweep.steps_per_side
        << " steps per side" << (record.options ? "" : " (not recorded: the defaults)") << "</td></tr>\n"
-       << "<tr><th>version</th><td>roadcalib " << HtmlEscape(record.version) << "</td></tr>\n"
+       << "<tr><th>version</th><td>roadcalib " << HtmlEscape(record.version)
+       << (run.commit.empty() ? "" : ", commit " + HtmlEscape(run.commit)) << "</td></tr>\n"
+       << "<tr><th>command</th><td><code>"
+       << HtmlEscape(run.command_line.empty() ? "not recorded" : run.command_line) << "</code></td></tr>\n"
+       << "<tr><th>libraries</th><td>" << HtmlEscape(run.dependencies.empty() ? "not recorded" : run.dependencies)
+       << "</td></tr>\n<tr><th>run</th><td>"
+       << HtmlEscape(run.date_utc.empty() ? "not recorded" : run.date_utc + " on " + run.machine)
+       << "</td></tr>\n"
        << "<tr><th>files</th><td><a href=\"calibration.json\">calibration.json</a>; rebuild this page "
           "with <code>roadcalib report DIR</code></td></tr>\n";
   if (!drive_note.empty()) html << "<tr><th>figures</th><td>" << HtmlEscape(drive_note) << "</td></tr>\n";

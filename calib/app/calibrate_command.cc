@@ -14,6 +14,7 @@
 #include "calib/app/cli_checks.h"
 #include "calib/app/drive_options.h"
 #include "calib/app/options_file.h"
+#include "calib/app/provenance.h"
 #include "calib/app/terminal_progress.h"
 #include "calib/calibration_json.h"
 #include "calib/io/extrinsic_file.h"
@@ -196,6 +197,7 @@ int RunCalibrate(const CalibrateArguments& arguments) {
                    arguments.drive.kitti_elevation_correction_deg,
                    arguments.drive.kitti_oxts_positions};
   record.config_file = arguments.config;
+  record.provenance = ThisRun();
   record.frames.vehicle = arguments.vehicle_frame;
   record.frames.camera =
       arguments.camera_frame.empty() ? drive.camera_name + "_optical_frame" : arguments.camera_frame;

@@ -10,6 +10,7 @@
 #include "calib/app/calibrate_command.h"
 #include "calib/app/experiment_command.h"
 #include "calib/app/info_command.h"
+#include "calib/app/provenance.h"
 #include "calib/app/qa_command.h"
 #include "calib/app/report_command.h"
 #include "calib/app/select_command.h"
@@ -18,6 +19,7 @@
 #include "roadcalib_version.h"
 
 int main(int argc, char** argv) {
+  roadcalib::app::RememberCommandLine(argc, argv);
   CLI::App app{"roadcalib: calibrate a stereo camera against non-overlapping LiDARs from the road"};
   app.set_version_flag("--version", std::string("roadcalib ") + roadcalib::kVersion);
   app.require_subcommand(1);

@@ -106,6 +106,12 @@ TEST(CalibrateCommand, CalibratesASimulatedDriveAndWritesTheResult) {
   EXPECT_LT(json["costs"]["final"]["total"].get<double>(), json["costs"]["initial"]["total"].get<double>());
   // The ready-to-paste forms beside it, of the same estimate: KITTI's Tr is T_cam_lidar.
   EXPECT_EQ(json["frame_names"]["camera"], "cam_left_optical_frame");
+  // Where it comes from: the command as typed, the libraries, the commit.
+  const std::string command_line = json["provenance"]["command_line"];
+  EXPECT_NE(command_line.find("calibrate " + drive.result.folder.string()), std::string::npos)
+      << command_line;
+  EXPECT_NE(json["provenance"]["dependencies"].get<std::string>().find("Embree 3"), std::string::npos);
+  EXPECT_FALSE(json["provenance"]["commit"].get<std::string>().empty());
   const KeyValueFile kitti = KeyValueFile::Read(out / "extrinsic_kitti.txt");
   const Eigen::MatrixXd Tr = kitti.Matrix("Tr_lidar_left", 3, 4);
   const nlohmann::json& T_cam_lidar = json["T_cam_lidar"]["lidar_left"]["matrix"];

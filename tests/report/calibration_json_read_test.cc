@@ -86,6 +86,8 @@ TEST(CalibrationJsonRead, TheReportsInputsSurviveTheRoundTrip) {
   record.ground_truth_T_cam_vehicle = result.T_cam_vehicle;
   record.T_vehicle_lidar = {{"top", FromXyzRpy(Vector6d::Constant(0.2))}};
   record.frames = {"chassis", "front_cam"};
+  record.provenance = {"roadcalib calibrate 'my drive' --out o", "abc123-dirty", "Embree 3.13.5",
+                       "2026-12-25T01:02:03Z", "car-7, 2 cores"};
   CalibrationOptions options;
   options.sweep.steps_per_side = 3;
   options.costs.k_nid = 42.0;
@@ -158,6 +160,9 @@ TEST(CalibrationJsonRead, TheReportsInputsSurviveTheRoundTrip) {
   EXPECT_EQ(back.record.drive_source, "/data/sample");
   EXPECT_EQ(back.record.frames.vehicle, "chassis");
   EXPECT_EQ(back.record.frames.camera, "front_cam");
+  EXPECT_EQ(back.record.provenance.command_line, "roadcalib calibrate 'my drive' --out o");
+  EXPECT_EQ(back.record.provenance.commit, "abc123-dirty");
+  EXPECT_EQ(back.record.provenance.machine, "car-7, 2 cores");
   EXPECT_EQ(back.record.loader.format, "kitti-raw");
   EXPECT_EQ(back.record.loader.camera, 2);
   EXPECT_EQ(back.record.loader.frames, "5:50");
