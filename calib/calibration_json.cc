@@ -1,7 +1,11 @@
 #include "calib/calibration_json.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <fstream>
+#include <limits>
+#include <type_traits>
 
 #include "calib/io/input_error.h"
 #include "calib/io/plausibility.h"
@@ -230,6 +234,12 @@ nlohmann::json OptionsJson(const CalibrationOptions& o, const std::string& confi
             {"max_reoptimisations", o.sweep.max_reoptimisations}}}};
 }
 
+template <typename T>
+struct IsVectorOfWholeNumbers : std::false_type {};
+template <typename U>
+struct IsVectorOfWholeNumbers<std::vector<U>>
+    : std::bool_constant<std::is_integral_v<U> && !std::is_same_v<U, bool>> {};
+
 // Reading back: every access names the field in the InputError.
 class Reader {
  public:
@@ -242,19 +252,51 @@ class Reader {
   }
   template <typename T>
   T Get(const nlohmann::json& node, const std::string& key, const std::string& where) const {
-    try {
-      return At(node, key, where).get<T>();
-    } catch (const nlohmann::json::exception& error) {
-      Fail(where + key, std::string("has the wrong type (") + error.what() + ")");
-    }
+    return As<T>(At(node, key, where), where + key);
   }
   template <typename T>
   T GetOr(const nlohmann::json& node, const std::string& key, T fallback) const {
     if (!node.is_object() || !node.contains(key) || node.at(key).is_null()) return fallback;
+    return As<T>(node.at(key), key);
+  }
+  // A value as T. A whole number must be one, and fit T: nlohmann's get<int> of 1e30 would be
+  // undefined behaviour.
+  template <typename T>
+  T As(const nlohmann::json& value, const std::string& field) const {
+    if constexpr (IsVectorOfWholeNumbers<T>::value) {
+      if (!value.is_array()) Fail(field, "is not a list");
+      T values;
+      for (const nlohmann::json& element : value) {
+        values.push_back(As<typename T::value_type>(element, field + "[]"));
+      }
+      return values;
+    }
+    if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+      if (value.is_number_float()) {
+        const double number = value.get<double>();
+        if (!(number == std::floor(number) &&
+              number >= static_cast<double>(std::numeric_limits<T>::min()) &&
+              number <= static_cast<double>(std::numeric_limits<T>::max()))) {
+          Fail(field, "is not a whole number within range");
+        }
+        return static_cast<T>(number);
+      }
+      if (value.is_number_integer()) {
+        const bool fits = value.is_number_unsigned()
+                              ? value.get<std::uint64_t>() <=
+                                    static_cast<std::uint64_t>(std::numeric_limits<T>::max())
+                              : value.get<std::int64_t>() >= static_cast<std::int64_t>(
+                                                                 std::numeric_limits<T>::min()) &&
+                                    (std::is_unsigned_v<T> ||
+                                     value.get<std::int64_t>() <= static_cast<std::int64_t>(
+                                                                      std::numeric_limits<T>::max()));
+        if (!fits) Fail(field, "is not a whole number within range");
+      }
+    }
     try {
-      return node.at(key).get<T>();
+      return value.get<T>();
     } catch (const nlohmann::json::exception& error) {
-      Fail(key, std::string("has the wrong type (") + error.what() + ")");
+      Fail(field, std::string("has the wrong type (") + error.what() + ")");
     }
   }
   Eigen::Isometry3d Transform(const nlohmann::json& node, const std::string& where) const {

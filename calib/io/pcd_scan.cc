@@ -3,8 +3,12 @@
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/io/pcd_io.h>
 
+#include <cstdint>
 #include <cstring>
+#include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "calib/io/input_error.h"
 
@@ -34,12 +38,66 @@ const pcl::PCLPointField* FindFloatField(const pcl::PCLPointCloud2& cloud, const
   return nullptr;
 }
 
+// PCL's reader trusts the header: it allocates WIDTH x HEIGHT points before it looks at the data,
+// and fields of size 0, counts that overflow 32 bits or a compressed block claiming gigabytes
+// overrun its buffers. The header is read here first and refused when it cannot fit the file.
+void CheckPcdHeader(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::uint64_t width = 0, height = 0, point_bytes = 0;
+  std::vector<std::uint64_t> sizes, counts;
+  std::string line, data;
+  for (int lines = 0; lines < 64 && data.empty() && std::getline(in, line); ++lines) {
+    std::istringstream fields(line);
+    std::string key;
+    fields >> key;
+    std::uint64_t value = 0;
+    if (key == "WIDTH") fields >> width;
+    if (key == "HEIGHT") fields >> height;
+    if (key == "SIZE") while (fields >> value) sizes.push_back(value);
+    if (key == "COUNT") while (fields >> value) counts.push_back(value);
+    if (key == "DATA") fields >> data;
+  }
+  if (data.empty()) throw InputError(file, "not a PCD file (no DATA line in its header)");
+  if (counts.empty()) counts.assign(sizes.size(), 1);
+  if (sizes.empty() || counts.size() != sizes.size()) {
+    throw InputError(file, "PCD's SIZE and COUNT do not name the same fields");
+  }
+  for (std::size_t i = 0; i < sizes.size(); ++i) {
+    if (!(sizes[i] == 1 || sizes[i] == 2 || sizes[i] == 4 || sizes[i] == 8) || counts[i] == 0 ||
+        counts[i] > 4096) {
+      throw InputError(file, "PCD field " + std::to_string(i + 1) + " has no valid SIZE and COUNT");
+    }
+    point_bytes += sizes[i] * counts[i];
+  }
+  const std::uint64_t header_bytes = static_cast<std::uint64_t>(in.tellg());
+  const std::uint64_t file_bytes = std::filesystem::file_size(file);
+  const std::uint64_t data_bytes = file_bytes > header_bytes ? file_bytes - header_bytes : 0;
+  const std::uint64_t points = width * height;
+  constexpr std::uint64_t kMaxBytes = std::uint64_t{1} << 31;  // PCL indexes the data with int
+  if (width >= kMaxBytes || height >= kMaxBytes || points * point_bytes >= kMaxBytes) {
+    throw InputError(file, "PCD's WIDTH x HEIGHT is more points than a scan holds");
+  }
+  if ((data == "ascii" && points > data_bytes) ||  // at least a character a point
+      (data == "binary" && points * point_bytes > data_bytes)) {
+    throw InputError(file, "PCD is truncated: its header announces " + std::to_string(points) +
+                               " points of " + std::to_string(point_bytes) + " bytes");
+  }
+  if (data == "binary_compressed") {  // two uint32 sizes, then the compressed block
+    std::uint32_t block[2] = {0, 0};
+    if (!in.read(reinterpret_cast<char*>(block), sizeof(block)) || block[0] + 8ULL > data_bytes ||
+        block[1] != points * point_bytes) {
+      throw InputError(file, "PCD's compressed data does not match its header");
+    }
+  }
+}
+
 }  // namespace
 
 LidarScan ReadPcdScan(const std::filesystem::path& file) {
   if (!std::filesystem::is_regular_file(file)) {
     throw InputError(file, "scan file is missing or unreadable");
   }
+  CheckPcdHeader(file);
   pcl::PCLPointCloud2 cloud;
   pcl::PCDReader reader;
   // PCL's read() crashes on a file without a valid header, so the header is checked first.

@@ -17,13 +17,21 @@ std::string Child(const std::string& parent, const std::string& key) {
   return parent.empty() ? key : parent + "." + key;
 }
 
+// No options file or drive manifest holds this many values; aliases of aliases can make a short
+// file hold billions, which the walk below would visit one by one.
+constexpr int kMaxYamlValues = 100000;
+
 // YAML leaves a key given twice in one map to the reader, which would take the first and drop
 // the second without a word: an error instead, naming the field.
 void RejectRepeatedKeys(const YAML::Node& node, const std::string& name,
-                        const std::filesystem::path& file) {
+                        const std::filesystem::path& file, int* budget) {
+  if (--*budget < 0) {
+    throw InputError(file, "holds more than " + std::to_string(kMaxYamlValues) +
+                               " values (aliases of aliases?): not a roadcalib file");
+  }
   if (node.IsSequence()) {
     for (std::size_t i = 0; i < node.size(); ++i) {
-      RejectRepeatedKeys(node[i], name + "[" + std::to_string(i) + "]", file);
+      RejectRepeatedKeys(node[i], name + "[" + std::to_string(i) + "]", file, budget);
     }
   }
   if (!node.IsMap()) return;
@@ -34,7 +42,7 @@ void RejectRepeatedKeys(const YAML::Node& node, const std::string& name,
       throw InputError(file, "field '" + Child(name, key) + "' is given twice");
     }
     keys.push_back(key);
-    RejectRepeatedKeys(entry.second, Child(name, key), file);
+    RejectRepeatedKeys(entry.second, Child(name, key), file, budget);
   }
 }
 
@@ -47,7 +55,8 @@ YamlField YamlField::Load(const std::filesystem::path& file) {
   if (!std::filesystem::is_regular_file(file)) throw InputError(file, "file is missing");
   try {
     const YAML::Node root = YAML::LoadFile(file.string());
-    RejectRepeatedKeys(root, "", file);
+    int budget = kMaxYamlValues;
+    RejectRepeatedKeys(root, "", file, &budget);
     return YamlField(root, "", file);
   } catch (const YAML::BadFile&) {
     throw InputError(file, "file is unreadable");

@@ -265,6 +265,26 @@ TEST(CalibrationJsonRead, AMatrixThatIsNoSensorsPoseIsRefused) {
   }
 }
 
+TEST(CalibrationJsonRead, AWholeNumberOutOfRangeIsRefused) {
+  // Found by fuzzing: converting 1e30 to an int is undefined behaviour, not an error.
+  const std::filesystem::path dir = test::ScratchDir("json_whole_numbers");
+  nlohmann::json json = CalibrationToJson(SampleResult(), CalibrationRecord{});
+  for (const char* field : {"evaluations", "frames"}) {
+    nlohmann::json bad = json;
+    bad["optimisation"]["evaluations"] = std::string(field) == "evaluations" ? nlohmann::json(1e30)
+                                                                             : bad["optimisation"]["evaluations"];
+    if (std::string(field) == "frames") bad["frames"] = {1, 1e30};
+    WriteJsonFile(bad, dir / "bad.json");
+    try {
+      ReadCalibrationJson(dir / "bad.json");
+      ADD_FAILURE() << field << ": no exception";
+    } catch (const InputError& error) {
+      EXPECT_NE(std::string(error.what()).find("is not a whole number within range"), std::string::npos)
+          << error.what();
+    }
+  }
+}
+
 TEST(CalibrationJsonRead, AnUnknownCostFormNamesTheFieldAndTheForms) {
   const std::filesystem::path dir = test::ScratchDir("json_unknown_form");
   CalibrationRecord record;

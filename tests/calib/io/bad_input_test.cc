@@ -11,6 +11,7 @@
 #include "calib/io/input_error.h"
 #include "calib/io/load_drive.h"
 #include "calib/io/native_drive.h"
+#include "calib/io/scan_file.h"
 #include "tests/calib/io/drive_fixtures.h"
 #include "tests/test_support.h"
 
@@ -265,6 +266,37 @@ TEST(BadInput, AnExtrinsicFileFarFromTheCar) {
   WriteText(dir / "extrinsic.yaml", "T_cam_vehicle:\n  xyz_m: [1e20, 0, 0]\n  rpy_deg: [0, 0, 0]\n");
   ExpectInputError([&] { ReadExtrinsicFile(dir / "extrinsic.yaml"); },
                    {"extrinsic.yaml", "1e+20 m is not a sensor on a vehicle"});
+}
+
+// Found by fuzzing (tests/fuzz): headers PCL's reader trusts, and a YAML file of aliases of
+// aliases that holds billions of values in a few hundred bytes.
+TEST(BadInput, PcdHeadersThatDoNotFitTheirFile) {
+  const auto dir = test::ScratchDir("bad_pcd_headers");
+  const std::string head = "VERSION .7\nFIELDS x y z intensity\n";
+  const auto expect = [&](const std::string& name, const std::string& header, const std::string& what) {
+    WriteText(dir / name, head + header + "DATA binary\n" + std::string(64, 'x'));
+    ExpectInputError([&] { ReadScanFile(dir / name, ScanFileFormat::kPcd); }, {name, what});
+  };
+  expect("size_zero.pcd", "SIZE 4 4 0 0\nTYPE F F F F\nCOUNT 1 1 1 1\nWIDTH 1\nHEIGHT 1\nPOINTS 1\n",
+         "PCD");
+  expect("huge.pcd", "SIZE 4 4 4 4\nTYPE F F F F\nCOUNT 1 1 1 1\nWIDTH 4000000000\nHEIGHT 1\nPOINTS 4000000000\n",
+         "PCD");
+  expect("short.pcd", "SIZE 4 4 4 4\nTYPE F F F F\nCOUNT 1 1 1 1\nWIDTH 100\nHEIGHT 1\nPOINTS 100\n",
+         "truncated");
+}
+
+TEST(BadInput, AYamlFileOfAliasesOfAliases) {
+  const auto dir = test::ScratchDir("bad_yaml_aliases");
+  std::string yaml = "l0: &l0 [x, x, x, x, x, x, x, x, x]\n";
+  for (int level = 1; level < 9; ++level) {
+    const std::string below = "*l" + std::to_string(level - 1);
+    yaml += "l" + std::to_string(level) + ": &l" + std::to_string(level) + " [";
+    for (int k = 0; k < 9; ++k) yaml += (k ? ", " : "") + below;
+    yaml += "]\n";
+  }
+  WriteText(dir / "extrinsic.yaml", yaml);
+  ExpectInputError([&] { ReadExtrinsicFile(dir / "extrinsic.yaml"); },
+                   {"extrinsic.yaml", "more than 100000 values"});
 }
 
 TEST(BadInput, AnAzimuthRangeThatIsNotANumber) {
