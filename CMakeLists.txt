@@ -8,6 +8,8 @@ endif()
 
 option(ROADCALIB_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(ROADCALIB_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(ROADCALIB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ROADCALIB_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(CompilerOptions)

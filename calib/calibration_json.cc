@@ -801,10 +801,12 @@ CalibrationFile ReadCalibrationJson(const std::filesystem::path& file) {
     for (const nlohmann::json& row : r.At(json["trace"], "rows", "trace.")) {
       if (!row.is_array() || row.size() != 9) r.Fail("trace.rows[]", "must hold 9 numbers");
       TraceEntry e;
-      e.level = row[0].get<int>();
-      e.evaluation = row[1].get<int>();
-      e.total = row[2].get<double>();
-      for (int k = 0; k < 6; ++k) e.delta[k] = row[static_cast<std::size_t>(3 + k)].get<double>();
+      e.level = r.As<int>(row[0], "trace.rows[]");
+      e.evaluation = r.As<int>(row[1], "trace.rows[]");
+      e.total = r.As<double>(row[2], "trace.rows[]");
+      for (int k = 0; k < 6; ++k) {
+        e.delta[k] = r.As<double>(row[static_cast<std::size_t>(3 + k)], "trace.rows[]");
+      }
       result.trace.push_back(e);
     }
   }

@@ -9,6 +9,7 @@ packages=(
   libosmesa6-dev libnlopt-cxx-dev libvtk9-dev
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  clang libclang-rt-14-dev llvm
   chromium
 )
 

@@ -157,3 +157,8 @@ roadcalib_add_test_program(experiments_tests
 roadcalib_enable_offscreen_gl(experiments_tests)
 target_compile_definitions(experiments_tests PRIVATE ROADCALIB_EXECUTABLE="$<TARGET_FILE:roadcalib>")
 add_dependencies(experiments_tests roadcalib)
+
+# libFuzzer targets for the file parsers (ROADCALIB_FUZZ, scripts/sanitize.sh).
+if(ROADCALIB_FUZZ)
+  add_subdirectory(fuzz)
+endif()

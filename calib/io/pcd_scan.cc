@@ -117,6 +117,17 @@ LidarScan ReadPcdScan(const std::filesystem::path& file) {
   if (reader.read(file.string(), cloud) != 0) {
     throw InputError(file, "not a readable PCD file (data malformed or truncated)");
   }
+  // What PCL read must hold every point it says it has, each field inside its point.
+  for (const auto& field : cloud.fields) {
+    const std::uint64_t size = static_cast<std::uint64_t>(pcl::getFieldSize(field.datatype));
+    if (field.offset + size * field.count > cloud.point_step) {
+      throw InputError(file, "PCD field '" + field.name + "' lies outside its point");
+    }
+  }
+  if (cloud.row_step < std::uint64_t{cloud.width} * cloud.point_step ||
+      cloud.data.size() < std::uint64_t{cloud.height} * cloud.row_step) {
+    throw InputError(file, "PCD's data holds fewer points than its header says");
+  }
   const pcl::PCLPointField* fields[3] = {FindFloatField(cloud, "x", file),
                                          FindFloatField(cloud, "y", file),
                                          FindFloatField(cloud, "z", file)};

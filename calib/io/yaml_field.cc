@@ -20,18 +20,25 @@ std::string Child(const std::string& parent, const std::string& key) {
 // No options file or drive manifest holds this many values; aliases of aliases can make a short
 // file hold billions, which the walk below would visit one by one.
 constexpr int kMaxYamlValues = 100000;
+// Nor nests this deep; an alias of its own parent (`a: &a [*a]`) nests without end.
+constexpr int kMaxYamlDepth = 64;
 
 // YAML leaves a key given twice in one map to the reader, which would take the first and drop
 // the second without a word: an error instead, naming the field.
 void RejectRepeatedKeys(const YAML::Node& node, const std::string& name,
-                        const std::filesystem::path& file, int* budget) {
+                        const std::filesystem::path& file, int* budget, int depth = 0) {
   if (--*budget < 0) {
     throw InputError(file, "holds more than " + std::to_string(kMaxYamlValues) +
                                " values (aliases of aliases?): not a roadcalib file");
   }
+  if (depth > kMaxYamlDepth) {
+    throw InputError(file, "nests deeper than " + std::to_string(kMaxYamlDepth) +
+                               " levels (an alias of its own parent?): not a roadcalib file");
+  }
   if (node.IsSequence()) {
     for (std::size_t i = 0; i < node.size(); ++i) {
-      RejectRepeatedKeys(node[i], name + "[" + std::to_string(i) + "]", file, budget);
+      RejectRepeatedKeys(node[i], depth < 8 ? name + "[" + std::to_string(i) + "]" : name, file,
+                         budget, depth + 1);
     }
   }
   if (!node.IsMap()) return;
@@ -42,7 +49,7 @@ void RejectRepeatedKeys(const YAML::Node& node, const std::string& name,
       throw InputError(file, "field '" + Child(name, key) + "' is given twice");
     }
     keys.push_back(key);
-    RejectRepeatedKeys(entry.second, Child(name, key), file, budget);
+    RejectRepeatedKeys(entry.second, depth < 8 ? Child(name, key) : name, file, budget, depth + 1);
   }
 }
 

@@ -269,11 +269,12 @@ TEST(CalibrationJsonRead, AWholeNumberOutOfRangeIsRefused) {
   // Found by fuzzing: converting 1e30 to an int is undefined behaviour, not an error.
   const std::filesystem::path dir = test::ScratchDir("json_whole_numbers");
   nlohmann::json json = CalibrationToJson(SampleResult(), CalibrationRecord{});
-  for (const char* field : {"evaluations", "frames"}) {
+  for (const char* field : {"evaluations", "frames", "trace"}) {
     nlohmann::json bad = json;
     bad["optimisation"]["evaluations"] = std::string(field) == "evaluations" ? nlohmann::json(1e30)
                                                                              : bad["optimisation"]["evaluations"];
     if (std::string(field) == "frames") bad["frames"] = {1, 1e30};
+    if (std::string(field) == "trace") bad["trace"]["rows"] = {{1e30, 0, 1.0, 0, 0, 0, 0, 0, 0}};
     WriteJsonFile(bad, dir / "bad.json");
     try {
       ReadCalibrationJson(dir / "bad.json");

@@ -297,6 +297,8 @@ TEST(BadInput, AYamlFileOfAliasesOfAliases) {
   WriteText(dir / "extrinsic.yaml", yaml);
   ExpectInputError([&] { ReadExtrinsicFile(dir / "extrinsic.yaml"); },
                    {"extrinsic.yaml", "more than 100000 values"});
+  WriteText(dir / "self.yaml", "a: &a [*a]\n");  // an alias of its own parent nests without end
+  ExpectInputError([&] { ReadExtrinsicFile(dir / "self.yaml"); }, {"self.yaml", "nests deeper than"});
 }
 
 TEST(BadInput, AnAzimuthRangeThatIsNotANumber) {

@@ -142,8 +142,12 @@ fs::path MakeSyntheticNativeDrive(const std::string& name, int frames) {
   std::uniform_int_distribution<int> grey(0, 255);
   for (int i = 0; i < frames; ++i) {
     cv::Mat image(48, 64, CV_8U), partner(48, 64, CV_8U);
-    image.forEach<uchar>([&](uchar& v, const int*) { v = static_cast<uchar>(grey(Random())); });
-    partner.forEach<uchar>([&](uchar& v, const int*) { v = static_cast<uchar>(grey(Random())); });
+    // One pixel after the other: forEach runs on several threads, and the generator is one.
+    for (cv::Mat* picture : {&image, &partner}) {
+      for (auto it = picture->begin<uchar>(); it != picture->end<uchar>(); ++it) {
+        *it = static_cast<uchar>(grey(Random()));
+      }
+    }
     writer.AddFrame(i, t0 + 0.1 * i, image, partner);
     for (std::size_t lidar = 0; lidar < 2; ++lidar) {
       LidarScan scan;

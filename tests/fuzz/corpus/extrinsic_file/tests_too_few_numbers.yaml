@@ -1,0 +1,1 @@
+T_cam_vehicle: {xyz_m: [1, 2]}

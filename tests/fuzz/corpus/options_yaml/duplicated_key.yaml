@@ -1,0 +1,2 @@
+images: 3
+images: 4

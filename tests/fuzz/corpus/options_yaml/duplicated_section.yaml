@@ -1,0 +1,4 @@
+map:
+  remove_moving_objects: false
+map:
+  level_on_road: false

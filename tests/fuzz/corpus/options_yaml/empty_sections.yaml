@@ -1,0 +1,3 @@
+costs:
+map: {}
+render: ~

@@ -1,0 +1,1 @@
+optimizer: {max_evaluations_per_level: -5}

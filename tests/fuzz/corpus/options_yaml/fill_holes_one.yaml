@@ -1,0 +1,1 @@
+road_mask_fill_holes: 1

@@ -1,0 +1,1 @@
+optimizer: {translation_bound_m: .inf}

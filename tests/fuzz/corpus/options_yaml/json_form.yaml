@@ -1,0 +1,1 @@
+{"images": 4, "checks": {"starts": 1, "stereo": false}}

@@ -1,0 +1,1 @@
+costs: {k_edge: .nan}

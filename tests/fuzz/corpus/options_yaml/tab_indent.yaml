@@ -1,0 +1,2 @@
+map:
+	level_on_road: false

@@ -1,0 +1,1 @@
+costs: {k_nid: 10, k_nid: 20}

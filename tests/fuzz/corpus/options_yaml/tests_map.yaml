@@ -1,0 +1,2 @@
+map:
+  remove_moving_objects: false

@@ -1,0 +1,2 @@
+map:
+  disc_radius_factor: -1

@@ -1,0 +1,2 @@
+costs: {use_edge: maybe, k_nid: ten}
+random_selection: 2
