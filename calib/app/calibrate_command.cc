@@ -222,6 +222,8 @@ int RunCalibrate(const CalibrateArguments& arguments) {
     if (!arguments.no_report) {
       report = WriteCalibrationReport(drive, result, record, {}, out, progress.Callback());
       progress.Finish();
+    } else {
+      out.Forget(kReportGroup);  // an earlier run's report would describe another result
     }
   }
 

@@ -178,12 +178,21 @@ TEST(OutputRule, AFailingCalibrationKeepsAGoodCalibrationJson) {
   const nlohmann::json failed = nlohmann::json::parse(ReadText(dir / "calibration.failed.json"));
   EXPECT_EQ(failed["status"], "failed");
 
-  // Into a folder whose calibration failed too, a failed run replaces it as before.
+  // Into a folder whose calibration failed too, a failed run replaces it as before; with
+  // --no-report the earlier run's report, which describes another result, goes.
   const fs::path second = test::ScratchDir("output_rule_keep_failed") / "out";
+  {
+    OutputFolderOptions rule;
+    rule.command = "calibrate";
+    OutputFolder out(second, rule);
+    std::ofstream(out.Stage() / "report.html") << "an earlier calibration's report";
+    out.Commit("report", {"report.html"});
+  }
   ASSERT_EQ(RunRoadcalib("calibrate " + drive.result.folder.string() + " --no-report --out " +
                          second.string()).exit_code, 3);
   EXPECT_EQ(nlohmann::json::parse(ReadText(second / "calibration.json"))["status"], "failed");
   EXPECT_FALSE(fs::exists(second / "calibration.failed.json"));
+  EXPECT_FALSE(fs::exists(second / "report.html"));
 }
 
 TEST(OutputRule, BadInputLeavesNoFolderBehind) {
