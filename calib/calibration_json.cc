@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <fstream>
 #include <limits>
+#include <set>
 #include <type_traits>
 
 #include "calib/io/input_error.h"
@@ -664,8 +665,19 @@ CalibrationFile ReadCalibrationJson(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw InputError(file, "cannot be read (no calibration here?)");
   nlohmann::json json;
+  // JSON leaves a key given twice to the reader, which keeps the last: an error instead.
+  std::vector<std::set<std::string>> keys;  // of each object being parsed
+  const auto reject_repeated = [&](int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+    if (event == nlohmann::json::parse_event_t::object_start) keys.emplace_back();
+    if (event == nlohmann::json::parse_event_t::object_end && !keys.empty()) keys.pop_back();
+    if (event == nlohmann::json::parse_event_t::key && !keys.empty() &&
+        !keys.back().insert(parsed.get<std::string>()).second) {
+      throw InputError(file, "key '" + parsed.get<std::string>() + "' is given twice in one object");
+    }
+    return true;
+  };
   try {
-    json = nlohmann::json::parse(in);
+    json = nlohmann::json::parse(in, reject_repeated);
   } catch (const nlohmann::json::exception& error) {
     throw InputError(file, std::string("is not valid JSON: ") + error.what());
   }

@@ -235,6 +235,17 @@ TEST(CalibrationJsonRead, ABrokenFileNamesTheFileAndTheField) {
     out << "{ not json";
   }
   EXPECT_THROW(ReadCalibrationJson(dir / "bad.json"), InputError);
+  {
+    std::ofstream out(dir / "twice.json");
+    out << R"({"status": "converged", "status": "failed"})";
+  }
+  try {
+    ReadCalibrationJson(dir / "twice.json");
+    ADD_FAILURE() << "a key given twice was read";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("key 'status' is given twice"), std::string::npos)
+        << error.what();
+  }
   nlohmann::json json = CalibrationToJson(SampleResult(), CalibrationRecord{});
   json.erase("T_cam_vehicle");
   WriteJsonFile(json, dir / "missing.json");
