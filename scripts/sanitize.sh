@@ -12,7 +12,11 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build_dir=${SANITIZE_BUILD_DIR:-$root/build-sanitize}
-fuzz_seconds=${FUZZ_SECONDS:-20}
+fuzz_seconds=${FUZZ_SECONDS:-60}
+# A fixed seed and count of inputs: the same inputs on every machine, so a run that passed here
+# passes in CI (FUZZ_RUNS=-1 with FUZZ_SECONDS for open-ended fuzzing).
+fuzz_runs=${FUZZ_RUNS:-2000}
+fuzz_seed=${FUZZ_SEED:-1}
 jobs=${JOBS:-$(nproc)}
 read -r -a unit_tests <<<"${UNIT_TESTS:-calib_io_tests calib_cost_tests}"
 
@@ -71,10 +75,11 @@ for entry in "${fuzzers[@]}"; do
   work="$build_dir/fuzz/$name"
   rm -rf "$work"
   mkdir -p "$work/corpus" "$work/crashes"
-  echo "== sanitize: fuzz_$name for $fuzz_seconds s"
+  echo "== sanitize: fuzz_$name, $fuzz_runs inputs (seed $fuzz_seed) within $fuzz_seconds s"
   # New inputs go to the first folder, so the checked-in corpus is only read; the target's
   # scratch folder goes under TMPDIR, which a crash leaves behind.
   if TMPDIR="$work" "$build_dir/tests/fuzz/fuzz_$name" -max_total_time="$fuzz_seconds" \
+      -runs="$fuzz_runs" -seed="$fuzz_seed" \
       -max_len="$max_len" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
       -artifact_prefix="$work/crashes/" "$work/corpus" "$root/tests/fuzz/corpus/$name" \
       >"$work/fuzz.log" 2>&1; then

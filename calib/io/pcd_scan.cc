@@ -57,6 +57,12 @@ void CheckPcdHeader(const std::filesystem::path& file) {
     if (key == "COUNT") while (fields >> value) counts.push_back(value);
     if (key == "DATA") fields >> data;
   }
+  // As PCL reads it: by the word's beginning.
+  if (data.rfind("binary_compressed", 0) == 0) {
+    data = "binary_compressed";
+  } else if (data.rfind("binary", 0) == 0) {
+    data = "binary";
+  }
   if (data.empty()) throw InputError(file, "not a PCD file (no DATA line in its header)");
   if (counts.empty()) counts.assign(sizes.size(), 1);
   if (sizes.empty() || counts.size() != sizes.size()) {
