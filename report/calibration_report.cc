@@ -465,7 +465,8 @@ void WriteProvenance(const CalibrationResult& result, const CalibrationRecord& r
           "the time budget) is not a pass.</p>\n";
 }
 
-CalibrationReportSummary WriteReport(const Drive* drive, const CalibrationResult& result,
+// Draws the report into out.Stage(); the caller commits it.
+CalibrationReportSummary StageReport(const Drive* drive, const CalibrationResult& result,
                                      const CalibrationRecord& record,
                                      const CalibrationReportOptions& report_options, OutputFolder& out,
                                      const std::string& why_no_drive, const ProgressCallback& progress) {
@@ -569,8 +570,6 @@ CalibrationReportSummary WriteReport(const Drive* drive, const CalibrationResult
   WriteProvenance(result, record, options, report_options.verdict, summary.seconds, drive_note, html);
   html << "</body>\n</html>\n";
 
-  // The figures move into place, then the page (its old version removed first); figures of the
-  // earlier report that this one does not draw are removed.
   const fs::path staged_html = out.Stage() / ReportHtmlName();
   {
     std::ofstream page_file(staged_html, std::ios::trunc);
@@ -578,8 +577,19 @@ CalibrationReportSummary WriteReport(const Drive* drive, const CalibrationResult
     page_file.close();
     if (!page_file) throw InputError(html_file, "could not write the report");
   }
-  out.Commit(kReportGroup, {ReportHtmlName()});
   summary.html = html_file;
+  return summary;
+}
+
+// The figures move into place, then the page (its old version removed first); figures of the
+// earlier report that this one does not draw are removed.
+CalibrationReportSummary WriteReport(const Drive* drive, const CalibrationResult& result,
+                                     const CalibrationRecord& record,
+                                     const CalibrationReportOptions& report_options, OutputFolder& out,
+                                     const std::string& why_no_drive, const ProgressCallback& progress) {
+  CalibrationReportSummary summary =
+      StageReport(drive, result, record, report_options, out, why_no_drive, progress);
+  out.Commit(kReportGroup, {ReportHtmlName()});
   return summary;
 }
 
@@ -597,6 +607,24 @@ CalibrationReportSummary WriteCalibrationReport(const Drive& drive, const Calibr
                                                 const CalibrationReportOptions& options,
                                                 OutputFolder& out, const ProgressCallback& progress) {
   return WriteReport(&drive, result, record, options, out, "", progress);
+}
+
+CalibrationReportSummary StageCalibrationReport(const Drive& drive, const CalibrationResult& result,
+                                                const CalibrationRecord& record,
+                                                const CalibrationReportOptions& options,
+                                                OutputFolder& out, const ProgressCallback& progress) {
+  return StageReport(&drive, result, record, options, out, "", progress);
+}
+
+void UnstageCalibrationReport(OutputFolder& out) {
+  const fs::path staging = out.Stage();
+  std::error_code ignored;
+  fs::remove(staging / ReportHtmlName(), ignored);
+  fs::remove_all(staging / ReportFilesFolder(), ignored);
+}
+
+std::map<std::string, std::string> ReportGroupsByTop() {
+  return {{ReportHtmlName(), kReportGroup}, {ReportFilesFolder(), kReportGroup}};
 }
 
 CalibrationReportSummary WriteCalibrationReportWithoutDrive(const CalibrationResult& result,

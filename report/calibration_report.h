@@ -12,6 +12,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -73,6 +74,18 @@ CalibrationReportSummary WriteCalibrationReport(const Drive& drive, const Calibr
                                                 const CalibrationReportOptions& options,
                                                 OutputFolder& out,
                                                 const ProgressCallback& progress = nullptr);
+// The report drawn into out.Stage() and not committed, for a caller that commits it together
+// with other files (`roadcalib calibrate`: the calibration and its report replace the earlier
+// ones in one commit, so a run killed while drawing leaves both as they were). Commit with
+// ReportGroupsByTop() so that the marker lists the report's files under kReportGroup;
+// UnstageCalibrationReport takes back what a failed StageCalibrationReport left in the stage.
+CalibrationReportSummary StageCalibrationReport(const Drive& drive, const CalibrationResult& result,
+                                                const CalibrationRecord& record,
+                                                const CalibrationReportOptions& options,
+                                                OutputFolder& out,
+                                                const ProgressCallback& progress = nullptr);
+void UnstageCalibrationReport(OutputFolder& out);
+std::map<std::string, std::string> ReportGroupsByTop();
 CalibrationReportSummary WriteCalibrationReportWithoutDrive(const CalibrationResult& result,
                                                             const CalibrationRecord& record,
                                                             const CalibrationReportOptions& options,

@@ -216,15 +216,25 @@ int RunCalibrate(const CalibrateArguments& arguments) {
   std::optional<CalibrationReportSummary> report;
   if (keep_earlier) {
     out.Commit("failed-calibration");
-  } else {
+  } else if (arguments.no_report) {
     out.Commit("calibration");
     out.Forget("failed-calibration");  // an earlier failure's record no longer applies
-    if (!arguments.no_report) {
-      report = WriteCalibrationReport(drive, result, record, {}, out, progress.Callback());
-      progress.Finish();
-    } else {
-      out.Forget(kReportGroup);  // an earlier run's report would describe another result
+    out.Forget(kReportGroup);  // an earlier run's report would describe another result
+  } else {
+    // The calibration and its report replace the earlier ones in one commit: a run killed while
+    // the report is drawn leaves the earlier calibration and report as they were.
+    try {
+      report = StageCalibrationReport(drive, result, record, {}, out, progress.Callback());
+    } catch (...) {
+      UnstageCalibrationReport(out);  // the calibration is kept without a report
+      out.Commit("calibration");
+      out.Forget("failed-calibration");
+      out.Forget(kReportGroup);
+      throw;
     }
+    progress.Finish();
+    out.Commit("calibration", {ReportHtmlName()}, ReportGroupsByTop());
+    out.Forget("failed-calibration");
   }
 
   const char* banner = result.IsUsable() ? "CONVERGED" : "NOT CONVERGED";

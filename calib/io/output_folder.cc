@@ -366,8 +366,17 @@ fs::path OutputFolder::Stage() {
 
 std::vector<fs::path> OutputFolder::Commit(const std::string& group,
                                            const std::vector<std::string>& last) {
-  if (group.empty() || group.find_first_of(" \t\n") != std::string::npos) {
-    throw std::invalid_argument("OutputFolder::Commit: the group must be one word");
+  return Commit(group, last, {});
+}
+
+std::vector<fs::path> OutputFolder::Commit(const std::string& group, const std::vector<std::string>& last,
+                                           const std::map<std::string, std::string>& groups_by_top) {
+  std::set<std::string> groups = {group};
+  for (const auto& [top, other] : groups_by_top) groups.insert(other);
+  for (const std::string& name : groups) {
+    if (name.empty() || name.find_first_of(" \t\n") != std::string::npos) {
+      throw std::invalid_argument("OutputFolder::Commit: a group must be one word");
+    }
   }
   const fs::path staging = Stage();
   std::vector<std::string> staged;
@@ -395,7 +404,12 @@ std::vector<fs::path> OutputFolder::Commit(const std::string& group,
     }
   }
   std::vector<fs::path> moved;
-  const std::set<std::string> written(staged.begin(), staged.end());
+  std::map<std::string, std::set<std::string>> written;  // group -> its files staged now
+  for (const std::string& name : groups) written[name];
+  for (const std::string& file : staged) {
+    const auto top = groups_by_top.find(fs::path(file).begin()->string());
+    written[top == groups_by_top.end() ? group : top->second].insert(file);
+  }
   for (const std::string& file : order) {
     const fs::path target = dir_ / file;
     fs::create_directories(target.parent_path(), error);
@@ -403,17 +417,21 @@ std::vector<fs::path> OutputFolder::Commit(const std::string& group,
     if (error) throw InputError(target, "could not be put in place (" + error.message() + ")");
     moved.push_back(target);
   }
-  // The files this group's earlier run wrote and this one did not: stale, and listed as ours.
+  // The files each group's earlier run wrote and this one did not: stale, and listed as ours.
   std::set<std::string> stale;
-  for (const std::string& file : marker_.files[group]) {
-    if (!written.count(file)) stale.insert(file);
+  for (const auto& [name, files] : written) {
+    for (const std::string& file : marker_.files[name]) {
+      if (!files.count(file)) stale.insert(file);
+    }
   }
   RemoveListed(stale);
-  for (auto& [other, files] : marker_.files) {
-    if (other == group) continue;
-    for (const std::string& file : written) files.erase(file);  // one owner per file
+  for (const auto& [name, files] : written) {
+    for (auto& [other, listed] : marker_.files) {
+      if (other == name) continue;
+      for (const std::string& file : files) listed.erase(file);  // one owner per file
+    }
+    marker_.files[name] = files;
   }
-  marker_.files[group] = written;
   for (auto it = marker_.files.begin(); it != marker_.files.end();) {
     it = it->second.empty() ? marker_.files.erase(it) : std::next(it);
   }

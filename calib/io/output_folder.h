@@ -67,6 +67,11 @@ class OutputFolder {
   // files' paths in dir().
   std::vector<std::filesystem::path> Commit(const std::string& group,
                                             const std::vector<std::string>& last = {});
+  // The same for the files of several groups staged together, so that a run killed before its
+  // commit leaves every earlier file of all of them as it was: a staged file whose first path
+  // component is a key of `groups_by_top` belongs to that group, any other to `group`.
+  std::vector<std::filesystem::path> Commit(const std::string& group, const std::vector<std::string>& last,
+                                            const std::map<std::string, std::string>& groups_by_top);
 
   // Removes the files the marker lists under `group` (an earlier run's output this run supersedes
   // without replacing, e.g. a failure record after a success).

@@ -60,19 +60,19 @@ TEST(OutputRule, QaIntoAFolderOfTheUsersIsRefusedAndEveryFileStays) {
   EXPECT_EQ(ReadText(dir / "thesis.tex"), "\\chapter{Results}\n");
   EXPECT_EQ(ReadText(dir / "photos" / "figure1.png"), "not really a png");
   EXPECT_NE(ReadText(dir / "index.html").find("Visual QA"), std::string::npos);
-  EXPECT_TRUE(fs::exists(dir / "frame_000000_blend.png"));
+  EXPECT_TRUE(fs::exists(dir / "frame_000000_blend.jpg"));
   EXPECT_NE(ReadText(dir / kOutputMarkerName).find("command qa"), std::string::npos);
 }
 
 TEST(OutputRule, QaRunAgainReplacesOnlyTheFilesOfItsEarlierRun) {
   const fs::path dir = test::ScratchDir("output_rule_qa_again") / "qa";
   ASSERT_EQ(RunRoadcalib("qa " + Kitti() + " --frames 0:10 --images 2 --out " + dir.string()).exit_code, 0);
-  EXPECT_TRUE(fs::exists(dir / "frame_000009_blend.png"));
+  EXPECT_TRUE(fs::exists(dir / "frame_000009_blend.jpg"));
   std::ofstream(dir / "notes.txt") << "mine";  // the user's, in roadcalib's folder
   const auto result = RunRoadcalib("qa " + Kitti() + " --frames 0:10 --images 1 --out " + dir.string());
   ASSERT_EQ(result.exit_code, 0) << result.output;
-  EXPECT_TRUE(fs::exists(dir / "frame_000000_blend.png"));
-  EXPECT_FALSE(fs::exists(dir / "frame_000009_blend.png"));  // its own earlier, stale file
+  EXPECT_TRUE(fs::exists(dir / "frame_000000_blend.jpg"));
+  EXPECT_FALSE(fs::exists(dir / "frame_000009_blend.jpg"));  // its own earlier, stale file
   EXPECT_EQ(ReadText(dir / "notes.txt"), "mine");
   for (const auto& entry : fs::directory_iterator(dir)) {  // no staging or lock left behind
     EXPECT_EQ(entry.path().filename().string().find(kStagingPrefix), std::string::npos);
@@ -193,6 +193,53 @@ TEST(OutputRule, AFailingCalibrationKeepsAGoodCalibrationJson) {
   EXPECT_EQ(nlohmann::json::parse(ReadText(second / "calibration.json"))["status"], "failed");
   EXPECT_FALSE(fs::exists(second / "calibration.failed.json"));
   EXPECT_FALSE(fs::exists(second / "report.html"));
+}
+
+// Every entry but the staging folders of runs that died (removed once they are a day old).
+std::map<std::string, std::string> TreeWithoutStaging(const fs::path& folder) {
+  std::map<std::string, std::string> tree = Tree(folder);
+  for (auto it = tree.begin(); it != tree.end();) {
+    it = it->first.rfind(kStagingPrefix, 0) == 0 ? tree.erase(it) : std::next(it);
+  }
+  return tree;
+}
+
+TEST(OutputRule, ACalibrationKilledWhileDrawingItsReportLeavesTheEarlierResultAsItWas) {
+  const fs::path scratch = test::ScratchDir("output_rule_kill");
+  const fs::path dir = scratch / "out";
+  {
+    OutputFolderOptions rule;
+    rule.command = "calibrate";
+    OutputFolder out(dir, rule);  // as an earlier `roadcalib calibrate` left it
+    std::ofstream(out.Stage() / "calibration.json") << R"({"status": "converged"})";
+    std::ofstream(out.Stage() / "extrinsic.txt") << "the earlier estimate";
+    out.Commit("calibration");
+    fs::create_directories(out.Stage() / "report_files");
+    std::ofstream(out.Stage() / "report_files" / "overlay.png") << "the earlier overlay";
+    std::ofstream(out.Stage() / "report.html") << "the earlier report";
+    out.Commit("report", {"report.html"});
+  }
+  const auto before = TreeWithoutStaging(dir);
+  // A short search on two images: what is tested is where the files are when the run dies.
+  const fs::path config = scratch / "short_search.yaml";
+  std::ofstream(config) << "optimizer: {max_evaluations_per_level: 10, restarts_from_cost_curves: 0,\n"
+                           "            along_road_probe: false, along_road_fit: false}\n"
+                           "images: 2\n";
+  const std::string cue = "drawing the chosen images";
+  const auto killed = test::RunRoadcalibAndKillAt(
+      "calibrate " + sim::test::CalibrationTestDrive().result.folder.string() + " --config " +
+          config.string() + " --no-sweep --no-checks --out " + dir.string(),
+      cue);
+  ASSERT_NE(killed.output.find(cue), std::string::npos) << killed.output;
+  EXPECT_EQ(killed.exit_code, -1) << killed.output;
+  // The new calibration was found and its report half drawn: neither replaced the earlier ones.
+  // (The lock file stays; its lock went with the process.)
+  auto after = TreeWithoutStaging(dir);
+  after.erase(kOutputLockName);
+  for (const auto& [path, bytes] : before) {
+    EXPECT_TRUE(after.count(path) && after.at(path) == bytes) << path << " changed or went";
+  }
+  for (const auto& [path, bytes] : after) EXPECT_TRUE(before.count(path)) << path << " is new";
 }
 
 TEST(OutputRule, BadInputLeavesNoFolderBehind) {

@@ -13,4 +13,9 @@ struct CommandResult {
 // Runs `roadcalib ARGUMENTS` through the shell and collects its output.
 CommandResult RunRoadcalib(const std::string& arguments);
 
+// Runs `roadcalib ARGUMENTS` and kills it with SIGKILL as soon as its output shows `cue`, as a
+// user's kill -9 or a power cut would; exit_code is -1 when it was killed, its status when it
+// ended before the cue.
+CommandResult RunRoadcalibAndKillAt(const std::string& arguments, const std::string& cue);
+
 }  // namespace roadcalib::test
