@@ -1,5 +1,7 @@
 #include "calib/app/options_file.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <functional>
 #include <vector>
@@ -37,6 +39,24 @@ double PositiveNumber(const YamlField& f) {
 double NonNegativeNumber(const YamlField& f) {
   const double value = f.Number();
   if (!(value >= 0)) f.Fail("expected a number of 0 or more");
+  return value;
+}
+
+// A number from `low` to `high` (a bound no drive needs beyond, so that a typo is an error and not
+// a search over kilometres).
+double NumberFromTo(const YamlField& f, double low, double high, const std::string& unit) {
+  const double value = f.Number();
+  if (!(value >= low && value <= high)) {
+    f.Fail("expected a number from " + fmt::format("{:g}", low) + " to " + fmt::format("{:g}", high) +
+           unit);
+  }
+  return value;
+}
+
+// A search bound: above 0 and at most `high`.
+double PositiveBound(const YamlField& f, double high, const std::string& unit) {
+  const double value = f.Number();
+  if (!(value > 0 && value <= high)) f.Fail("expected a number above 0 and at most " + fmt::format("{:g}", high) + unit);
   return value;
 }
 
@@ -132,10 +152,10 @@ std::vector<Setting> OptimizerSettings(CalibrationOptions* options) {
       // Symmetric bounds on the perturbation of the initial guess, for a guess farther off than
       // the defaults allow (0.6 m and 6 degrees per axis).
       {"translation_bound_m",
-       [options](const YamlField& f) { SetBounds(PositiveNumber(f), 0, &options->minimizer); }},
+       [options](const YamlField& f) { SetBounds(PositiveBound(f, 10.0, " m"), 0, &options->minimizer); }},
       {"rotation_bound_deg",
        [options](const YamlField& f) {
-         SetBounds(PositiveNumber(f) * M_PI / 180.0, 3, &options->minimizer);
+         SetBounds(PositiveBound(f, 90.0, " deg") * M_PI / 180.0, 3, &options->minimizer);
        }},
   };
 }
@@ -146,7 +166,8 @@ std::vector<Setting> MapSettings(CalibrationOptions* options) {
        [options](const YamlField& f) { options->map.discs.radius_factor = PositiveNumber(f); }},
       {"keep_marking_relief",
        [options](const YamlField& f) { options->map.discs.keep_marking_relief = f.Flag(); }},
-      {"min_path_ahead_m", [options](const YamlField& f) { options->min_path_ahead_m = f.Number(); }},
+      {"min_path_ahead_m",
+       [options](const YamlField& f) { options->min_path_ahead_m = NumberFromTo(f, 0.0, 1000.0, " m"); }},
       {"stretch_road_intensity",
        [options](const YamlField& f) { options->stretch_road_intensity = f.Flag(); }},
       {"remove_moving_objects",
@@ -181,10 +202,15 @@ std::vector<Setting> RenderSettings(CalibrationOptions* options) {
 
 // The self-checks (calib/self_checks.h).
 std::vector<Setting> CheckSettings(SelfCheckOptions* checks) {
-  return {{"starts", [checks](const YamlField& f) { checks->starts = f.WholeNumber(1); }},
-          {"start_offset_m", [checks](const YamlField& f) { checks->start_offset_m = NonNegativeNumber(f); }},
+  return {{"starts",
+           [checks](const YamlField& f) {
+             checks->starts = f.WholeNumber(1);
+             if (checks->starts > 100) f.Fail("expected a whole number from 1 to 100");
+           }},
+          {"start_offset_m",
+           [checks](const YamlField& f) { checks->start_offset_m = NumberFromTo(f, 0.0, 10.0, " m"); }},
           {"start_offset_deg",
-           [checks](const YamlField& f) { checks->start_offset_deg = NonNegativeNumber(f); }},
+           [checks](const YamlField& f) { checks->start_offset_deg = NumberFromTo(f, 0.0, 90.0, " deg"); }},
           {"stereo", [checks](const YamlField& f) { checks->stereo = f.Flag(); }},
           {"split", [checks](const YamlField& f) { checks->split = f.Flag(); }},
           {"time_budget_s", [checks](const YamlField& f) { checks->time_budget_s = NonNegativeNumber(f); }}};

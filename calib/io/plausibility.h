@@ -15,6 +15,12 @@ namespace roadcalib {
 inline constexpr double kMaxRigOffsetM = 100.0;
 // No vehicle drives faster (360 km/h): two poses that far apart in time are a jump in the data.
 inline constexpr double kFastestVehicleMps = 100.0;
+// No vehicle speeds up, brakes or turns harder (1.5 g; an emergency stop is about 1 g), measured
+// between mean velocities over kAccelerationWindowS: over a window that long an INS's centimetre of
+// noise is a few hundredths of a m/s, where the differences of single 100 Hz samples would make it
+// hundreds of m/s^2. A jump of a few metres between two samples shows as such an acceleration.
+inline constexpr double kHardestAccelerationMps2 = 15.0;
+inline constexpr double kAccelerationWindowS = 0.5;
 // A drive's trajectory stays within this distance of its first pose.
 inline constexpr double kMaxDriveExtentM = 1.0e6;
 
@@ -23,8 +29,9 @@ inline constexpr double kMaxDriveExtentM = 1.0e6;
 std::string RigTransformProblem(const Eigen::Isometry3d& T);
 
 // Throws InputError naming `file` and the first implausible pose: not finite, farther than
-// kMaxDriveExtentM from the first pose, or moving faster than kFastestVehicleMps from the one
-// before it.
+// kMaxDriveExtentM from the first pose, moving faster than kFastestVehicleMps from the one
+// before it, or accelerating harder than kHardestAccelerationMps2 (a drive shorter than two
+// windows is not checked for that).
 void CheckTrajectoryPlausible(const Trajectory& trajectory, const std::filesystem::path& file);
 
 }  // namespace roadcalib

@@ -230,7 +230,18 @@ TEST(CalibrateCommand, BadArgumentsExitWithStatusTwo) {
   expect_config_error("optimizer: {significant_rise: -1}\n",
                       "field 'optimizer.significant_rise': expected a number above 0");
   expect_config_error("optimizer: {translation_bound_m: 0}\n",
-                      "field 'optimizer.translation_bound_m': expected a number above 0");
+                      "field 'optimizer.translation_bound_m': expected a number above 0 and at most 10 m");
+  // Bounds no drive needs: a typo, not a search over kilometres.
+  expect_config_error("optimizer: {translation_bound_m: 1e9}\n",
+                      "field 'optimizer.translation_bound_m': expected a number above 0 and at most 10 m");
+  expect_config_error("optimizer: {rotation_bound_deg: 360}\n",
+                      "field 'optimizer.rotation_bound_deg': expected a number above 0 and at most 90 deg");
+  expect_config_error("checks: {starts: 1000000}\n",
+                      "field 'checks.starts': expected a whole number from 1 to 100");
+  expect_config_error("checks: {start_offset_m: 50}\n",
+                      "field 'checks.start_offset_m': expected a number from 0 to 10 m");
+  expect_config_error("map: {min_path_ahead_m: 1e12}\n",
+                      "field 'map.min_path_ahead_m': expected a number from 0 to 1000 m");
   expect_config_error("images: 2.5\n", "field 'images': expected a whole number, 1 or more");
   expect_config_error("checks: {starts: 0}\n", "field 'checks.starts': expected a whole number, 1 or more");
   expect_config_error("checks: {time_budget_s: -1}\n",
@@ -238,7 +249,7 @@ TEST(CalibrateCommand, BadArgumentsExitWithStatusTwo) {
   expect_config_error("map: {keep_marking_relief: maybe}\n",
                       "field 'map.keep_marking_relief': expected true or false");
   expect_config_error("map: {min_path_ahead_m: -5}\n",
-                      "the options it sets are not valid together");
+                      "field 'map.min_path_ahead_m': expected a number from 0 to 1000 m");
   expect_config_error("costs: {edge_border_px: 1.5}\n",
                       "field 'costs.edge_border_px': expected a whole number, 0 or more");
   expect_config_error("render: {blend: often}\n", "field 'render.blend': expected true or false");

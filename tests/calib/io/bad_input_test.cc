@@ -2,15 +2,18 @@
 // says what is wrong.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <random>
 #include <sstream>
 
 #include "calib/io/extrinsic_file.h"
 #include "calib/io/input_error.h"
 #include "calib/io/load_drive.h"
 #include "calib/io/native_drive.h"
+#include "calib/io/plausibility.h"
 #include "calib/io/scan_file.h"
 #include "tests/calib/io/drive_fixtures.h"
 #include "tests/test_support.h"
@@ -223,6 +226,46 @@ TEST(BadInput, AGpsJumpBetweenTwoFramesIsNamed) {
   options.oxts_positions = OxtsPositions::kGps;
   ExpectInputError([&] { LoadDrive(drive_dir, options); },
                    {"oxts", "pose 1", "faster than any vehicle", "a jump in the positions"});
+}
+
+// A drive at 10 m/s, sampled at `rate_hz` for `seconds`, with the positions after `jump_at`
+// moved forward by `jump_m` and every position off by up to `noise_m`.
+Trajectory DriveWithAJump(double rate_hz, double seconds, std::size_t jump_at, double jump_m,
+                          double noise_m = 0.0) {
+  std::vector<double> times;
+  std::vector<Eigen::Isometry3d> poses;
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> noise(-noise_m, noise_m);
+  for (std::size_t i = 0; i < static_cast<std::size_t>(rate_hz * seconds); ++i) {
+    times.push_back(static_cast<double>(i) / rate_hz);
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = Eigen::Vector3d(10.0 * times.back() + (i >= jump_at ? jump_m : 0.0),
+                                         noise(random), noise(random));
+    poses.push_back(pose);
+  }
+  return Trajectory(times, poses);
+}
+
+TEST(BadInput, AJumpTooSmallForTheSpeedBoundIsAnAccelerationNoVehicleHas) {
+  // 5 m in one 0.1 s step is 60 m/s, a speed some vehicles reach; as an acceleration it is not.
+  ExpectInputError([] { CheckTrajectoryPlausible(DriveWithAJump(10, 3, 15, 5.0), "oxts"); },
+                   {"oxts", "the poses after pose", "m/s^2", "harder than any vehicle",
+                    "a jump in the positions"});
+  // A 100 Hz INS with a centimetre of noise, and a drive too short for two windows, pass.
+  EXPECT_NO_THROW(CheckTrajectoryPlausible(DriveWithAJump(100, 5, 0, 0.0, 0.01), "ins"));
+  EXPECT_NO_THROW(CheckTrajectoryPlausible(DriveWithAJump(10, 0.9, 4, 3.0), "short"));
+  // An emergency stop from 20 m/s at 9 m/s^2 passes.
+  std::vector<double> times;
+  std::vector<Eigen::Isometry3d> poses;
+  for (int i = 0; i <= 40; ++i) {
+    const double t = 0.1 * i;
+    const double moving = std::min(t, 20.0 / 9.0);
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation().x() = 20.0 * moving - 0.5 * 9.0 * moving * moving;
+    times.push_back(t);
+    poses.push_back(pose);
+  }
+  EXPECT_NO_THROW(CheckTrajectoryPlausible(Trajectory(times, poses), "braking"));
 }
 
 TEST(BadInput, NativeInitialGuessFarFromTheCar) {
