@@ -99,6 +99,7 @@ run "$bin" experiment stereo --drive "$d13" --lidar-azimuth 90:270 --camera 0 --
     --out "$out/0013_stereo"
 run "$bin" experiment stereo-depth --drive "$d02" --size full --out "$out/0002_stereo_depth"
 run "$bin" experiment stereo-depth --drive "$d09" --size full --out "$out/0009_stereo_depth"
+run "$bin" experiment stereo-depth --drive "$d13" --size full --out "$out/0013_stereo_depth"
 for d in 0002 0009; do
   run "$bin" experiment stereo-depth --drive "$kitti/2011_09_26_drive_${d}_sync" --size full \
       --kitti-elevation-correction 0.205 --out "$out/${d}_stereo_depth_elevation"

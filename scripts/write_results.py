@@ -495,11 +495,12 @@ def main():
           f"Each against KITTI's calibration: {errors}.")
         p()
 
-    for drive in ["0002", "0009"]:
+    for drive in ["0002", "0009", "0013"]:
         path = os.path.join(out, f"{drive}_stereo_depth", "stereo_depth.csv")
         if not os.path.exists(path):
             continue
-        p(f"## Stereo depth against the LiDAR's (drive {drive}, whole LiDAR)")
+        lidar = "its scans the rear half, as KITTI's data holds them" if drive == "0013" else "whole LiDAR"
+        p(f"## Stereo depth against the LiDAR's (drive {drive}, {lidar})")
         p()
         p("Each frame's own scan projected with KITTI's calibration, against the disparity "
           "`calibrate` computes (`experiment stereo-depth --size full`); a positive residual is a "
@@ -531,14 +532,19 @@ def main():
         if slope_rows:
             p("The road in each scan, 5-25 m ahead of the LiDAR against 5-25 m behind it (within 4 m of "
               "its path), as a median over the scans; a scanner whose elevations are all off by one "
-              "angle makes the two slopes differ by twice that angle.")
+              "angle makes the two slopes differ by twice that angle. Stereo's road plane (SGBM's), "
+              "carried into the LiDAR's frame with KITTI's calibration, against the road behind: the "
+              "pitch a calibration that sees only the road behind the car finds at KITTI's calibration.")
             p()
-            p("| scans | scans compared | slope ahead (deg) | slope behind (deg) | ahead - behind (deg) |")
-            p("|---|---|---|---|---|")
+            p("| scans | scans compared | slope ahead (deg) | slope behind (deg) | ahead - behind (deg) "
+              "| stereo - behind (deg) |")
+            p("|---|---|---|---|---|---|")
             for reading, rs in slope_rows:
-                p(f"| {reading} | {len(rs)} | {median([float(r['slope_ahead_deg']) for r in rs]):+.3f} "
-                  f"| {median([float(r['slope_behind_deg']) for r in rs]):+.3f} "
-                  f"| {median([float(r['difference_deg']) for r in rs]):+.3f} |")
+                def column(name):
+                    values = [float(r[name]) for r in rs if r.get(name, "") != ""]
+                    return f"{median(values):+.3f}" if values else "-"
+                p(f"| {reading} | {len(rs)} | {column('slope_ahead_deg')} | {column('slope_behind_deg')} "
+                  f"| {column('difference_deg')} | {column('stereo_minus_behind_deg')} |")
             p()
 
     if sim_out:

@@ -122,11 +122,20 @@ bool SmoothAt(const cv::Mat& disparity, int u, int v) {
   return high - low <= 1.0F;
 }
 
-struct RoadSlopes {  // one scan's road ahead of the LiDAR and behind it
+struct RoadSlopes {  // one scan's road ahead of the LiDAR and behind it, and stereo's
   int frame = 0;
-  double ahead_deg = 0.0;
+  std::optional<double> ahead_deg;  // none where the scans are cropped to the rear
   double behind_deg = 0.0;
+  double stereo_deg = 0.0;  // stereo's road plane in the LiDAR's frame, by the ground truth
 };
+
+// The slope (degrees, + rising along the LiDAR's x) of stereo's road plane, carried into the
+// LiDAR's frame with the ground truth. Against the scan's road behind the LiDAR it is the pitch a
+// calibration from the rear of the car finds at the ground truth.
+double StereoSlopeDeg(const RoadPlane& plane, const Eigen::Isometry3d& T_cam_lidar) {
+  const Eigen::Vector3d n = T_cam_lidar.rotation().transpose() * plane.normal;
+  return Degrees(std::atan(-n.x() / n.z()));
+}
 
 void AddFrame(const Drive& drive, const StereoFrame& frame, const StereoAnalysisOptions& options,
               Residuals* residuals, std::vector<PlanePair>* planes,
@@ -139,9 +148,11 @@ void AddFrame(const Drive& drive, const StereoFrame& frame, const StereoAnalysis
   const LidarScan scan = drive.LoadScan(*record);
   const std::optional<double> ahead = RoadSlopeDeg(scan, 5.0, 25.0);
   const std::optional<double> behind = RoadSlopeDeg(scan, -25.0, -5.0);
-  if (ahead && behind) slopes->push_back({frame.frame_index, *ahead, *behind});
   const Eigen::Isometry3d T_cam_lidar =
       drive.T_cam_lidar(record->lidar_index, *drive.ground_truth_T_cam_vehicle);
+  if (behind && analysis.plane.found) {
+    slopes->push_back({frame.frame_index, ahead, *behind, StereoSlopeDeg(analysis.plane, T_cam_lidar)});
+  }
   const PinholeCamera& camera = drive.stereo.camera;
   for (const Eigen::Vector3f& q : scan.points_lidar) {
     const Eigen::Vector3d p = T_cam_lidar * q.cast<double>();
@@ -240,10 +251,12 @@ ExperimentOutput RunStereoDepth(const ExperimentInput& input) {
     }
     if (!series.x.empty()) plot.series.push_back(series);
   }
-  if (plot.series.empty()) {
+  // A drive whose scans see nothing of the camera's view (0013's, cropped to the rear) still has
+  // its road behind the LiDAR to compare with stereo's plane.
+  if (plot.series.empty() && slopes.empty()) {
     throw std::invalid_argument("stereo-depth: no scan point of drive " + drive.name +
-                                " lands on a matched pixel (does the LiDAR see what the camera "
-                                "sees, and is each image's scan taken with it?)");
+                                " lands on a matched pixel and no scan has a road behind it "
+                                "(does the LiDAR see the road, and is each image's scan taken with it?)");
   }
   CsvTable plane_table({"frame", "method", "lidar_height_m", "stereo_height_m",
                         "height_difference_m", "pitch_difference_deg", "roll_difference_deg"});
@@ -257,20 +270,27 @@ ExperimentOutput RunStereoDepth(const ExperimentInput& input) {
     pitch_differences[pair.method].push_back(pair.pitch_deg);
     roll_differences[pair.method].push_back(pair.roll_deg);
   }
-  CsvTable slope_table({"frame", "slope_ahead_deg", "slope_behind_deg", "difference_deg"});
-  std::vector<double> slope_differences;
+  CsvTable slope_table({"frame", "slope_ahead_deg", "slope_behind_deg", "difference_deg",
+                         "slope_stereo_deg", "stereo_minus_behind_deg"});
+  std::vector<double> slope_differences;  // ahead - behind, where the scan has both
+  std::vector<double> stereo_differences;  // stereo - behind
   for (const RoadSlopes& slope : slopes) {
-    slope_table.AddRow({std::to_string(slope.frame), Number(slope.ahead_deg),
-                        Number(slope.behind_deg), Number(slope.ahead_deg - slope.behind_deg)});
-    slope_differences.push_back(slope.ahead_deg - slope.behind_deg);
+    const std::string ahead = slope.ahead_deg ? Number(*slope.ahead_deg) : "";
+    const std::string difference = slope.ahead_deg ? Number(*slope.ahead_deg - slope.behind_deg) : "";
+    slope_table.AddRow({std::to_string(slope.frame), ahead, Number(slope.behind_deg), difference,
+                        Number(slope.stereo_deg), Number(slope.stereo_deg - slope.behind_deg)});
+    if (slope.ahead_deg) slope_differences.push_back(*slope.ahead_deg - slope.behind_deg);
+    stereo_differences.push_back(slope.stereo_deg - slope.behind_deg);
   }
   output.csv = {input.out / "stereo_depth.csv", input.out / "stereo_depth_planes.csv",
                 input.out / "stereo_depth_road_slopes.csv"};
   table.Write(output.csv[0]);
   plane_table.Write(output.csv[1]);
   slope_table.Write(output.csv[2]);
-  output.png = {input.out / "stereo_depth.png"};
-  plots::WriteLinePlot(plot, output.png[0]);
+  if (!plot.series.empty()) {
+    output.png = {input.out / "stereo_depth.png"};
+    plots::WriteLinePlot(plot, output.png[0]);
+  }
 
   ExperimentPage page(
       "Stereo depth against the LiDAR's",
@@ -284,8 +304,13 @@ ExperimentOutput RunStereoDepth(const ExperimentInput& input) {
   page.Table({"surface", "LiDAR disparity [px]", "depth [m]", "points", "median [px]",
               "median [% of disparity]"},
              rows);
-  page.Figure(output.png[0].filename().string(),
-              "Median of stereo's disparity minus the LiDAR's, per band");
+  if (output.png.empty()) {
+    page.Paragraph("No scan point lands on a pixel stereo matched: the scans see nothing of the "
+                   "camera's view.");
+  } else {
+    page.Figure(output.png[0].filename().string(),
+                "Median of stereo's disparity minus the LiDAR's, per band");
+  }
   page.Section("The road plane");
   page.Paragraph(
       "Per frame, the road plane from stereo against the plane through the scan's road points "
@@ -311,11 +336,17 @@ ExperimentOutput RunStereoDepth(const ExperimentInput& input) {
       "Per scan, the road's slope 5-25 m ahead of the LiDAR minus its slope 5-25 m behind (within "
       "4 m of its path): a median {:+.3f} deg over {} scans (stereo_depth_road_slopes.csv). A "
       "scanner whose elevations are all off by one angle bends the road into a cone, and the two "
-      "slopes then differ by twice that angle.",
-      Quantile(slope_differences, 0.5), slope_differences.size()));
+      "slopes then differ by twice that angle. Stereo's road plane, carried into the LiDAR's "
+      "frame with the ground truth, minus the scan's road behind: a median {:+.3f} deg over {} "
+      "scans, the pitch a calibration that sees only the road behind the car finds at the ground "
+      "truth.",
+      Quantile(slope_differences, 0.5), slope_differences.size(),
+      Quantile(stereo_differences, 0.5), stereo_differences.size()));
   output.summary.push_back(fmt::format(
-      "the road's slope ahead of the LiDAR minus behind it: {:+.3f} deg (median over {} scans)",
-      Quantile(slope_differences, 0.5), slope_differences.size()));
+      "the road's slope ahead of the LiDAR minus behind it: {:+.3f} deg (median over {} scans); "
+      "stereo's road minus the scan's behind: {:+.3f} deg (median over {} scans)",
+      Quantile(slope_differences, 0.5), slope_differences.size(),
+      Quantile(stereo_differences, 0.5), stereo_differences.size()));
   page.DataFiles(output.csv);
   output.html = input.out / "stereo_depth.html";
   page.Write(output.html);
