@@ -184,6 +184,31 @@ void AddFrame(const Drive& drive, const StereoFrame& frame, const StereoAnalysis
 
 }
 
+// Each scan's road slopes along the drive: the road's own grade shows as what they share, a
+// cone of elevations as a constant gap between ahead and behind.
+plots::LinePlot SlopePlot(const std::vector<RoadSlopes>& slopes) {
+  plots::LinePlot plot;
+  plot.title = "The road's slope along the LiDAR's x, per scan";
+  plot.x_label = "frame";
+  plot.y_label = "slope [deg]";
+  plots::Series ahead{"scan, 5-25 m ahead"}, behind{"scan, 5-25 m behind"}, stereo{"stereo's plane"};
+  for (const RoadSlopes& slope : slopes) {
+    if (slope.ahead_deg) {
+      ahead.x.push_back(slope.frame);
+      ahead.y.push_back(*slope.ahead_deg);
+    }
+    behind.x.push_back(slope.frame);
+    behind.y.push_back(slope.behind_deg);
+    stereo.x.push_back(slope.frame);
+    stereo.y.push_back(slope.stereo_deg);
+  }
+  for (plots::Series* series : {&ahead, &behind, &stereo}) {
+    series->markers = true;
+    if (!series->x.empty()) plot.series.push_back(*series);
+  }
+  return plot;
+}
+
 double Quantile(std::vector<double> values, double fraction) {
   if (values.empty()) return 0.0;
   const auto k = static_cast<std::size_t>(fraction * static_cast<double>(values.size() - 1));
@@ -287,9 +312,15 @@ ExperimentOutput RunStereoDepth(const ExperimentInput& input) {
   table.Write(output.csv[0]);
   plane_table.Write(output.csv[1]);
   slope_table.Write(output.csv[2]);
+  const std::filesystem::path residual_plot = input.out / "stereo_depth.png";
   if (!plot.series.empty()) {
-    output.png = {input.out / "stereo_depth.png"};
-    plots::WriteLinePlot(plot, output.png[0]);
+    output.png.push_back(residual_plot);
+    plots::WriteLinePlot(plot, residual_plot);
+  }
+  const std::filesystem::path slope_plot = input.out / "stereo_depth_road_slopes.png";
+  if (!slopes.empty()) {
+    output.png.push_back(slope_plot);
+    plots::WriteLinePlot(SlopePlot(slopes), slope_plot);
   }
 
   ExperimentPage page(
@@ -304,11 +335,11 @@ ExperimentOutput RunStereoDepth(const ExperimentInput& input) {
   page.Table({"surface", "LiDAR disparity [px]", "depth [m]", "points", "median [px]",
               "median [% of disparity]"},
              rows);
-  if (output.png.empty()) {
+  if (plot.series.empty()) {
     page.Paragraph("No scan point lands on a pixel stereo matched: the scans see nothing of the "
                    "camera's view.");
   } else {
-    page.Figure(output.png[0].filename().string(),
+    page.Figure(residual_plot.filename().string(),
                 "Median of stereo's disparity minus the LiDAR's, per band");
   }
   page.Section("The road plane");
@@ -342,6 +373,9 @@ ExperimentOutput RunStereoDepth(const ExperimentInput& input) {
       "truth.",
       Quantile(slope_differences, 0.5), slope_differences.size(),
       Quantile(stereo_differences, 0.5), stereo_differences.size()));
+  if (!slopes.empty()) {
+    page.Figure(slope_plot.filename().string(), "The road's slopes per scan (stereo_depth_road_slopes.csv)");
+  }
   output.summary.push_back(fmt::format(
       "the road's slope ahead of the LiDAR minus behind it: {:+.3f} deg (median over {} scans); "
       "stereo's road minus the scan's behind: {:+.3f} deg (median over {} scans)",

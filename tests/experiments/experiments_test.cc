@@ -310,12 +310,15 @@ TEST(Experiments, StereoDepthOnDrive0002AgreesWithTheLidarWithinAFewPerCent) {
                    method_differences.begin() + static_cast<long>(method_differences.size() / 2),
                    method_differences.end());
   EXPECT_LT(std::abs(method_differences[method_differences.size() / 2]), 0.005);
-  // The road in each scan ahead of the LiDAR and behind it: both found, within a degree.
+  // The road in each scan ahead of the LiDAR and behind it, and stereo's: all found, within a
+  // degree of each other.
   const Csv slopes = ReadCsv(output.csv[2]);
   EXPECT_FALSE(slopes.rows.empty());
-  ASSERT_TRUE(NumbersAreFinite(slopes, {"slope_ahead_deg", "slope_behind_deg", "difference_deg"}));
+  ASSERT_TRUE(NumbersAreFinite(slopes, {"slope_ahead_deg", "slope_behind_deg", "difference_deg",
+                                        "slope_stereo_deg", "stereo_minus_behind_deg"}));
   for (const auto& row : slopes.rows) {
     EXPECT_LT(std::abs(std::stod(row[slopes.Column("difference_deg")])), 1.0);
+    EXPECT_LT(std::abs(std::stod(row[slopes.Column("stereo_minus_behind_deg")])), 1.0);
   }
   const Csv csv = ReadCsv(output.csv[0]);
   ASSERT_TRUE(NumbersAreFinite(csv, {"depth_m", "points", "median_residual_px",
@@ -330,6 +333,26 @@ TEST(Experiments, StereoDepthOnDrive0002AgreesWithTheLidarWithinAFewPerCent) {
   }
   EXPECT_GE(road, 4);
   EXPECT_GE(other, 4);
+  EXPECT_TRUE(PageShowsOutputs(output));
+}
+
+TEST(Experiments, StereoDepthOnARearOnlyDriveComparesStereosRoadWithTheRoadBehind) {
+  // Drive 0013's scans hold only the rear half: no point lands in the image, and no road lies
+  // ahead of the LiDAR, but stereo's road plane still meets the road behind within a degree.
+  const Drive drive = LoadKittiRawDrive(roadcalib::test::KittiRawDrive("0013"), DriveLoadOptions{});
+  ExperimentInput input;
+  input.drive = &drive;
+  input.out = roadcalib::test::ScratchDir("experiment_stereo_depth_rear");
+  const ExperimentOutput output = FindExperiment("stereo-depth")->run(input);
+  ASSERT_EQ(output.png.size(), 1u) << "a residual plot with no residual";
+  EXPECT_EQ(output.png[0].filename(), "stereo_depth_road_slopes.png");
+  const Csv slopes = ReadCsv(output.csv[2]);
+  ASSERT_FALSE(slopes.rows.empty());
+  ASSERT_TRUE(NumbersAreFinite(slopes, {"slope_behind_deg", "slope_stereo_deg", "stereo_minus_behind_deg"}));
+  for (const auto& row : slopes.rows) {
+    EXPECT_EQ(row[slopes.Column("slope_ahead_deg")], "") << "a road ahead of a rear-only scan";
+    EXPECT_LT(std::abs(std::stod(row[slopes.Column("stereo_minus_behind_deg")])), 1.0);
+  }
   EXPECT_TRUE(PageShowsOutputs(output));
 }
 
