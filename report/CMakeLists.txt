@@ -3,6 +3,7 @@
 roadcalib_add_library(roadcalib_report SOURCES
   calibration_report.cc
   drive_figures.cc
+  figure_file.cc
   html.cc
   overlay.cc
   qa_report.cc

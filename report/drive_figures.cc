@@ -1,18 +1,17 @@
 #include "report/drive_figures.h"
 
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 #include "calib/cost/cost_image.h"
 #include "calib/cost/edge_alignment_cost.h"
-#include "calib/io/input_error.h"
 #include "calib/map/local_map.h"
 #include "calib/map/odometry_refinement.h"
 #include "calib/stereo/stereo_drawing.h"
 #include "render/disc_raycaster.h"
 #include "render/embree/embree_device.h"
+#include "report/figure_file.h"
 #include "report/overlay.h"
 #include "report/plots/map_view.h"
 #include "report/qa_report.h"
@@ -21,10 +20,6 @@ namespace roadcalib {
 namespace {
 
 namespace fs = std::filesystem;
-
-void Save(const fs::path& file, const cv::Mat& image) {
-  if (!cv::imwrite(file.string(), image)) throw InputError(file, "could not write the image");
-}
 
 const StereoFrame* FindFrame(const Drive& drive, int frame_index) {
   for (const StereoFrame& frame : drive.frames) {
@@ -86,13 +81,13 @@ ChosenImageFigures ChosenImageFigureNames(int frame_index) {
   const std::string s = stem;
   ChosenImageFigures names;
   names.frame_index = frame_index;
-  names.vanishing_point = s + "vanishing_point.png";
-  names.road_mask = s + "road_mask.png";
+  names.vanishing_point = PhotoName(s + "vanishing_point");
+  names.road_mask = PhotoName(s + "road_mask");
   names.v_disparity = s + "v_disparity.png";
-  names.overlay_initial = s + "overlay_initial.png";
-  names.overlay_final = s + "overlay_final.png";
-  names.edges_initial = s + "edges_initial.png";
-  names.edges_final = s + "edges_final.png";
+  names.overlay_initial = PhotoName(s + "overlay_initial");
+  names.overlay_final = PhotoName(s + "overlay_final");
+  names.edges_initial = PhotoName(s + "edges_initial");
+  names.edges_final = PhotoName(s + "edges_final");
   return names;
 }
 
@@ -135,18 +130,18 @@ DriveFigures WriteDriveFigures(const Drive& input_drive, const CalibrationResult
       const ChosenImageFigures names = ChosenImageFigureNames(frame.frame_index);
       StereoImages stereo;
       const ImageAnalysis analysis = AnalyseImage(drive, frame, options.selection.analysis, &stereo);
-      Save(folder / names.vanishing_point,
+      SaveFigure(folder / names.vanishing_point,
            DrawVanishingPoint(stereo.image, analysis, options.selection.analysis.vanishing.rho1_deg));
-      Save(folder / names.road_mask, DrawRoadMask(stereo.image, stereo.road_mask, analysis.profile));
-      Save(folder / names.v_disparity, DrawVDisparity(stereo.v_disparity, analysis.profile));
+      SaveFigure(folder / names.road_mask, DrawRoadMask(stereo.image, stereo.road_mask, analysis.profile));
+      SaveFigure(folder / names.v_disparity, DrawVDisparity(stereo.v_disparity, analysis.profile));
 
       const Eigen::Isometry3d T_vehicle_world =
           drive.trajectory.T_world_vehicle(frame.timestamp_s).inverse();
       const Eigen::Isometry3d initial = result.initial_T_cam_vehicle * T_vehicle_world;
       const Eigen::Isometry3d final = result.T_cam_vehicle * T_vehicle_world;
-      Save(folder / names.overlay_initial,
+      SaveFigure(folder / names.overlay_initial,
            DrawProjection(stereo.image, camera, map, raycaster, initial, figure_options));
-      Save(folder / names.overlay_final,
+      SaveFigure(folder / names.overlay_final,
            DrawProjection(stereo.image, camera, map, raycaster, final, figure_options));
 
       CostImage cost_image;
@@ -156,9 +151,9 @@ DriveFigures WriteDriveFigures(const Drive& input_drive, const CalibrationResult
       cost_image.road_mask = stereo.road_mask;
       const CostLevelImage level = PrepareCostLevel(cost_image, camera, level_options);
       int before = 0, after = 0;
-      Save(folder / names.edges_initial,
+      SaveFigure(folder / names.edges_initial,
            DrawEdges(level, raycaster, initial, options.costs.edge, size, &before));
-      Save(folder / names.edges_final, DrawEdges(level, raycaster, final, options.costs.edge, size, &after));
+      SaveFigure(folder / names.edges_final, DrawEdges(level, raycaster, final, options.costs.edge, size, &after));
       figures.lidar_edge_pixels_initial.push_back(before);
       figures.lidar_edge_pixels_final.push_back(after);
       figures.images.push_back(names);
@@ -204,6 +199,7 @@ DriveFigures WriteDriveFigures(const Drive& input_drive, const CalibrationResult
   }
   view.width_px = figure_options.map_width_px;
   view.height_px = figure_options.map_height_px;
+  view.jpeg_quality = kPhotoJpegQuality;  // a rendered point cloud is a photograph
   if (map.points.size() > 0 || !path.empty()) {
     ReportProgress(progress, "drawing the map", 0, 1);
     plots::WriteMapView(view, folder / MapViewFigureName());

@@ -44,7 +44,7 @@ struct ChosenImageFigures {
   std::vector<std::string> All() const;
 };
 ChosenImageFigures ChosenImageFigureNames(int frame_index);
-inline const char* MapViewFigureName() { return "map_view.png"; }
+inline const char* MapViewFigureName() { return "map_view.jpg"; }
 
 struct DriveFigures {
   std::vector<ChosenImageFigures> images;  // in the order of result.frames

@@ -2,7 +2,6 @@
 
 #include <fstream>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 #include <stdexcept>
@@ -12,6 +11,7 @@
 #include "calib/map/odometry_refinement.h"
 #include "render/disc_raycaster.h"
 #include "render/geometry/rigid_transform.h"
+#include "report/figure_file.h"
 #include "report/html.h"
 #include "report/overlay.h"
 
@@ -20,10 +20,6 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr const char* kIndexName = "index.html";
-
-void Save(const fs::path& file, const cv::Mat& image) {
-  if (!cv::imwrite(file.string(), image)) throw InputError(file, "could not write the image");
-}
 
 // The camera image above the LiDAR-intensity render (grey, black where the map is empty).
 cv::Mat RenderComparison(const cv::Mat& image, const RenderedView& view) {
@@ -148,17 +144,17 @@ QaResult WriteQaReport(const Drive& input_drive, const Eigen::Isometry3d& T_cam_
     qa.frame_index = frame.frame_index;
     qa.rendered_pixels = view.ValidCount();
     const std::string stem = "frame_" + KittiFrameName(frame.frame_index, 6);
-    qa.intensity_overlay = stem + "_intensity.png";
-    qa.depth_overlay = stem + "_depth.png";
-    qa.render_comparison = stem + "_render.png";
-    qa.blend = stem + "_blend.png";
+    qa.intensity_overlay = PhotoName(stem + "_intensity");
+    qa.depth_overlay = PhotoName(stem + "_depth");
+    qa.render_comparison = PhotoName(stem + "_render");
+    qa.blend = PhotoName(stem + "_blend");
     OverlayOptions by_intensity;
-    Save(staging / qa.intensity_overlay, DrawPointOverlay(image, camera, points_cam, intensity, by_intensity));
+    SaveFigure(staging / qa.intensity_overlay, DrawPointOverlay(image, camera, points_cam, intensity, by_intensity));
     OverlayOptions by_depth;
     by_depth.value_max = options.max_depth_m;
-    Save(staging / qa.depth_overlay, DrawPointOverlay(image, camera, points_cam, depth, by_depth));
-    Save(staging / qa.render_comparison, RenderComparison(image, view));
-    Save(staging / qa.blend, RenderBlend(image, view));
+    SaveFigure(staging / qa.depth_overlay, DrawPointOverlay(image, camera, points_cam, depth, by_depth));
+    SaveFigure(staging / qa.render_comparison, RenderComparison(image, view));
+    SaveFigure(staging / qa.blend, RenderBlend(image, view));
     result.frames.push_back(qa);
     ReportProgress(progress, "rendering frames", k + 1, chosen.size());
   }

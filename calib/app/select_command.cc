@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
-#include <opencv2/imgcodecs.hpp>
 #include <set>
 #include <string>
 
@@ -16,6 +15,7 @@
 #include "calib/io/output_folder.h"
 #include "calib/stereo/stereo_analysis.h"
 #include "calib/stereo/stereo_drawing.h"
+#include "report/figure_file.h"
 #include "report/html.h"
 
 namespace roadcalib::app {
@@ -27,10 +27,6 @@ struct SelectArguments {
   bool overwrite = false;
   SelectionOptions options;
 };
-
-void WritePng(const std::filesystem::path& path, const cv::Mat& image) {
-  if (!cv::imwrite(path.string(), image)) throw InputError(path, "cannot write the image");
-}
 
 // The four diagnostic pictures of one frame; returns their file names.
 std::vector<std::string> WriteDiagnostics(const Drive& drive, const ImageAnalysis& analysis,
@@ -44,12 +40,13 @@ std::vector<std::string> WriteDiagnostics(const Drive& drive, const ImageAnalysi
   StereoImages images;
   const ImageAnalysis again = AnalyseImage(drive, *frame, options, &images);
   const std::string stem = fmt::format("{:06d}", analysis.frame_index);
-  const std::vector<std::string> names = {stem + "_vanishing_point.png", stem + "_road_mask.png",
-                                          stem + "_v_disparity.png", stem + "_disparity.png"};
-  WritePng(folder / names[0], DrawVanishingPoint(images.image, again, options.vanishing.rho1_deg));
-  WritePng(folder / names[1], DrawRoadMask(images.image, images.road_mask, again.profile));
-  WritePng(folder / names[2], DrawVDisparity(images.v_disparity, again.profile));
-  WritePng(folder / names[3],
+  const std::vector<std::string> names = {PhotoName(stem + "_vanishing_point"),
+                                          PhotoName(stem + "_road_mask"), stem + "_v_disparity.png",
+                                          stem + "_disparity.png"};
+  SaveFigure(folder / names[0], DrawVanishingPoint(images.image, again, options.vanishing.rho1_deg));
+  SaveFigure(folder / names[1], DrawRoadMask(images.image, images.road_mask, again.profile));
+  SaveFigure(folder / names[2], DrawVDisparity(images.v_disparity, again.profile));
+  SaveFigure(folder / names[3],
            DrawDisparity(images.disparity, static_cast<float>(options.road.max_disparity)));
   return names;
 }

@@ -289,6 +289,7 @@ std::string MapView::Problem() const {
   if (!points_world.allFinite()) return "points_world holds NaN or infinity";
   if (!trajectory_world.allFinite()) return "trajectory_world holds NaN or infinity";
   if (max_points < 1) return "max_points must be >= 1";
+  if (jpeg_quality < 1 || jpeg_quality > 100) return "jpeg_quality must be from 1 to 100";
   if (!(point_size_px > 0.0)) return "point_size_px must be > 0";
   if (!(up_world.norm() > 0.0)) return "up_world must not be zero";
   if (points_world.cols() == 0 && trajectory_world.cols() == 0 && frusta.empty()) {
@@ -354,7 +355,7 @@ void WriteMapView(const MapView& view, const std::filesystem::path& png,
     FrameCamera(view, g, renderer->GetActiveCamera());
     renderer->ResetCameraClippingRange();
     window->Render();
-    internal::WritePng(internal::ReadBack(window), png);
+    internal::WriteImage(internal::ReadBack(window), png, view.jpeg_quality);
   }
   messages.ThrowIfErrors(what);
 }

@@ -1,4 +1,4 @@
-// A 3D view of the accumulated map written as PNG (VTK, rendered off-screen): the point cloud
+// A 3D view of the accumulated map written as PNG or JPEG (VTK, rendered off-screen): the point cloud
 // coloured by a scalar (e.g. LiDAR intensity), the vehicle trajectory and the cameras' frusta, seen
 // from above at an angle, with a camera placed to frame the data.
 #pragma once
@@ -41,14 +41,16 @@ struct MapView {
   std::optional<double> azimuth_deg;
   int width_px = 1280;  // image size, 64 to 8192
   int height_px = 720;
+  int jpeg_quality = 90;  // 1-100, when the file's name ends in .jpg
 
   std::string Problem() const;  // first problem found, empty when valid
   bool Check() const { return Problem().empty(); }
 };
 
 // Throws std::invalid_argument for a view that fails Check() or has nothing to draw,
-// std::runtime_error when rendering or writing `png` fails.
-void WriteMapView(const MapView& view, const std::filesystem::path& png);
-void WriteMapView(const MapView& view, const std::filesystem::path& png, OffscreenContext& context);
+// std::runtime_error when rendering or writing `file` fails. The file is JPEG when its name ends
+// in .jpg, else PNG.
+void WriteMapView(const MapView& view, const std::filesystem::path& file);
+void WriteMapView(const MapView& view, const std::filesystem::path& file, OffscreenContext& context);
 
 }  // namespace roadcalib::plots

@@ -13,6 +13,7 @@
 #include <vtkImageData.h>
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
+#include <vtkJPEGWriter.h>
 #include <vtkPNGWriter.h>
 #include <vtkWindowToImageFilter.h>
 
@@ -93,20 +94,39 @@ vtkSmartPointer<vtkImageData> ReadBack(vtkRenderWindow* window) {
   return image;
 }
 
-void WritePng(vtkImageData* image, const std::filesystem::path& png) {
-  const auto parent = png.parent_path();
+namespace {
+
+template <typename Writer>
+void WriteWith(vtkSmartPointer<Writer> writer, const char* name, vtkImageData* image,
+               const std::filesystem::path& file) {
+  const auto parent = file.parent_path();
   if (!parent.empty() && !std::filesystem::is_directory(parent)) {
-    throw std::runtime_error("cannot write " + png.string() + ": folder " + parent.string() +
+    throw std::runtime_error("cannot write " + file.string() + ": folder " + parent.string() +
                              " does not exist");
   }
-  auto writer = vtkSmartPointer<vtkPNGWriter>::New();
-  writer->SetFileName(png.string().c_str());
+  writer->SetFileName(file.string().c_str());
   writer->SetInputData(image);
   writer->Write();
-  if (writer->GetErrorCode() != 0 || !std::filesystem::is_regular_file(png) ||
-      std::filesystem::file_size(png) == 0) {
-    throw std::runtime_error("vtkPNGWriter failed to write " + png.string());
+  if (writer->GetErrorCode() != 0 || !std::filesystem::is_regular_file(file) ||
+      std::filesystem::file_size(file) == 0) {
+    throw std::runtime_error(std::string(name) + " failed to write " + file.string());
   }
+}
+
+}  // namespace
+
+void WritePng(vtkImageData* image, const std::filesystem::path& png) {
+  WriteWith(vtkSmartPointer<vtkPNGWriter>::New(), "vtkPNGWriter", image, png);
+}
+
+void WriteImage(vtkImageData* image, const std::filesystem::path& file, int jpeg_quality) {
+  if (file.extension() != ".jpg") {
+    WritePng(image, file);
+    return;
+  }
+  auto writer = vtkSmartPointer<vtkJPEGWriter>::New();
+  writer->SetQuality(jpeg_quality);
+  WriteWith(writer, "vtkJPEGWriter", image, file);
 }
 
 namespace {

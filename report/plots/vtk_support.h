@@ -33,6 +33,8 @@ vtkSmartPointer<vtkImageData> ReadBack(vtkRenderWindow* window);
 
 // Writes RGB image data as PNG with vtkPNGWriter; throws std::runtime_error naming the file.
 void WritePng(vtkImageData* image, const std::filesystem::path& png);
+// As JPEG of `jpeg_quality` (vtkJPEGWriter) when the name ends in .jpg, else as PNG.
+void WriteImage(vtkImageData* image, const std::filesystem::path& file, int jpeg_quality);
 
 // A two-column table ("x", "y") for a chart plot; x and y have the same size.
 vtkSmartPointer<vtkTable> XYTable(const std::vector<double>& x, const std::vector<double>& y);

@@ -20,7 +20,7 @@ TEST(QaCommand, WritesTheIndexForTheGroundTruthByDefault) {
   EXPECT_NE(result.output.find("1 frames rendered with the ground truth"), std::string::npos)
       << result.output;
   EXPECT_TRUE(std::filesystem::exists(out / "index.html"));
-  EXPECT_TRUE(std::filesystem::exists(out / "frame_000000_blend.png"));
+  EXPECT_TRUE(std::filesystem::exists(out / "frame_000000_blend.jpg"));
 }
 
 TEST(QaCommand, TakesAnExtrinsicFromAFile) {

@@ -96,6 +96,22 @@ TEST(CalibrationReport, ShowsEverySectionAndFigureOfACalibration) {
   const ChosenImageFigures names = ChosenImageFigureNames(c.result.frames.front());
   EXPECT_NE(ReadText(dir / "report_files" / names.overlay_initial),
             ReadText(dir / "report_files" / names.overlay_final));
+  // Photographs (the overlays, edges, vanishing lines, road mask, the map's 3D view) are JPEG,
+  // charts PNG: the folder stays light.
+  for (const auto& entry : fs::directory_iterator(dir / "report_files")) {
+    const std::string name = entry.path().filename().string();
+    const std::string head = ReadText(entry.path()).substr(0, 4);
+    const bool photo = name.find("disparity") == std::string::npos &&
+                       name.find("cost_curves") == std::string::npos &&
+                       name.find("convergence") == std::string::npos && name.find("utility") == std::string::npos;
+    if (photo) {
+      EXPECT_EQ(entry.path().extension(), ".jpg") << name;
+      EXPECT_EQ(head.substr(0, 3), "\xFF\xD8\xFF") << name << " is not a JPEG";
+    } else {
+      EXPECT_EQ(head, "\x89PNG") << name << " is not a PNG";
+    }
+    EXPECT_LT(fs::file_size(entry.path()), 600'000u) << name;
+  }
 }
 
 TEST(CalibrationReport, AFailedCalibrationRendersAndSaysWhy) {
@@ -110,7 +126,7 @@ TEST(CalibrationReport, AFailedCalibrationRendersAndSaysWhy) {
   EXPECT_NE(html.find("No image was chosen"), std::string::npos);
   EXPECT_TRUE(UnresolvedImages(html, dir).empty());
   // The map is still shown: it tells how much road the drive covers.
-  EXPECT_NE(html.find("report_files/map_view.png"), std::string::npos);
+  EXPECT_NE(html.find("report_files/map_view.jpg"), std::string::npos);
 }
 
 TEST(CalibrationReport, ADriveWithoutGroundTruthOrMarkingRelief) {

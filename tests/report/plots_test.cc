@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <random>
@@ -290,6 +292,28 @@ TEST(MapView, DrawsPointsTrajectoryAndFrustaFramed) {
   const cv::Mat top = image.rowRange(0, 3), bottom = image.rowRange(image.rows - 3, image.rows);
   EXPECT_GT(CountNear(top, background, 12), top.rows * top.cols * 9 / 10);
   EXPECT_GT(CountNear(bottom, background, 12), bottom.rows * bottom.cols * 9 / 10);
+}
+
+TEST(MapView, WritesJpegWhenTheNameSaysSo) {
+  // A rendered point cloud is a photograph: as JPEG it looks the same and weighs less.
+  const auto dir = test::ScratchDir("plots_map_jpeg");
+  MapView view = RoadScene(100000);
+  WriteMapView(view, dir / "map.png");
+  view.jpeg_quality = 80;
+  WriteMapView(view, dir / "map.jpg");
+  std::ifstream jpeg(dir / "map.jpg", std::ios::binary);
+  unsigned char magic[3] = {};
+  jpeg.read(reinterpret_cast<char*>(magic), 3);
+  EXPECT_TRUE(magic[0] == 0xFF && magic[1] == 0xD8 && magic[2] == 0xFF) << "not a JPEG";
+  const cv::Mat png = cv::imread((dir / "map.png").string());
+  const cv::Mat jpg = cv::imread((dir / "map.jpg").string());
+  ASSERT_EQ(jpg.size(), png.size());
+  cv::Mat difference;
+  cv::absdiff(png, jpg, difference);
+  EXPECT_LT(cv::mean(difference)[0], 6.0) << "the JPEG does not show the same picture";
+  EXPECT_LT(std::filesystem::file_size(dir / "map.jpg"), std::filesystem::file_size(dir / "map.png"));
+  view.jpeg_quality = 0;
+  EXPECT_THROW(WriteMapView(view, dir / "bad.jpg"), std::invalid_argument);
 }
 
 TEST(MapView, SubsamplesToMaxPoints) {

@@ -65,7 +65,7 @@ TEST(ReportCommand, RebuildsTheReportFromItsFolderWithAndWithoutTheDrive) {
   const std::string bare = ReadText(dir / "report.html");
   EXPECT_TRUE(UnresolvedImages(bare, dir).empty());
   EXPECT_NE(bare.find("report_files/cost_curves.png"), std::string::npos);
-  EXPECT_EQ(bare.find("report_files/map_view.png"), std::string::npos);
+  EXPECT_EQ(bare.find("report_files/map_view.jpg"), std::string::npos);
   EXPECT_NE(bare.find("3D view of the local map: the drive could not be read"), std::string::npos);
 }
 

@@ -47,13 +47,14 @@ TEST(SelectCommand, WritesTableIndexAndDiagnostics) {
   EXPECT_NE(html.find("<table>"), std::string::npos);
   int pictures = 0;
   for (const auto& entry : std::filesystem::directory_iterator(out)) {
-    pictures += entry.path().extension() == ".png";
-    if (entry.path().extension() == ".png") {
+    const bool picture = entry.path().extension() == ".png" || entry.path().extension() == ".jpg";
+    pictures += picture;
+    if (picture) {
       EXPECT_NE(html.find(entry.path().filename().string()), std::string::npos);
       EXPECT_GT(std::filesystem::file_size(entry.path()), 1000u);
     }
   }
-  EXPECT_EQ(pictures, 3 * 4);  // vanishing point, road mask, v-disparity, disparity
+  EXPECT_EQ(pictures, 3 * 4);  // vanishing point and road mask (JPEG), v-disparity, disparity
 }
 
 TEST(SelectCommand, BadInputExitsWithStatusTwo) {
