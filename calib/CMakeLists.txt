@@ -18,6 +18,7 @@ roadcalib_add_library(roadcalib_calib SOURCES
   io/drive_summary.cc
   io/extrinsic_file.cc
   io/extrinsic_formats.cc
+  io/input_digest.cc
   io/key_value_file.cc
   io/kitti_common.cc
   io/kitti_odometry.cc
@@ -60,4 +61,5 @@ target_link_libraries(roadcalib_calib
   PUBLIC roadcalib_render Eigen3::Eigen opencv_core
   PRIVATE opencv_imgcodecs opencv_imgproc opencv_calib3d yaml-cpp pcl_common pcl_io pcl_features
           pcl_search pcl_kdtree pcl_segmentation pcl_registration TBB::tbb NLopt::nlopt fmt::fmt
+          OpenSSL::Crypto
   PUBLIC nlohmann_json::nlohmann_json)

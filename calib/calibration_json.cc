@@ -559,6 +559,10 @@ nlohmann::json CalibrationToJson(const CalibrationResult& result, const Calibrat
   json["provenance"] = {{"command_line", run.command_line}, {"commit", run.commit},
                         {"dependencies", run.dependencies}, {"date_utc", run.date_utc},
                         {"machine", run.machine}};
+  if (!run.inputs.sha256.empty()) {
+    json["provenance"]["inputs"] = {{"sha256", run.inputs.sha256}, {"files", run.inputs.files},
+                                    {"bytes", run.inputs.bytes}};
+  }
   json["initial_guess"] = {{"source", record.initial_guess_source},
                            {"T_cam_vehicle", TransformJson(result.initial_T_cam_vehicle)},
                            {"T_vehicle_cam", TransformJson(result.initial_T_cam_vehicle.inverse())}};
@@ -722,6 +726,12 @@ CalibrationFile ReadCalibrationJson(const std::filesystem::path& file) {
     p.dependencies = r.GetOr<std::string>(run, "dependencies", "");
     p.date_utc = r.GetOr<std::string>(run, "date_utc", "");
     p.machine = r.GetOr<std::string>(run, "machine", "");
+    if (run.contains("inputs")) {  // files written before the inputs were hashed have none
+      const nlohmann::json& inputs = run["inputs"];
+      p.inputs.sha256 = r.GetOr<std::string>(inputs, "sha256", "");
+      p.inputs.files = r.GetOr<std::size_t>(inputs, "files", 0);
+      p.inputs.bytes = r.GetOr<std::uintmax_t>(inputs, "bytes", 0);
+    }
   }
   if (json.contains("frame_names")) {  // files written before the frames were named: the defaults
     const nlohmann::json& names = json["frame_names"];

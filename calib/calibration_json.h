@@ -12,6 +12,7 @@
 #include "calib/calibrator.h"
 #include "calib/io/drive_load_options.h"
 #include "calib/io/extrinsic_formats.h"
+#include "calib/io/input_digest.h"
 
 namespace roadcalib {
 
@@ -34,6 +35,7 @@ struct RunProvenance {
   std::string dependencies;  // the libraries' versions the build found
   std::string date_utc;      // when the run ended, ISO 8601
   std::string machine;       // host name and cores
+  InputDigest inputs;        // the drive's files the run read
 };
 
 struct CalibrationRecord {  // what calibration.json holds beyond the result itself

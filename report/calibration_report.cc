@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "calib/io/input_digest.h"
 #include "calib/io/input_error.h"
 #include "render/common/angles.h"
 #include "render/common/elapsed.h"
@@ -426,6 +427,7 @@ void WriteProvenance(const CalibrationResult& result, const CalibrationRecord& r
        << "</td></tr>\n<tr><th>run</th><td>"
        << HtmlEscape(run.date_utc.empty() ? "not recorded" : run.date_utc + " on " + run.machine)
        << "</td></tr>\n"
+       << "<tr><th>inputs</th><td>" << HtmlEscape(Describe(run.inputs)) << "</td></tr>\n"
        << "<tr><th>files</th><td><a href=\"calibration.json\">calibration.json</a>; rebuild this page "
           "with <code>roadcalib report DIR</code></td></tr>\n";
   if (!drive_note.empty()) html << "<tr><th>figures</th><td>" << HtmlEscape(drive_note) << "</td></tr>\n";

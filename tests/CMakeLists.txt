@@ -43,6 +43,7 @@ roadcalib_add_test_program(calib_io_tests
     calib/io/output_folder_test.cc
     calib/io/extrinsic_formats_test.cc
     calib/io/bad_input_test.cc
+    calib/io/input_digest_test.cc
     calib/io/drive_fixtures.cc
   LIBRARIES roadcalib_calib roadcalib_report opencv_imgcodecs opencv_imgproc)
 

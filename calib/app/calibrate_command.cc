@@ -19,6 +19,7 @@
 #include "calib/calibration_json.h"
 #include "calib/io/extrinsic_file.h"
 #include "calib/io/extrinsic_formats.h"
+#include "calib/io/input_digest.h"
 #include "calib/io/input_error.h"
 #include "calib/io/output_folder.h"
 #include "calib/optim/extrinsic_perturbation.h"
@@ -198,6 +199,7 @@ int RunCalibrate(const CalibrateArguments& arguments) {
                    arguments.drive.kitti_oxts_positions};
   record.config_file = arguments.config;
   record.provenance = ThisRun();
+  record.provenance.inputs = DigestDriveInputs(drive);
   record.frames.vehicle = arguments.vehicle_frame;
   record.frames.camera =
       arguments.camera_frame.empty() ? drive.camera_name + "_optical_frame" : arguments.camera_frame;

@@ -112,6 +112,9 @@ TEST(CalibrateCommand, CalibratesASimulatedDriveAndWritesTheResult) {
       << command_line;
   EXPECT_NE(json["provenance"]["dependencies"].get<std::string>().find("Embree 3"), std::string::npos);
   EXPECT_FALSE(json["provenance"]["commit"].get<std::string>().empty());
+  // The drive's files it read, hashed: every image of the pair, every scan, the trajectory.
+  EXPECT_EQ(json["provenance"]["inputs"]["sha256"].get<std::string>().size(), 64u);
+  EXPECT_GT(json["provenance"]["inputs"]["files"].get<int>(), 10);
   const KeyValueFile kitti = KeyValueFile::Read(out / "extrinsic_kitti.txt");
   const Eigen::MatrixXd Tr = kitti.Matrix("Tr_lidar_left", 3, 4);
   const nlohmann::json& T_cam_lidar = json["T_cam_lidar"]["lidar_left"]["matrix"];

@@ -87,7 +87,7 @@ TEST(CalibrationJsonRead, TheReportsInputsSurviveTheRoundTrip) {
   record.T_vehicle_lidar = {{"top", FromXyzRpy(Vector6d::Constant(0.2))}};
   record.frames = {"chassis", "front_cam"};
   record.provenance = {"roadcalib calibrate 'my drive' --out o", "abc123-dirty", "Embree 3.13.5",
-                       "2026-12-25T01:02:03Z", "car-7, 2 cores"};
+                       "2026-12-25T01:02:03Z", "car-7, 2 cores", {std::string(64, 'e'), 13, 123456}};
   CalibrationOptions options;
   options.sweep.steps_per_side = 3;
   options.costs.k_nid = 42.0;
@@ -163,6 +163,9 @@ TEST(CalibrationJsonRead, TheReportsInputsSurviveTheRoundTrip) {
   EXPECT_EQ(back.record.provenance.command_line, "roadcalib calibrate 'my drive' --out o");
   EXPECT_EQ(back.record.provenance.commit, "abc123-dirty");
   EXPECT_EQ(back.record.provenance.machine, "car-7, 2 cores");
+  EXPECT_EQ(back.record.provenance.inputs.sha256, std::string(64, 'e'));
+  EXPECT_EQ(back.record.provenance.inputs.files, 13u);
+  EXPECT_EQ(back.record.provenance.inputs.bytes, 123456u);
   EXPECT_EQ(back.record.loader.format, "kitti-raw");
   EXPECT_EQ(back.record.loader.camera, 2);
   EXPECT_EQ(back.record.loader.frames, "5:50");
