@@ -2,6 +2,7 @@
 
 #include <openssl/evp.h>
 
+#include <algorithm>
 #include <array>
 #include <filesystem>
 #include <fstream>
@@ -30,7 +31,20 @@ std::vector<std::filesystem::path> InputFiles(const Drive& drive) {
     add(frame.partner_image);
   }
   for (const ScanRecord& scan : drive.scans) add(scan.file);
-  add(drive.trajectory_file);
+  // A trajectory may be a folder of files (KITTI's oxts/data, one file per pose): its regular
+  // files in name order.
+  std::error_code error;
+  if (std::filesystem::is_directory(drive.trajectory_file, error)) {
+    std::vector<std::filesystem::path> poses;
+    for (const auto& entry : std::filesystem::directory_iterator(drive.trajectory_file, error)) {
+      if (entry.is_regular_file(error)) poses.push_back(entry.path());
+    }
+    if (error) throw InputError(drive.trajectory_file, "cannot be listed to hash it: " + error.message());
+    std::sort(poses.begin(), poses.end());
+    for (const std::filesystem::path& pose : poses) add(pose);
+  } else {
+    add(drive.trajectory_file);
+  }
   return files;
 }
 

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "calib/io/input_error.h"
+#include "calib/io/load_drive.h"
 #include "calib/io/native_drive.h"
 #include "tests/calib/io/drive_fixtures.h"
 #include "tests/test_support.h"
@@ -41,6 +42,26 @@ TEST(InputDigest, ACopyOfTheDriveHashesTheSameAndOneChangedByteDoesNot) {
   EXPECT_EQ(changed.files, digest.files);
   EXPECT_NE(Describe(changed).find("sha256 " + changed.sha256 + " over 13 files"), std::string::npos)
       << Describe(changed);
+}
+
+// KITTI's trajectory is a folder (oxts/data, one file per pose): each of its files is hashed.
+TEST(InputDigest, AKittiDrivesOxtsFolderIsHashedFileByFile) {
+  const fs::path folder = test::MakeKittiRawCopy("digest_kitti", "0002", 4);
+  const Drive drive = LoadDrive(folder, DriveLoadOptions{});
+  ASSERT_TRUE(fs::is_directory(drive.trajectory_file)) << drive.trajectory_file;
+  std::size_t poses = 0;
+  for (const auto& entry : fs::directory_iterator(drive.trajectory_file)) poses += entry.is_regular_file();
+  ASSERT_GT(poses, 0u);
+  const InputDigest digest = DigestDriveInputs(drive);
+  ASSERT_EQ(digest.sha256.size(), 64u);
+  std::size_t images = 0;
+  for (const StereoFrame& frame : drive.frames) images += !frame.image.empty() + !frame.partner_image.empty();
+  EXPECT_EQ(digest.files, images + drive.scans.size() + poses);
+
+  const fs::path pose = drive.trajectory_file / "0000000002.txt";
+  ASSERT_TRUE(fs::exists(pose));
+  { std::ofstream(pose, std::ios::app) << " "; }
+  EXPECT_NE(DigestDriveInputs(drive).sha256, digest.sha256) << "a changed pose went unnoticed";
 }
 
 TEST(InputDigest, AFileThatVanishedIsNamed) {
