@@ -587,6 +587,19 @@ nlohmann::json CalibrationToJson(const CalibrationResult& result, const Calibrat
                       {"plane_found", image.plane.found}});
   }
   json["selected_images"] = images;
+  nlohmann::json alignment = nlohmann::json::array();
+  for (const ImageAlignment& image : result.alignment) {
+    alignment.push_back({{"frame", image.frame},
+                         {"initial_px", image.initial.median_px},
+                         {"initial_clipped", image.initial.clipped},
+                         {"initial_lidar_paint_pixels", image.initial.lidar_paint_pixels},
+                         {"initial_camera_paint_pixels", image.initial.camera_paint_pixels},
+                         {"final_px", image.final.median_px},
+                         {"final_clipped", image.final.clipped},
+                         {"final_lidar_paint_pixels", image.final.lidar_paint_pixels},
+                         {"final_camera_paint_pixels", image.final.camera_paint_pixels}});
+  }
+  json["image_alignment"] = alignment;
   json["map"] = {{"points", result.map_points},
                  {"road_points", result.road_points},
                  {"marking_relief_m_per_intensity", result.marking_relief_m_per_intensity}};
@@ -787,6 +800,22 @@ CalibrationFile ReadCalibrationJson(const std::filesystem::path& file) {
     }
   }
   result.frames = r.GetOr<std::vector<int>>(json, "frames", {});
+  if (json.contains("image_alignment")) {
+    const std::string where = "image_alignment[].";
+    for (const nlohmann::json& a : r.At(json, "image_alignment", "")) {
+      ImageAlignment image;
+      image.frame = r.Get<int>(a, "frame", where);
+      image.initial.median_px = r.Get<double>(a, "initial_px", where);
+      image.initial.clipped = r.GetOr<bool>(a, "initial_clipped", false);
+      image.initial.lidar_paint_pixels = r.GetOr<std::size_t>(a, "initial_lidar_paint_pixels", 0);
+      image.initial.camera_paint_pixels = r.GetOr<std::size_t>(a, "initial_camera_paint_pixels", 0);
+      image.final.median_px = r.Get<double>(a, "final_px", where);
+      image.final.clipped = r.GetOr<bool>(a, "final_clipped", false);
+      image.final.lidar_paint_pixels = r.GetOr<std::size_t>(a, "final_lidar_paint_pixels", 0);
+      image.final.camera_paint_pixels = r.GetOr<std::size_t>(a, "final_camera_paint_pixels", 0);
+      result.alignment.push_back(image);
+    }
+  }
   if (json.contains("image_selection")) {
     const nlohmann::json& s = json["image_selection"];
     ImageSelection& selection = result.selection;

@@ -60,6 +60,28 @@ CostBreakdown CostsAt(const CalibrationProblem& problem, const CalibrationOption
   return objective.Evaluate(PerturbExtrinsic(initial_T_cam_vehicle, delta));
 }
 
+// Each image's alignment with the initial guess and with the result (ImageAlignment); none when
+// the costs render nothing (the plane alone, the geometry alone).
+std::vector<ImageAlignment> MeasureAlignment(const CalibrationProblem& problem,
+                                             const CalibrationOptions& options,
+                                             const Eigen::Isometry3d& initial_T_cam_vehicle,
+                                             const Eigen::Isometry3d& final_T_cam_vehicle) {
+  CalibrationObjective objective(problem, options.costs, options.schedule.back(), options);
+  std::vector<ImageAlignment> alignment;
+  for (const bool final : {false, true}) {
+    objective.Evaluate(final ? final_T_cam_vehicle : initial_T_cam_vehicle);
+    const std::vector<RenderedView>& views = objective.views();
+    const std::vector<CostLevelImage>& levels = objective.levels();
+    alignment.resize(views.size());
+    for (std::size_t k = 0; k < views.size() && k < levels.size(); ++k) {
+      alignment[k].frame = levels[k].source ? levels[k].source->frame_index : 0;
+      (final ? alignment[k].final : alignment[k].initial) =
+          MeasurePaintDistance(views[k], levels[k], options.costs.edge);
+    }
+  }
+  return alignment;
+}
+
 // The paper's Fig. 8 around delta: each parameter alone over +-range at the final level, into
 // result->sweeps (replaced) and result->uncertainty: per axis, the mean half-width at which f_sum
 // has risen by options.sweep.rise above the optimum. Returns f_sum at delta and sets *lowest to
@@ -513,6 +535,9 @@ CalibrationResult Calibrate(const CalibrationProblem& problem,
     result.T_cam_vehicle = initial_T_cam_vehicle;
     result.final_costs = result.initial_costs;
   }
+
+  result.alignment =
+      MeasureAlignment(problem, options, initial_T_cam_vehicle, result.T_cam_vehicle);
 
   // Verdict.
   const Vector6d margin =

@@ -67,6 +67,14 @@ struct AlongRoadFit {
   double optimum_total = 0.0;  // where it moved x: f_sum at Nelder-Mead's optimum, final level
 };
 
+// One chosen image's alignment in camera pixels (MeasurePaintDistance at the finest level), with
+// the initial guess and with the result: what the report shows beside each overlay.
+struct ImageAlignment {
+  int frame = 0;
+  PaintDistance initial;
+  PaintDistance final;
+};
+
 struct CalibrationResult {
   enum class Status { kConverged, kNotConverged, kFailed };
   Status status = Status::kFailed;
@@ -95,6 +103,7 @@ struct CalibrationResult {
   // mean of both sides; the sweep's range when it never does: the axis is poorly constrained).
   Vector6d uncertainty = Vector6d::Zero();
   std::vector<CostSweep> sweeps;
+  std::vector<ImageAlignment> alignment;  // per chosen image, when the costs render
   // The self-checks' measurements (CalibrateWithChecks, calib/self_checks.h); none ran after a
   // plain Calibrate.
   SelfCheckResults checks;

@@ -9,10 +9,11 @@ roadcalib_add_library(roadcalib_report SOURCES
   qa_report.cc
   result_plots.cc
   self_check_section.cc
+  single_file.cc
   transform_table.cc
 )
 target_link_libraries(roadcalib_report PUBLIC roadcalib_calib roadcalib_render opencv_core
-                      PRIVATE opencv_imgproc opencv_imgcodecs roadcalib_plots)
+                      PRIVATE opencv_imgproc opencv_imgcodecs roadcalib_plots OpenSSL::Crypto)
 
 # The off-screen plots (VTK) are a target of their own, so that roadcalib_report does not pull VTK.
 add_subdirectory(plots)

@@ -72,16 +72,15 @@ constexpr const char* kStyle = R"(<style>
 .verdict-usable { background: #1b7f3b; } .verdict-doubtful { background: #9a5b00; }
 .verdict-failed { background: #b3261e; }
 nav { font-size: 0.95em; } nav a { margin-right: 1em; }
-.grid2 { display: grid; grid-template-columns: repeat(2, minmax(0, 1fr)); gap: 0.8em; }
-@media (max-width: 900px) { .grid2 { grid-template-columns: minmax(0, 1fr); } }
 .grid3 { display: grid; grid-template-columns: repeat(auto-fit, minmax(300px, 1fr)); gap: 0.8em; }
-.grid2 figure, .grid3 figure { margin: 0; }
+.grid3 figure { margin: 0; }
 table.matrix td { font-family: ui-monospace, monospace; font-size: 0.9em; text-align: right; }
 table.numbers td { text-align: right; font-variant-numeric: tabular-nums; }
 table.numbers td:first-child { text-align: left; }
 .transform h3 { margin: 0.5em 0 0.2em 0; font-size: 1em; }
 .note { background: #fff6d6; padding: 0.4em 0.8em; border-left: 4px solid #d9a400; }
 details { margin: 0.6em 0; }
+.glance { font-size: 1.05em; }
 pre.paste { background: #f4f4f4; padding: 0.5em 0.8em; overflow-x: auto; font-size: 0.85em; }
 </style>
 )";
@@ -91,18 +90,36 @@ struct Page {
   std::vector<std::string>* shown;   // figures the page links, relative to DIR
   std::ostringstream html;
 
+  void Show(const std::string& src) {
+    if (std::find(shown->begin(), shown->end(), src) == shown->end()) shown->push_back(src);
+  }
+
   // A figure when its file exists in the staging folder, else a note saying why it is absent.
   void Figure(const std::string& file, const std::string& alt, const std::string& caption,
               const std::string& why_absent = "not drawn") {
     if (!file.empty() && fs::exists(staging / file)) {
       const std::string src = std::string(ReportFilesFolder()) + "/" + file;
-      shown->push_back(src);
-      html << "<figure><img src=\"" << HtmlEscape(src) << "\" alt=\"" << HtmlEscape(alt)
-           << "\"><figcaption>" << caption << "</figcaption></figure>\n";
+      Show(src);
+      html << LinkedFigureHtml(src, alt, caption);
     } else {
       html << "<figure><p class=\"note\">" << HtmlEscape(alt) << ": " << HtmlEscape(why_absent)
            << ".</p></figure>\n";
     }
+  }
+
+  // Two pictures of one size in one place, the second shown and hidden in turn (a flicker:
+  // what moved between them stands out); held still under the pointer, and without motion for
+  // a reader who asked for less. Nothing when either file is missing.
+  void Flicker(const std::string& first, const std::string& second, const std::string& alt,
+               const std::string& caption) {
+    if (first.empty() || second.empty() || !fs::exists(staging / first) || !fs::exists(staging / second)) {
+      return;
+    }
+    const std::string a = std::string(ReportFilesFolder()) + "/" + first;
+    const std::string b = std::string(ReportFilesFolder()) + "/" + second;
+    Show(a);
+    Show(b);
+    html << FlickerFigureHtml(a, b, alt, caption);
   }
 };
 
@@ -340,6 +357,58 @@ void WriteSelectionSection(const CalibrationResult& result, const CalibrationOpt
   }
 }
 
+const ImageAlignment* AlignmentOf(const CalibrationResult& result, int frame) {
+  for (const ImageAlignment& a : result.alignment) {
+    if (a.frame == frame) return &a;
+  }
+  return nullptr;
+}
+
+// "; LiDAR edges 3.2 px from the camera's (median)" for one side of an image, or nothing.
+std::string AlignmentCaption(const ImageAlignment* a, bool final) {
+  if (!a) return "";
+  const PaintDistance& d = final ? a->final : a->initial;
+  if (!d.Measured()) return " Alignment: " + PaintDistanceText(d) + ".";
+  return " The image's paint lies " + PaintDistanceText(d) + " from the map's (median).";
+}
+
+// The first screen under the verdict: where the camera is, in words, and one chosen image with
+// the initial guess and with the result.
+void WriteGlance(const CalibrationResult& result, const std::string& drive_note, Page& page) {
+  std::ostringstream& html = page.html;
+  html << "<p class=\"glance\" id=\"glance\">" << CameraPoseInWords(result.T_cam_vehicle.inverse())
+       << " Vehicle frame: x forward, y left, z up; the matrices and ready-to-paste forms below.</p>\n";
+  if (result.frames.empty()) return;
+  const int frame = result.frames.front();
+  const ChosenImageFigures names = ChosenImageFigureNames(frame);
+  const ImageAlignment* a = AlignmentOf(result, frame);
+  const std::string label = "frame " + std::to_string(frame);
+  html << "<div class=\"grid2\">\n";
+  page.Figure(names.overlay_initial, "LiDAR map with the initial extrinsic, " + label,
+              "Initial guess, " + label + "." + AlignmentCaption(a, false), drive_note);
+  page.Figure(names.overlay_final, "LiDAR map with the calibrated extrinsic, " + label,
+              "Calibrated, " + label + "." + AlignmentCaption(a, true), drive_note);
+  html << "</div>\n";
+}
+
+// Per chosen image: the alignment before and after, in pixels, as a table.
+void WriteAlignmentTable(const CalibrationResult& result, std::ostringstream& html) {
+  if (result.alignment.empty()) return;
+  html << "<table class=\"numbers\" id=\"alignment\"><tr><th>image</th><th>initial guess</th>"
+          "<th>calibrated</th><th>the map's paint pixels (initial, calibrated)</th><th>the image's paint pixels</th></tr>\n";
+  for (const ImageAlignment& a : result.alignment) {
+    html << "<tr><td>frame " << a.frame << "</td><td>" << PaintDistanceText(a.initial) << "</td><td>"
+         << PaintDistanceText(a.final) << "</td><td>" << a.initial.lidar_paint_pixels << ", "
+         << a.final.lidar_paint_pixels << "</td><td>" << a.final.camera_paint_pixels << "</td></tr>\n";
+  }
+  html << "</table>\n<p>Alignment: the median distance, in camera pixels, from the road paint the "
+          "camera sees to the nearest paint in the render of the LiDAR map (where its intensity "
+          "stands above the asphalt around it), at the search's finest scale: 0 on it, at most "
+       << Fixed(kMaxPaintDistancePx, 0)
+       << " px counted. A calibration that helped brings it down; paint the map lacks (worn, "
+          "hidden by a car when it was scanned, beyond the map) keeps it above 0.</p>\n";
+}
+
 void WriteOverlaySection(const CalibrationResult& result, const DriveFigures* figures,
                          const std::string& drive_note, Page& page) {
   std::ostringstream& html = page.html;
@@ -350,10 +419,14 @@ void WriteOverlaySection(const CalibrationResult& result, const DriveFigures* fi
   }
   html << "<p>Well calibrated, the map's painted markings (red dots: high LiDAR intensity) fall on "
           "the image's white paint and the green LiDAR edges on the magenta camera edges (white "
-          "where they coincide).</p>\n";
+          "where they coincide). The last row of each image shows the initial guess and the "
+          "result in turn: what the calibration moved moves; point at it to hold it. Click a "
+          "picture for its full size.</p>\n";
+  WriteAlignmentTable(result, html);
   for (std::size_t k = 0; k < result.frames.size(); ++k) {
     const ChosenImageFigures names = ChosenImageFigureNames(result.frames[k]);
     const std::string frame = "frame " + std::to_string(result.frames[k]);
+    const ImageAlignment* a = AlignmentOf(result, result.frames[k]);
     std::string edges_initial, edges_final;
     if (figures && k < figures->lidar_edge_pixels_final.size()) {
       edges_initial = " (" + std::to_string(figures->lidar_edge_pixels_initial[k]) + " LiDAR edge pixels)";
@@ -362,17 +435,24 @@ void WriteOverlaySection(const CalibrationResult& result, const DriveFigures* fi
     html << "<h3>" << frame << "</h3>\n<div class=\"grid2\">\n";
     page.Figure(names.overlay_initial, "LiDAR map with the initial extrinsic, " + frame,
                 "Initial guess: the visible map points projected into the camera, coloured by "
-                "LiDAR intensity (blue low, red high).",
+                "LiDAR intensity (blue low, red high)." + AlignmentCaption(a, false),
                 drive_note);
     page.Figure(names.overlay_final, "LiDAR map with the final extrinsic, " + frame,
-                "Estimate: the same with the calibrated T_cam_vehicle.", drive_note);
+                "Calibrated: the same with the estimated extrinsic." + AlignmentCaption(a, true),
+                drive_note);
     page.Figure(names.edges_initial, "edges with the initial extrinsic, " + frame,
-                "Initial guess: camera edges on the road (magenta, eq. 8's E) against the edges of "
-                "the LiDAR-intensity render (green)" + edges_initial + ", with the edge cost's Canny settings.",
+                "Initial guess: camera edges on the road (magenta) against the edges of the "
+                "LiDAR-intensity render (green)" + edges_initial + ".",
                 drive_note);
     page.Figure(names.edges_final, "edges with the final extrinsic, " + frame,
-                "Estimate: camera edges (magenta) against LiDAR edges (green)" + edges_final + ".",
+                "Calibrated: camera edges (magenta) against LiDAR edges (green)" + edges_final + ".",
                 drive_note);
+    page.Flicker(names.overlay_initial, names.overlay_final,
+                 "the map points with the initial guess and calibrated in turn, " + frame,
+                 "The map points with the initial guess and calibrated, in turn.");
+    page.Flicker(names.edges_initial, names.edges_final,
+                 "the edges with the initial guess and calibrated in turn, " + frame,
+                 "The edges with the initial guess and calibrated, in turn.");
     html << "</div>\n";
   }
 }
@@ -527,7 +607,7 @@ CalibrationReportSummary StageReport(const Drive* drive, const CalibrationResult
   page.shown = &summary.figures;
   std::ostringstream& html = page.html;
   std::string head = HtmlHead("roadcalib calibration: " + record.drive_name);
-  head.insert(head.rfind("</head>"), kStyle);
+  head.insert(head.rfind("</head>"), std::string(kStyle) + "<style>\n" + PairAndFlickerCss() + "</style>\n");
   html << head << "<body>\n<h1>Calibration report: " << HtmlEscape(record.drive_name) << "</h1>\n"
        << "<nav><a href=\"#result\">Result</a><a href=\"#overlays\">Overlays</a>"
           "<a href=\"#paste\">Ready to paste</a><a href=\"#curves\">Cost curves</a>"
@@ -536,6 +616,7 @@ CalibrationReportSummary StageReport(const Drive* drive, const CalibrationResult
           "<a href=\"#provenance\">Provenance</a></nav>\n";
   WriteVerdict(summary.verdict, result, record, html);
   if (!drive_note.empty()) html << "<p class=\"note\">" << HtmlEscape(drive_note) << ".</p>\n";
+  WriteGlance(result, absent_note, page);
   // The result first, then the pictures that show whether it is right; the diagnostics of how it
   // was found last.
   WriteResultSection(result, record, options, html);

@@ -42,4 +42,36 @@ std::string Fixed(double value, int decimals) {
   return text;
 }
 
+std::string LinkedFigureHtml(const std::string& src, const std::string& alt, const std::string& caption) {
+  return "<figure><a href=\"" + HtmlEscape(src) + "\"><img src=\"" + HtmlEscape(src) + "\" alt=\"" +
+         HtmlEscape(alt) + "\"></a><figcaption>" + caption + "</figcaption></figure>\n";
+}
+
+std::string FlickerFigureHtml(const std::string& first, const std::string& second,
+                              const std::string& alt, const std::string& caption) {
+  return "<figure class=\"flicker\"><div class=\"flick\"><img src=\"" + HtmlEscape(first) +
+         "\" alt=\"" + HtmlEscape(alt) + " (first)\"><img class=\"second\" src=\"" +
+         HtmlEscape(second) + "\" alt=\"" + HtmlEscape(alt) + " (second)\"></div><figcaption>" +
+         caption + "</figcaption></figure>\n";
+}
+
+const char* PairAndFlickerCss() {
+  return ".grid2 { display: grid; grid-template-columns: repeat(2, minmax(0, 1fr)); gap: 0.8em; }\n"
+         "@media (max-width: 900px) { .grid2 { grid-template-columns: minmax(0, 1fr); } }\n"
+         ".grid2 figure { margin: 0; }\n"
+         ".flick { position: relative; line-height: 0; }\n"
+         ".flick img { width: 100%; height: auto; border: 1px solid #ddd; }\n"
+         ".flick img.second { position: absolute; left: 0; top: 0; "
+         "animation: flick 2.4s steps(1, end) infinite; }\n"
+         ".flick:hover img.second { animation-play-state: paused; }\n"
+         "@keyframes flick { 0% { opacity: 1; } 50% { opacity: 0; } }\n"
+         "@media (prefers-reduced-motion: reduce) { .flick img.second { animation: none; } }\n";
+}
+
+std::string PaintDistanceText(const PaintDistance& distance) {
+  if (distance.camera_paint_pixels == 0) return "no paint seen";
+  if (distance.lidar_paint_pixels == 0) return "no paint in the map's render";
+  return (distance.clipped ? "at least " : "") + Fixed(distance.median_px, 1) + " px";
+}
+
 }  // namespace roadcalib

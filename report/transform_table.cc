@@ -1,5 +1,6 @@
 #include "report/transform_table.h"
 
+#include <cmath>
 #include <cstdio>
 
 #include "render/common/angles.h"
@@ -22,6 +23,39 @@ std::string AxesText(const Vector6d& v, int translation_decimals, int rotation_d
          Number(v[3] * kRadToDeg, rotation_decimals) + " pitch " +
          Number(v[4] * kRadToDeg, rotation_decimals) + " yaw " +
          Number(v[5] * kRadToDeg, rotation_decimals) + " deg";
+}
+
+std::string CameraPoseInWords(const Eigen::Isometry3d& T_vehicle_cam) {
+  const Eigen::Vector3d p = T_vehicle_cam.translation();
+  const Eigen::Matrix3d R = T_vehicle_cam.rotation();
+  const Eigen::Vector3d axis = R.col(2);   // the optical axis in the vehicle frame
+  const Eigen::Vector3d right = R.col(0);  // the image's rows, left to right
+  const double left_deg = std::atan2(axis.y(), axis.x()) * kRadToDeg;
+  const double up_deg = std::atan2(axis.z(), std::hypot(axis.x(), axis.y())) * kRadToDeg;
+  // A level camera looking along `axis` has its rows along axis x up (pointing right); the roll
+  // is the turn from there to `right` about the axis, clockwise seen from behind positive.
+  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d level_right = axis.cross(up);
+  double roll_deg = 0.0;
+  if (level_right.norm() > 1e-9) {
+    const Eigen::Vector3d r0 = level_right.normalized();
+    roll_deg = std::atan2(r0.cross(right).dot(axis), r0.dot(right)) * kRadToDeg;
+  }
+  const auto signed_words = [](double value, const char* positive, const char* negative, int decimals) {
+    char text[96];
+    std::snprintf(text, sizeof(text), "%.*f&deg; %s", decimals, std::abs(value),
+                  value >= 0 ? positive : negative);
+    return std::string(text);
+  };
+  char position[160];
+  std::snprintf(position, sizeof(position),
+                "%.3f m %s of the vehicle's origin, %.3f m to its %s and %.3f m %s it",
+                std::abs(p.x()), p.x() >= 0 ? "ahead" : "behind", std::abs(p.y()),
+                p.y() >= 0 ? "left" : "right", std::abs(p.z()), p.z() >= 0 ? "above" : "below");
+  return std::string("The camera sits ") + position + "; it looks " +
+         signed_words(up_deg, "up", "down", 2) + " from level and " +
+         signed_words(left_deg, "left", "right", 2) + " of straight ahead, its image rolled " +
+         signed_words(roll_deg, "clockwise", "anticlockwise", 2) + " (seen from behind it).";
 }
 
 std::string TransformHtml(const std::string& name, const Eigen::Isometry3d& T) {

@@ -52,6 +52,13 @@ calibrate "$d13" --lidar-azimuth 90:270 --no-checks --init-perturb 0,0 --kitti-e
     --out "$out/0013_from_truth_elevation"
 calibrate "$d13" --lidar-azimuth 90:270 --no-checks --init-perturb 0,0 --kitti-elevation-correction 0.205 \
     --config "$out/pitch_registration.yaml" --out "$out/0013_from_truth_elevation_pitch_registration"
+# The corrected variant from seeded starts too (up to three), and on 0002: whether it should be the
+# default.
+for s in $(seq 1 "$(( seeds < 3 ? seeds : 3 ))"); do
+  calibrate "$d13" --lidar-azimuth 90:270 --no-checks --init-perturb 0.3,3 --seed "$s" \
+      --kitti-elevation-correction 0.205 --config "$out/pitch_registration.yaml" \
+      --out "$out/0013_elevation_pitch_registration_seed_$s"
+done
 calibrate "$d09" --lidar-azimuth 90:270 --no-checks --init-perturb 0,0 --out "$out/0009_from_truth"
 calibrate "$d09" --lidar-azimuth 90:270 --no-checks --init-perturb 0,0 --kitti-elevation-correction 0.205 \
     --config "$out/pitch_registration.yaml" --out "$out/0009_from_truth_elevation_pitch_registration"
@@ -75,6 +82,9 @@ calibrate "$d02" --no-checks --init-perturb 0,0 --config "$out/short_drive.yaml"
     --out "$out/0002_from_truth_velocity"
 calibrate "$d02" --no-checks --init-perturb 0,0 --config "$out/short_drive.yaml" --kitti-elevation-correction 0.205 \
     --out "$out/0002_from_truth_elevation"
+cat "$out/short_drive.yaml" "$out/pitch_registration.yaml" > "$out/short_drive_pitch_registration.yaml"
+calibrate "$d02" --no-checks --init-perturb 0,0 --config "$out/short_drive_pitch_registration.yaml" \
+    --kitti-elevation-correction 0.205 --out "$out/0002_from_truth_elevation_pitch_registration"
 # The camera's road mask with its surrounded holes filled, from KITTI's calibration and from the
 # seeded starts, and so with the road's paint compared in place of the image's edges.
 printf 'road_mask_fill_holes: 0.02\n' > "$out/filled.yaml"

@@ -153,9 +153,7 @@ def road_mask_section(out):
 
     p(with_edges(rows))
     p()
-    seeds = sorted((s for s in glob.glob(os.path.join(out, "0013_filled_seed_*")) if os.path.isdir(s)),
-                   key=lambda s: int(s.rsplit("_", 1)[1]))
-    seed_rows = [r for r in (calibration_row(out, os.path.basename(s)) for s in seeds) if r]
+    seed_rows = seeded_rows(out, "0013_filled_seed_")
     if seed_rows:
         m = [r["m"] for r in seed_rows]
         d = [r["deg"] for r in seed_rows]
@@ -352,6 +350,14 @@ def simulator_section(sim_out):
     p()
 
 
+def seeded_rows(out, prefix):
+    """The calibration rows of the folders PREFIX1, PREFIX2, ... under OUT, by seed."""
+    seeds = sorted((s for s in glob.glob(os.path.join(out, prefix + "*")) if os.path.isdir(s)),
+                   key=lambda s: int(s.rsplit("_", 1)[1]))
+    rows = [calibration_row(out, os.path.basename(s)) for s in seeds]
+    return [r for r in rows if r]
+
+
 def main():
     if len(sys.argv) not in (2, 3):
         sys.exit("usage: write_results.py OUT [SIM_OUT] (the folders scripts/real_roads.sh and "
@@ -396,10 +402,7 @@ def main():
         for line in checked:
             p(line)
         p()
-    seeds = sorted((s for s in glob.glob(os.path.join(out, "0013_seed_*")) if os.path.isdir(s)),
-                   key=lambda s: int(s.rsplit("_", 1)[1]))
-    seed_rows = [calibration_row(out, os.path.basename(s)) for s in seeds]
-    seed_rows = [r for r in seed_rows if r]
+    seed_rows = seeded_rows(out, "0013_seed_")
     if seed_rows:
         m = [r["m"] for r in seed_rows]
         d = [r["deg"] for r in seed_rows]
@@ -424,7 +427,7 @@ def main():
     variants = [calibration_row(out, n) for n in
                 ["0013_from_truth", "0013_from_truth_elevation", "0013_from_truth_elevation_pitch_registration",
                  "0009_from_truth", "0009_from_truth_elevation_pitch_registration",
-                 "0002_from_truth", "0002_from_truth_elevation"]]
+                 "0002_from_truth", "0002_from_truth_elevation", "0002_from_truth_elevation_pitch_registration"]]
     variants = [r for r in variants if r]
     if any(r["name"].endswith("_elevation") for r in variants):
         p("### From KITTI's calibration, the scans read as published and corrected")
@@ -437,6 +440,20 @@ def main():
         p()
         p(calibration_table(variants))
         p()
+        corrected = seeded_rows(out, "0013_elevation_pitch_registration_seed_")
+        plain = {r["name"].rsplit("_", 1)[1]: r for r in seed_rows}
+        if corrected:
+            m = [r["m"] for r in corrected]
+            d = [r["deg"] for r in corrected]
+            p(f"Drive 0013 so corrected and registered from {len(corrected)} of the seeded starts above: "
+              f"median error {median(m):.3f} m and {median(d):.2f} deg, worst {max(m):.3f} m and "
+              f"{max(d):.2f} deg; the same starts as published: "
+              + ", ".join(f"seed {r['name'].rsplit('_', 1)[1]} {plain[r['name'].rsplit('_', 1)[1]]['m']:.3f} m "
+                          f"and {plain[r['name'].rsplit('_', 1)[1]]['deg']:.2f} deg"
+                          for r in corrected if r["name"].rsplit("_", 1)[1] in plain) + ".")
+            p()
+            p(calibration_table(corrected))
+            p()
         rows = rows + [r for r in variants
                        if r["name"] not in ("0013_from_truth", "0009_from_truth", "0002_from_truth")]
     registrations = [(r["name"], r["registration"]) for r in rows + seed_rows if r["registration"]]

@@ -27,6 +27,7 @@
 #include "calib/verdict.h"
 #include "render/common/angles.h"
 #include "report/calibration_report.h"
+#include "report/single_file.h"
 #include "roadcalib_version.h"
 
 namespace roadcalib::app {
@@ -63,6 +64,15 @@ void WriteTextFile(const std::string& text, const std::filesystem::path& file) {
 constexpr const char* kFailedCalibrationName = "calibration.failed.json";
 
 // Whether FILE is a calibration.json of a run that converged (what a failed run must not replace).
+// The new calibration in place with no report beside it: an earlier failure's record and an
+// earlier run's report (which would describe another result) removed.
+void CommitCalibrationWithoutReport(OutputFolder& out) {
+  out.Commit("calibration");
+  out.Forget("failed-calibration");
+  out.Forget(kReportGroup);
+  out.Forget(kSingleFileReportGroup);
+}
+
 bool HoldsConvergedCalibration(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) return false;
@@ -219,9 +229,7 @@ int RunCalibrate(const CalibrateArguments& arguments) {
   if (keep_earlier) {
     out.Commit("failed-calibration");
   } else if (arguments.no_report) {
-    out.Commit("calibration");
-    out.Forget("failed-calibration");  // an earlier failure's record no longer applies
-    out.Forget(kReportGroup);  // an earlier run's report would describe another result
+    CommitCalibrationWithoutReport(out);
   } else {
     // The calibration and its report replace the earlier ones in one commit: a run killed while
     // the report is drawn leaves the earlier calibration and report as they were.
@@ -229,14 +237,13 @@ int RunCalibrate(const CalibrateArguments& arguments) {
       report = StageCalibrationReport(drive, result, record, {}, out, progress.Callback());
     } catch (...) {
       UnstageCalibrationReport(out);  // the calibration is kept without a report
-      out.Commit("calibration");
-      out.Forget("failed-calibration");
-      out.Forget(kReportGroup);
+      CommitCalibrationWithoutReport(out);
       throw;
     }
     progress.Finish();
     out.Commit("calibration", {ReportHtmlName()}, ReportGroupsByTop());
     out.Forget("failed-calibration");
+    out.Forget(kSingleFileReportGroup);  // it would show the earlier report
   }
 
   const char* banner = result.IsUsable() ? "CONVERGED" : "NOT CONVERGED";

@@ -2,7 +2,11 @@
 
 #include <fmt/core.h>
 
+#include <filesystem>
+#include <fstream>
 #include <memory>
+#include <nlohmann/json.hpp>
+#include <vector>
 #include <stdexcept>
 
 #include "calib/app/cli_checks.h"
@@ -20,6 +24,7 @@ namespace {
 struct QaArguments {
   DriveArguments drive;
   std::string extrinsic_file;
+  std::string compare_file;  // a second extrinsic, side by side with the first
   bool ground_truth = false;
   bool initial = false;
   std::string out;
@@ -41,6 +46,19 @@ LocalMapOptions MapOptions(const QaArguments& arguments, const CLI::App& command
   if (command.count("--window-ahead") > 0) map.window_ahead_m = flags.window_ahead_m;
   if (command.count("--voxel") > 0) map.voxel_m = flags.voxel_m;
   return map;
+}
+
+// The frames a calibration.json chose ("frames"), or none for any other extrinsic file.
+std::vector<int> CalibrationFrames(const std::string& file) {
+  if (std::filesystem::path(file).extension() != ".json") return {};
+  std::ifstream in(file);
+  const nlohmann::json json = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  std::vector<int> frames;
+  if (!json.is_object() || !json.contains("frames") || !json["frames"].is_array()) return frames;
+  for (const nlohmann::json& f : json["frames"]) {
+    if (f.is_number_integer()) frames.push_back(f.get<int>());
+  }
+  return frames;
 }
 
 void RunQa(const QaArguments& arguments, const CLI::App& command) {
@@ -68,12 +86,32 @@ void RunQa(const QaArguments& arguments, const CLI::App& command) {
     T_cam_vehicle = *drive.ground_truth_T_cam_vehicle;
     label = "ground truth";
   }
+  std::vector<QaExtrinsic> extrinsics = {{T_cam_vehicle, label}};
+  if (!arguments.compare_file.empty()) {
+    extrinsics.push_back({ReadExtrinsicFile(arguments.compare_file), "from " + arguments.compare_file});
+  }
+  // A calibration's own images unless --images asks for a spread.
+  if (command.count("--images") == 0 && !arguments.extrinsic_file.empty()) {
+    options.frames = CalibrationFrames(arguments.extrinsic_file);
+  }
   TerminalProgress progress;
-  const QaResult result =
-      WriteQaReport(drive, T_cam_vehicle, label, options, out, progress.Callback());
+  const QaResult result = WriteQaReport(drive, extrinsics, options, out, progress.Callback());
   progress.Finish();
-  fmt::print("qa: {} frames rendered with the {}, map of {} points from {} scans\n",
-             result.frames.size(), label, result.map_points, result.scans_used);
+  fmt::print("qa: {} frames rendered under {}{}, map of {} points from {} scans\n",
+             result.frames.size(), extrinsics.size() > 1 ? "A (" + label + ")" : label,
+             extrinsics.size() > 1 ? " and B (" + extrinsics[1].label + ")" : std::string(),
+             result.map_points, result.scans_used);
+  for (const QaFrame& frame : result.frames) {
+    std::string line = fmt::format("qa: frame {}:", frame.frame_index);
+    for (std::size_t e = 0; e < frame.views.size(); ++e) {
+      const PaintDistance& a = frame.views[e].alignment;
+      line += fmt::format("{} {} pixels covered, alignment {}", e == 0 ? "" : ";",
+                          frame.views[e].rendered_pixels,
+                          a.Measured() ? fmt::format("{:.1f} px", a.median_px) : std::string("not measured"));
+    }
+    if (!frame.covered) line += " - WARNING: the map covers almost nothing of this frame";
+    fmt::print("{}\n", line);
+  }
   fmt::print("qa: {} points of moving objects removed ({} of {} voxels); {} of {} lasers' "
              "intensities normalised (gains {:.2f} to {:.2f}, 5th to 95th percentile)\n",
              result.moving_removed.points_removed, result.moving_removed.voxels_removed,
@@ -94,13 +132,16 @@ void AddQaCommand(CLI::App* app) {
   auto* truth = command->add_flag("--ground-truth", arguments->ground_truth,
                                   "use the drive's ground truth (the default when it has one)");
   auto* initial = command->add_flag("--initial", arguments->initial, "use the drive's initial guess");
+  command->add_option("--compare", arguments->compare_file,
+                      "a second extrinsic file, shown beside the first and in turn with it");
   extrinsic->excludes(truth)->excludes(initial);
   truth->excludes(initial);
   command->add_option("--out", arguments->out, "output folder (index.html and PNG overlays)")->required();
   command->add_flag("--overwrite", arguments->overwrite,
                     "write into an --out that holds a drive or files roadcalib did not write "
                     "(only the files it writes are replaced; never the input drive)");
-  command->add_option("--images", arguments->options.max_images, "frames to render, spread evenly")
+  command->add_option("--images", arguments->options.max_images,
+                      "frames to render, spread evenly (default: a calibration.json's own images)")
       ->capture_default_str()
       ->check(Count());
   command->add_flag("!--keep-moving-objects",

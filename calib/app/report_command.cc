@@ -3,14 +3,18 @@
 #include <fmt/core.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <optional>
 
 #include "calib/app/drive_options.h"
 #include "calib/app/terminal_progress.h"
 #include "calib/calibration_json.h"
+#include "calib/io/input_error.h"
 #include "calib/io/output_folder.h"
 #include "report/calibration_report.h"
+#include "report/single_file.h"
 
 namespace roadcalib::app {
 namespace {
@@ -20,6 +24,7 @@ struct ReportArguments {
   std::string drive;  // overrides the recorded drive folder
   bool no_drive = false;
   bool overwrite = false;
+  bool single_file = false;  // also one self-contained page with the pictures inlined
 };
 
 void PrintSummary(const CalibrationReportSummary& summary) {
@@ -29,6 +34,25 @@ void PrintSummary(const CalibrationReportSummary& summary) {
     fmt::print("missing        {} figures (they need the drive)\n", summary.missing_figures.size());
   }
   fmt::print("took           {:.1f} s\nwrote          {}\n", summary.seconds, summary.html.string());
+}
+
+// DIR/report_single_file.html: the report just written with its pictures inlined, staged and
+// committed under the output rule like the report itself.
+void WriteSingleFile(const std::filesystem::path& report_html, OutputFolder& out) {
+  std::ifstream in(report_html, std::ios::binary);
+  if (!in) throw InputError(report_html, "cannot be read to make the single-file report");
+  const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string page = InlinePictures(html, out.dir(), ReportFilesFolder());
+  const std::filesystem::path staged = out.Stage() / SingleFileReportName();
+  {
+    std::ofstream file(staged, std::ios::binary | std::ios::trunc);
+    file << page;
+    file.close();
+    if (!file) throw InputError(out.dir() / SingleFileReportName(), "could not be written");
+  }
+  out.Commit(kSingleFileReportGroup);
+  fmt::print("single file    {} ({:.1f} MB)\n", (out.dir() / SingleFileReportName()).string(),
+             static_cast<double>(page.size()) / 1e6);
 }
 
 void RunReport(const ReportArguments& arguments) {
@@ -73,6 +97,11 @@ void RunReport(const ReportArguments& arguments) {
                                                  progress.Callback());
   progress.Finish();
   PrintSummary(summary);
+  if (arguments.single_file) {
+    WriteSingleFile(summary.html, out);
+  } else {
+    out.Forget(kSingleFileReportGroup);  // it would show the earlier report
+  }
 }
 
 }  // namespace
@@ -90,6 +119,8 @@ void AddReportCommand(CLI::App* app) {
   command->add_flag("--overwrite", arguments->overwrite,
                     "write into a DIR that roadcalib's marker does not mark as its output (only "
                     "report.html and report_files/ are replaced)");
+  command->add_flag("--single-file", arguments->single_file,
+                    "also write DIR/report_single_file.html: one page with every picture inside it");
   command->callback([arguments]() { RunReport(*arguments); });
 }
 

@@ -2,7 +2,9 @@
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 namespace roadcalib {
@@ -93,6 +95,40 @@ cv::Mat LidarEdges(const RenderedView& view, const CostLevelImage& image,
   cv::Mat edges;
   LidarEdgeWeights(view, image, options).convertTo(edges, CV_8U, 255.0);
   return edges;
+}
+
+PaintDistance MeasurePaintDistance(const RenderedView& view, const CostLevelImage& image,
+                                   const EdgeAlignmentOptions& options) {
+  PaintDistance measure;
+  if (view.intensity.empty() || image.grey.empty()) return measure;
+  cv::Mat camera_paint = cv::Mat::zeros(image.grey.size(), CV_8U);
+  MarkingMask(image.grey, image.camera.cy, image.options).copyTo(camera_paint, image.edge_region);
+  measure.camera_paint_pixels = static_cast<std::size_t>(cv::countNonZero(camera_paint));
+  EdgeAlignmentOptions paint = options;
+  paint.edges = EdgeAlignmentOptions::Edges::kPaint;
+  const cv::Mat lidar_paint = LidarEdgeWeights(view, image, paint) >= 0.5F;
+  measure.lidar_paint_pixels = static_cast<std::size_t>(cv::countNonZero(lidar_paint));
+  if (!measure.Measured()) return measure;
+  // From each pixel of the image's paint to the nearest of the render's: the image's paint is
+  // the reliable side (the render's also holds bright kerbs, cars and lonely returns, which would
+  // rule a median from it at any extrinsic).
+  cv::Mat distance;
+  cv::distanceTransform(lidar_paint == 0, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  const double to_camera_px = 1.0 / image.options.scale;
+  std::vector<double> distances;
+  distances.reserve(measure.camera_paint_pixels);
+  for (int v = 0; v < camera_paint.rows; ++v) {
+    const std::uint8_t* p = camera_paint.ptr<std::uint8_t>(v);
+    const float* d = distance.ptr<float>(v);
+    for (int u = 0; u < camera_paint.cols; ++u) {
+      if (p[u] > 0) distances.push_back(std::min(d[u] * to_camera_px, kMaxPaintDistancePx));
+    }
+  }
+  const auto middle = distances.begin() + static_cast<std::ptrdiff_t>(distances.size() / 2);
+  std::nth_element(distances.begin(), middle, distances.end());
+  measure.median_px = *middle;
+  measure.clipped = *middle >= kMaxPaintDistancePx;
+  return measure;
 }
 
 EdgeAlignmentCost::EdgeAlignmentCost(EdgeAlignmentOptions options) : options_(options) {

@@ -11,6 +11,7 @@
 // ramp changes only the pixels whose gradient changes.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 
@@ -97,5 +98,24 @@ cv::Mat LidarEdgeWeights(const RenderedView& view, const CostLevelImage& image,
 // The same as an 8-bit image (weight 1 = 255), for the report.
 cv::Mat LidarEdges(const RenderedView& view, const CostLevelImage& image,
                    const EdgeAlignmentOptions& options);
+
+// How far the paint the camera sees lies from the paint in a render of the LiDAR map, in camera
+// pixels: the median, over the image's road paint (MarkingMask inside the road), of the distance
+// to the nearest paint of the render (LidarEdgeWeights with Edges::kPaint, weight 1/2 or more).
+// The picture a person checks a calibration with (the image's markings on the map's), as a number
+// that needs no cost weights and that the asphalt's grain does not fake: Canny of a real road's
+// image puts an edge within a pixel or two of anywhere. From the image's side, because the
+// render's bright pixels also hold kerbs, cars and lonely returns far from any paint. Distances
+// are clipped at kMaxPaintDistancePx, so a median there (`clipped`) means "at least that far".
+constexpr double kMaxPaintDistancePx = 50.0;
+struct PaintDistance {
+  double median_px = 0.0;
+  std::size_t lidar_paint_pixels = 0;   // none, or no paint in the image: nothing measured
+  std::size_t camera_paint_pixels = 0;
+  bool clipped = false;
+  bool Measured() const { return lidar_paint_pixels > 0 && camera_paint_pixels > 0; }
+};
+PaintDistance MeasurePaintDistance(const RenderedView& view, const CostLevelImage& image,
+                                   const EdgeAlignmentOptions& options);
 
 }  // namespace roadcalib

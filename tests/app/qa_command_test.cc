@@ -17,7 +17,7 @@ TEST(QaCommand, WritesTheIndexForTheGroundTruthByDefault) {
   const auto result = RunRoadcalib("qa " + test::KittiRawDrive("0002").string() +
                                    " --frames 0:1 --out " + out.string());
   ASSERT_EQ(result.exit_code, 0) << result.output;
-  EXPECT_NE(result.output.find("1 frames rendered with the ground truth"), std::string::npos)
+  EXPECT_NE(result.output.find("1 frames rendered under ground truth"), std::string::npos)
       << result.output;
   EXPECT_TRUE(std::filesystem::exists(out / "index.html"));
   EXPECT_TRUE(std::filesystem::exists(out / "frame_000000_blend.jpg"));
@@ -32,6 +32,31 @@ TEST(QaCommand, TakesAnExtrinsicFromAFile) {
                                    " --out " + (dir / "qa").string());
   ASSERT_EQ(result.exit_code, 0) << result.output;
   EXPECT_NE(result.output.find("extrinsic.yaml"), std::string::npos) << result.output;
+}
+
+// With --compare, a second extrinsic beside the first; with a calibration.json, its own images
+// (here frames 3 and 7) rather than a spread; a --compare file that is missing is named.
+TEST(QaCommand, ComparesTwoExtrinsicsOnACalibrationsImages) {
+  const auto dir = test::ScratchDir("qa_command_compare");
+  std::ofstream(dir / "calibration.json")
+      << R"({"T_cam_vehicle": {"xyz_m": [-0.27, 0.72, -1.09], "rpy_deg": [7.0, -89.5, 83.2]}, "frames": [3, 7]})";
+  std::ofstream(dir / "other.yaml")
+      << "T_cam_vehicle: {xyz_m: [-0.31, 0.72, -1.09], rpy_deg: [7.0, -89.5, 83.6]}\n";
+  const std::string drive = test::KittiRawDrive("0002").string();
+  auto result = RunRoadcalib("qa " + drive + " --extrinsic " + (dir / "calibration.json").string() +
+                             " --compare " + (dir / "other.yaml").string() + " --out " + (dir / "qa").string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("2 frames rendered under A ("), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("and B (from " + (dir / "other.yaml").string()), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("qa: frame 3:"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("qa: frame 7:"), std::string::npos) << result.output;
+  EXPECT_TRUE(std::filesystem::exists(dir / "qa" / "frame_000003_compare_blend.jpg"));
+
+  result = RunRoadcalib("qa " + drive + " --frames 0:1 --compare " + (dir / "absent.yaml").string() +
+                        " --out " + (dir / "qa_absent").string());
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("absent.yaml"), std::string::npos) << result.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "qa_absent"));
 }
 
 // The map of a --config file's `map:` block, as calibrate builds it: with the moving-object filter

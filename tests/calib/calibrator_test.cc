@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <iterator>
 #include <string>
 
@@ -13,6 +14,7 @@
 #include "calib/optim/parabola_fit.h"
 #include "render/common/angles.h"
 #include "tests/render/sim/sim_test_drive.h"
+#include "tests/test_support.h"
 
 namespace roadcalib {
 namespace {
@@ -133,6 +135,19 @@ TEST(Calibrator, FromASeededOffsetItLowersTheCostAndTheRotationError) {
   EXPECT_LT(result.final_costs.total, result.initial_costs.total);
   EXPECT_LT(after.rotation_rad, before.rotation_rad);
   EXPECT_LT(after.translation_m, 0.5);
+  // Each chosen image's alignment in pixels, measured with the start and with the result: the
+  // LiDAR's edges closer to the camera's on the whole.
+  ASSERT_EQ(result.alignment.size(), result.frames.size());
+  double initial_px = 0.0, final_px = 0.0;
+  for (std::size_t k = 0; k < result.alignment.size(); ++k) {
+    const ImageAlignment& a = result.alignment[k];
+    EXPECT_EQ(a.frame, result.frames[k]);
+    EXPECT_TRUE(a.initial.Measured());
+    EXPECT_TRUE(a.final.Measured());
+    initial_px += a.initial.median_px;
+    final_px += a.final.median_px;
+  }
+  EXPECT_LT(final_px, 0.7 * initial_px) << "initial " << initial_px << " px, final " << final_px << " px (summed)";
   // Every evaluation went through the callback and into the trace: the pyramid down to the
   // finest level, the fit along the road after it, and the probe along the road (or before a
   // search again from it).
@@ -400,6 +415,31 @@ TEST(CalibrationJson, HoldsTheTransformsCostsAndErrorAgainstTheTruth) {
   EXPECT_NEAR(json["error"]["translation_m"].get<double>(), 0.01, 1e-9);
   EXPECT_NEAR(json["error"]["rotation_deg"].get<double>(), 0.001 * kRadToDeg, 1e-6);
   EXPECT_NEAR(json["error"]["per_axis"]["yaw_deg"].get<double>(), 0.001 * kRadToDeg, 1e-6);
+}
+
+TEST(CalibrationJson, KeepsEachImagesAlignment) {
+  CalibrationResult result;
+  result.status = CalibrationResult::Status::kConverged;
+  ImageAlignment a;
+  a.frame = 12;
+  a.initial = PaintDistance{9.5, 4000, 900, false};
+  a.final = PaintDistance{50.0, 300, 900, true};
+  result.alignment = {a};
+  CalibrationRecord record;
+  record.T_vehicle_lidar = {{"lidar", Eigen::Isometry3d::Identity()}};
+  const nlohmann::json json = CalibrationToJson(result, record);
+  ASSERT_EQ(json["image_alignment"].size(), 1u);
+  EXPECT_EQ(json["image_alignment"][0]["frame"], 12);
+  const std::filesystem::path file = test::ScratchDir("alignment_json") / "calibration.json";
+  WriteJsonFile(json, file);
+  const CalibrationResult read = ReadCalibrationJson(file).result;
+  ASSERT_EQ(read.alignment.size(), 1u);
+  EXPECT_EQ(read.alignment[0].frame, 12);
+  EXPECT_DOUBLE_EQ(read.alignment[0].initial.median_px, 9.5);
+  EXPECT_EQ(read.alignment[0].initial.lidar_paint_pixels, 4000u);
+  EXPECT_EQ(read.alignment[0].initial.camera_paint_pixels, 900u);
+  EXPECT_FALSE(read.alignment[0].initial.clipped);
+  EXPECT_TRUE(read.alignment[0].final.clipped);
 }
 
 

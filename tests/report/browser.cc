@@ -70,6 +70,20 @@ constexpr const char* kInstrumentation = R"JS(<script>
           if (!(img.complete && img.naturalWidth > 0))
             add('BROKEN_IMAGE', img.getAttribute('src') || img.currentSrc || '(no src)');
         });
+        // Layout: the page no wider than the window; in each .grid2 every pair of children
+        // (first and second, third and fourth, ...) side by side on one row.
+        var root = document.documentElement;
+        if (root.scrollWidth > root.clientWidth + 1)
+          add('LAYOUT', 'the page is ' + root.scrollWidth + ' px wide in a ' + root.clientWidth + ' px window');
+        Array.prototype.forEach.call(document.querySelectorAll('.grid2'), function (grid, g) {
+          var items = grid.children;
+          for (var k = 0; k + 1 < items.length; k += 2) {
+            var a = items[k].getBoundingClientRect(), b = items[k + 1].getBoundingClientRect();
+            if (Math.abs(a.top - b.top) > 1 || b.left <= a.left)
+              add('LAYOUT', 'grid ' + g + (grid.id ? ' (' + grid.id + ')' : '') + ': items ' + k + ' and ' +
+                  (k + 1) + ' are not side by side');
+          }
+        });
         var out = document.createElement('script');
         out.type = 'text/plain';
         out.id = 'roadcalib-browser' + '-report';
@@ -198,9 +212,10 @@ std::string BrowserResult::Summary() const {
     << " (chromium exit status " << exit_status << ", " << wall_s << " s, report "
     << (dom.find(kReportMarker) == std::string::npos ? "absent" : "present") << " in the DOM); "
     << console_errors.size() << " console error(s), " << broken_images.size()
-    << " broken image(s).";
+    << " broken image(s), " << layout_problems.size() << " layout problem(s).";
   for (const auto& e : console_errors) s << "\n  console error: " << e;
   for (const auto& i : broken_images) s << "\n  broken image: " << i;
+  for (const auto& l : layout_problems) s << "\n  layout: " << l;
   if (!finished)
     s << "\n  chromium stderr (tail): "
       << chromium_stderr.substr(chromium_stderr.size() > 2000 ? chromium_stderr.size() - 2000 : 0);
@@ -283,6 +298,7 @@ BrowserResult LoadPage(const fs::path& page, const BrowserOptions& options) {
       const std::string value = PercentDecode(line.substr(space + 1));
       if (kind == "CONSOLE_ERROR") result.console_errors.push_back(value);
       if (kind == "BROKEN_IMAGE") result.broken_images.push_back(value);
+      if (kind == "LAYOUT") result.layout_problems.push_back(value);
     }
   }
   if (!options.screenshot.empty() && !fs::is_regular_file(options.screenshot)) {

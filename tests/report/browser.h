@@ -12,7 +12,8 @@
 // image has loaded or failed (decode at most 2 s) and settle_ms more have passed, writes one line
 // per problem, URI-encoded, into a <script type="text/plain"> in <head> (not rendered, so the
 // screenshot is unchanged): "BROKEN_IMAGE src" for each <img> with !complete or naturalWidth == 0,
-// "CONSOLE_ERROR text", then "DONE". One chromium run with --dump-dom --screenshot
+// "CONSOLE_ERROR text", "LAYOUT text" (a horizontal scroll; pairs of a .grid2 not on one row),
+// then "DONE". One chromium run with --dump-dom --screenshot
 // --virtual-time-budget (timers run in virtual time, so the dump waits for the report and the
 // settling costs no wall time) yields both the DOM, parsed for those lines, and the screenshot. A
 // page whose report is missing is not `finished` and fails Ok(). Not covered: CSS background
@@ -40,12 +41,17 @@ struct BrowserResult {
   int exit_status = 0;                      // chromium's; -1 when it was killed for the timeout
   std::vector<std::string> console_errors;  // console.error, uncaught errors, rejections
   std::vector<std::string> broken_images;   // src of each <img> with no decoded pixels
+  // The page wider than the window (a horizontal scroll), or a pair of a .grid2's children not
+  // side by side on one row.
+  std::vector<std::string> layout_problems;
   std::vector<std::string> console_log;     // every console line chromium printed (diagnostic)
   std::string dom;                          // the serialised DOM after load
   std::string chromium_stderr;              // for diagnostics when finished is false
   double wall_s = 0.0;
 
-  bool Ok() const { return finished && console_errors.empty() && broken_images.empty(); }
+  bool Ok() const {
+    return finished && console_errors.empty() && broken_images.empty() && layout_problems.empty();
+  }
   std::string Summary() const;  // one readable paragraph for a test's failure message
 };
 

@@ -87,6 +87,31 @@ TEST(Browser, CatchesAMissingImageAndConsoleErrors) {
   EXPECT_TRUE(Contains(result.console_errors, "Uncaught TypeError")) << result.Summary();
 }
 
+TEST(Browser, CatchesAHorizontalScrollAndAPairSplitAcrossRows) {
+  ASSERT_TRUE(ChromiumAvailable()) << "apt-get install chromium";
+  const fs::path dir = PageFolder("browser_layout");
+  const std::string pair = R"(<figure><img src="images/good.png" alt="a"></figure>
+<figure><img src="images/good.png" alt="b"></figure>)";
+  WriteText(dir / "side_by_side.html",
+            "<!DOCTYPE html><html><head><style>.grid2 { display: grid; grid-template-columns: 1fr 1fr; }"
+            "</style></head><body><div class=\"grid2\">" + pair + "</div></body></html>");
+  WriteText(dir / "split.html",
+            "<!DOCTYPE html><html><head><style>.grid2 { display: grid; grid-template-columns: 1fr; }"
+            "</style></head><body><div class=\"grid2\" id=\"overlays\">" + pair +
+                "</div><div style=\"width: 3000px\">wide</div></body></html>");
+  BrowserOptions options;
+  options.window_width_px = 1280;
+  const BrowserResult good = LoadPage(dir / "side_by_side.html", options);
+  EXPECT_TRUE(good.Ok()) << good.Summary();
+  const BrowserResult bad = LoadPage(dir / "split.html", options);
+  EXPECT_TRUE(bad.finished) << bad.Summary();
+  EXPECT_FALSE(bad.Ok());
+  ASSERT_EQ(bad.layout_problems.size(), 2u) << bad.Summary();
+  EXPECT_TRUE(Contains(bad.layout_problems, "px wide in a 1280 px window")) << bad.Summary();
+  EXPECT_TRUE(Contains(bad.layout_problems, "grid 0 (overlays): items 0 and 1 are not side by side"))
+      << bad.Summary();
+}
+
 TEST(Browser, ReportsAPageThatDoesNotLoad) {
   ASSERT_TRUE(ChromiumAvailable()) << "apt-get install chromium";
   EXPECT_THROW(LoadPage(ScratchDir("browser_none") / "absent.html"), std::runtime_error);

@@ -1,5 +1,6 @@
 // The calibration report of a small simulated calibration in Debian's chromium, headless: the
-// page loads without console errors, every image resolves, and a screenshot is kept.
+// page loads without console errors, every image resolves, the layout holds at 1280 and 1920 px,
+// and a screenshot is kept.
 #include <gtest/gtest.h>
 
 #include <opencv2/imgcodecs.hpp>
@@ -47,6 +48,16 @@ TEST(CalibrationReportBrowser, LoadsWithoutErrorsAndEveryImageResolves) {
     for (int x = 0; x < shot.cols; ++x) banner += shot.at<cv::Vec3b>(y, x) == colour;
   EXPECT_GT(banner, 20000) << "the verdict banner is not visible in " << options.screenshot;
   std::printf("screenshot: %s (page load %.2f s)\n", options.screenshot.c_str(), result.wall_s);
+
+  // At a laptop's and a desktop's width: no horizontal scroll, the pairs (initial and
+  // calibrated) side by side, every image loaded.
+  for (const int width : {1280, 1920}) {
+    BrowserOptions wide;
+    wide.window_width_px = width;
+    wide.window_height_px = 1000;
+    const BrowserResult at = LoadPage(summary.html, wide);
+    EXPECT_TRUE(at.Ok()) << width << " px: " << at.Summary();
+  }
 }
 
 }  // namespace

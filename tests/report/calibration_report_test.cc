@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -42,9 +43,33 @@ TEST(CalibrationReport, ShowsEverySectionAndFigureOfACalibration) {
   EXPECT_NE(html.find("ros2 run tf2_ros static_transform_publisher"), std::string::npos);
   // Every figure: utility, cost curves, convergence, the map, and seven per chosen image.
   EXPECT_EQ(summary.figures.size(), 4 + 7 * c.result.frames.size());
-  EXPECT_EQ(ImageSources(html).size(), summary.figures.size());
+  const std::vector<std::string> sources = ImageSources(html);
+  EXPECT_EQ(std::set<std::string>(sources.begin(), sources.end()).size(), summary.figures.size());
   EXPECT_TRUE(UnresolvedImages(html, dir).empty());
-  EXPECT_EQ(Count(html, "<img "), Count(html, "<figcaption>"));  // every figure has a caption
+  EXPECT_EQ(Count(html, "<figure>") + Count(html, "<figure class=\"flicker\">"),
+            Count(html, "<figcaption>"));  // every figure has a caption
+  // A picture opens at full size: every plain figure's image is a link to itself.
+  EXPECT_EQ(Count(html, "<figure><img"), 0);
+  EXPECT_EQ(Count(html, "<figure><a href=\"report_files/"), Count(html, "<figure>") - Count(html, "<figure><p"));
+  // The first screen: where the camera is in words and the first chosen image before and after,
+  // ahead of the result's tables.
+  const std::size_t glance = html.find("id=\"glance\"");
+  ASSERT_NE(glance, std::string::npos);
+  EXPECT_LT(glance, html.find("id=\"result\""));
+  EXPECT_NE(html.find("The camera sits ", glance), std::string::npos);
+  const ChosenImageFigures first = ChosenImageFigureNames(c.result.frames.front());
+  EXPECT_LT(html.find(first.overlay_final, glance), html.find("id=\"result\""));
+  // Per chosen image, the edge distance in pixels before and after, and the two flickers.
+  ASSERT_EQ(c.result.alignment.size(), c.result.frames.size());
+  const std::size_t table = html.find("id=\"alignment\"");
+  ASSERT_NE(table, std::string::npos);
+  for (const ImageAlignment& a : c.result.alignment) {
+    char row[160];
+    std::snprintf(row, sizeof(row), "<tr><td>frame %d</td><td>%s%.1f px</td>", a.frame,
+                  a.initial.clipped ? "at least " : "", a.initial.median_px);
+    EXPECT_NE(html.find(row, table), std::string::npos) << row;
+  }
+  EXPECT_EQ(Count(html, "<figure class=\"flicker\">"), 2 * static_cast<int>(c.result.frames.size()));
   EXPECT_EQ(html.find("http://"), std::string::npos);  // offline: nothing fetched
   EXPECT_EQ(html.find("https://"), std::string::npos);
   // The verdict at the top, as the rule decides it, and the error against the ground truth.

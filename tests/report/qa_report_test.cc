@@ -37,15 +37,20 @@ TEST(QaReport, WritesOverlaysAndAnIndexThatLinksThem) {
   EXPECT_EQ(result.scans_used, 10u);
   const std::string html = ReadText(result.index_html);
   for (const QaFrame& frame : result.frames) {
-    for (const std::string& file : {frame.intensity_overlay, frame.depth_overlay,
-                                    frame.render_comparison, frame.blend}) {
+    ASSERT_EQ(frame.views.size(), 1u);
+    const QaView& view = frame.views.front();
+    for (const std::string& file : {view.intensity_overlay, view.depth_overlay,
+                                    view.render_comparison, view.blend}) {
       const cv::Mat image = cv::imread((out / file).string());
       ASSERT_FALSE(image.empty()) << file;
       EXPECT_EQ(image.cols, 1242);
-      EXPECT_NE(html.find("src=\"" + file + "\""), std::string::npos) << file;
+      EXPECT_NE(html.find("<a href=\"" + file + "\"><img src=\"" + file + "\""), std::string::npos) << file;
     }
-    EXPECT_GT(frame.rendered_pixels, 1242 * 375 / 4);  // the map covers the road and more
+    EXPECT_GT(view.rendered_pixels, 1242 * 375 / 4);  // the map covers the road and more
+    EXPECT_TRUE(frame.covered);
   }
+  EXPECT_EQ(html.find("id=\"uncovered\""), std::string::npos) << "a warning with every frame covered";
+  EXPECT_NE(html.find("id=\"alignment\""), std::string::npos);
   EXPECT_NE(html.find("ground truth"), std::string::npos);
   for (const auto& entry : std::filesystem::directory_iterator(out)) {  // no staging left
     EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos) << entry.path();
@@ -55,8 +60,63 @@ TEST(QaReport, WritesOverlaysAndAnIndexThatLinksThem) {
   options.max_images = 1;
   EXPECT_NO_THROW(WriteQaReport(drive, *drive.ground_truth_T_cam_vehicle, "again", options, out));
   EXPECT_NE(ReadText(out / "index.html").find("again"), std::string::npos);
-  EXPECT_TRUE(std::filesystem::exists(out / result.frames[0].blend));
-  EXPECT_FALSE(std::filesystem::exists(out / result.frames[1].blend));
+  EXPECT_TRUE(std::filesystem::exists(out / result.frames[0].views[0].blend));
+  EXPECT_FALSE(std::filesystem::exists(out / result.frames[1].views[0].blend));
+}
+
+// Two extrinsics side by side on the frames asked for: the truth aligns the map's paint with the
+// image's better than the truth moved 0.3 m sideways and 1.5 deg in yaw; a frame the map leaves
+// empty is warned of.
+TEST(QaReport, ComparesTwoExtrinsicsOnTheFramesAskedFor) {
+  DriveLoadOptions load;
+  const Drive drive = LoadKittiRawDrive(test::KittiRawDrive("0002"), load);
+  const Eigen::Isometry3d truth = *drive.ground_truth_T_cam_vehicle;
+  Vector6d offset = Vector6d::Zero();
+  offset[1] = 0.3;
+  offset[5] = 1.5 * M_PI / 180;
+  // The camera 500 m above the vehicle, looking ahead: nothing of the map lands in the image.
+  Eigen::Isometry3d T_vehicle_cam_high = truth.inverse();
+  T_vehicle_cam_high.translation().z() += 500.0;
+  const std::vector<QaExtrinsic> extrinsics = {{truth, "truth"},
+                                               {truth * FromXyzRpy(offset), "moved"}};
+  const auto out_dir = test::ScratchDir("qa_compare") / "qa";
+  OutputFolderOptions rule;
+  rule.command = "qa";
+  rule.inputs = {drive.source};
+  OutputFolder out(out_dir, rule);
+  QaOptions options;
+  options.frames = {2, 7, 999};  // 999: not in the drive, skipped
+  const QaResult result = WriteQaReport(drive, extrinsics, options, out);
+  ASSERT_EQ(result.frames.size(), 2u);
+  EXPECT_EQ(result.frames[0].frame_index, 2);
+  EXPECT_EQ(result.frames[1].frame_index, 7);
+  const std::string html = ReadText(result.index_html);
+  for (const QaFrame& frame : result.frames) {
+    ASSERT_EQ(frame.views.size(), 2u);
+    const PaintDistance& at_truth = frame.views[0].alignment;
+    const PaintDistance& moved = frame.views[1].alignment;
+    ASSERT_TRUE(at_truth.Measured() && moved.Measured()) << frame.frame_index;
+    EXPECT_LT(at_truth.median_px, moved.median_px) << "frame " << frame.frame_index;
+    EXPECT_NE(frame.views[0].intensity_overlay, frame.views[1].intensity_overlay);
+    for (const QaView& view : frame.views) {
+      EXPECT_TRUE(std::filesystem::exists(out_dir / view.intensity_overlay)) << view.intensity_overlay;
+    }
+  }
+  std::size_t flickers = 0;
+  for (std::size_t at = html.find("<figure class=\"flicker\">"); at != std::string::npos;
+       at = html.find("<figure class=\"flicker\">", at + 1)) {
+    ++flickers;
+  }
+  EXPECT_EQ(flickers, 4u);
+  EXPECT_NE(html.find("extrinsic B"), std::string::npos);
+
+  const auto empty_dir = test::ScratchDir("qa_uncovered") / "qa";
+  OutputFolder empty_out(empty_dir, rule);
+  options.frames = {2};
+  const QaResult sky = WriteQaReport(drive, {{T_vehicle_cam_high.inverse(), "500 m up"}}, options, empty_out);
+  ASSERT_EQ(sky.frames.size(), 1u);
+  EXPECT_FALSE(sky.frames[0].covered);
+  EXPECT_NE(ReadText(sky.index_html).find("id=\"uncovered\""), std::string::npos);
 }
 
 TEST(QaReport, RefusesAFolderHoldingOtherFiles) {

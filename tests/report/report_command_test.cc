@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "report/calibration_report.h"
+#include "tests/report/browser.h"
 #include "tests/report/report_test_fixture.h"
 #include "tests/test_support.h"
 
@@ -34,10 +35,25 @@ TEST(ReportCommand, RebuildsTheReportFromItsFolderWithAndWithoutTheDrive) {
   fs::remove(dir / "report.html");
   fs::remove_all(dir / "report_files");
 
-  // From the JSON and the recorded drive: every figure drawn again.
+  // From the JSON and the recorded drive: every figure drawn again; with --single-file, also one
+  // page with every picture inside it, which loads in chromium with no folder beside it.
   std::string output;
-  ASSERT_EQ(RunCommand("report " + dir.string(), &output), 0) << output;
+  ASSERT_EQ(RunCommand("report " + dir.string() + " --single-file", &output), 0) << output;
   const std::string rebuilt = ReadText(dir / "report.html");
+  EXPECT_NE(output.find("report_single_file.html"), std::string::npos) << output;
+  const std::string single = ReadText(dir / "report_single_file.html");
+  // (Counted with find: std::regex recurses per character and overflows the stack on a picture
+  // of a megabyte.)
+  const int pictures = Count(rebuilt, "<img ");
+  EXPECT_GT(pictures, 0);
+  EXPECT_EQ(Count(single, "<img "), pictures);
+  EXPECT_EQ(Count(single, "src=\"data:image/jpeg;base64,") + Count(single, "src=\"data:image/png;base64,"),
+            pictures);
+  EXPECT_EQ(single.find("report_files/"), std::string::npos);
+  const fs::path alone = ScratchDir("report_command_single_alone");
+  fs::copy_file(dir / "report_single_file.html", alone / "page.html", fs::copy_options::overwrite_existing);
+  const BrowserResult page = LoadPage(alone / "page.html");
+  EXPECT_TRUE(page.Ok()) << page.Summary();
   EXPECT_TRUE(UnresolvedImages(rebuilt, dir).empty());
   EXPECT_EQ(ImageSources(rebuilt), ImageSources(original));
   EXPECT_NE(rebuilt.find("data-verdict=\"" + ToString(first.verdict.level) + "\""), std::string::npos);
@@ -57,6 +73,7 @@ TEST(ReportCommand, RebuildsTheReportFromItsFolderWithAndWithoutTheDrive) {
   EXPECT_NE(kept.find("kept from the earlier report"), std::string::npos);
   EXPECT_TRUE(UnresolvedImages(kept, dir).empty());
   EXPECT_EQ(ImageSources(kept), ImageSources(original));
+  EXPECT_FALSE(fs::exists(dir / "report_single_file.html")) << "a single-file page of the earlier report stays";
 
   // Nothing to keep either: the page still renders, naming what is missing instead of broken links.
   fs::remove_all(dir / "report_files");
