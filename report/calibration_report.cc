@@ -184,14 +184,14 @@ std::string AlongRoadFitText(const AlongRoadFit& fit, const CalibrationOptions& 
                            " m (significant: " + Fixed(options.sweep.rise, 2) + ")";
   if (fit.moved) {
     return "x moved by " + std::string(fit.shift_m >= 0.0 ? "+" : "") +
-           Fixed(100.0 * fit.shift_m, 1) + " cm from the simplex's optimum (f_sum " +
+           Fixed(100.0 * fit.shift_m, 1) + " cm from where the optimiser stopped (f_sum " +
            Fixed(fit.optimum_total, 5) +
-           " there) to the vertex of the parabola through f_sum along x, "
+           " there) to the lowest point of a parabola fitted to f_sum along x, "
            "which rises only " +
            Fixed(fit.rise, 2) + " " + over +
            ": the markings fix the position along the road poorly";
   }
-  return "x kept at the simplex's optimum: the parabola through f_sum along x rises " +
+  return "x kept where the optimiser stopped: a parabola fitted to f_sum along x rises " +
          Fixed(fit.rise, 2) + " " + over;
 }
 
@@ -207,7 +207,9 @@ void WriteResultSection(const CalibrationResult& result, const CalibrationRecord
        << (result.final_costs.terms.empty()
                ? std::string("not evaluated")
                : Fixed(result.initial_costs.total, 5) + " at the initial guess &rarr; " +
-                     Fixed(result.final_costs.total, 5) + " at the estimate")
+                     Fixed(result.final_costs.total, 5) +
+                     " at the estimate (the total cost: the weighted sum of the cost terms "
+                     "below, lower where the map fits the images better)")
        << "</td></tr>\n"
        << "<tr><th>evaluations</th><td>" << result.evaluations << " ("
        << HtmlEscape(result.termination.empty() ? "no optimisation" : result.termination)
@@ -314,11 +316,12 @@ void WriteSelectionSection(const CalibrationResult& result, const CalibrationOpt
   }
   html << "<p>" << selection.images.size() << " candidate images analysed in "
        << Fixed(selection.seconds, 1) << " s; " << selection.selected.size() << " chosen "
-       << (selection.random ? "at random (ablation)" : "by utility U<sub>I</sub> (eq. 7)")
+       << (selection.random ? "at random (ablation)" : "by utility U<sub>I</sub> (how well an image constrains the extrinsic: its markings, "
+                                   "vanishing lines and road)")
        << (selection.spacing_relaxed ? ", some closer than the minimum spacing" : "") << ".</p>\n";
   if (!selection.message.empty()) html << "<p class=\"note\">" << HtmlEscape(selection.message) << "</p>\n";
   page.Figure(kUtilityPlot, "utility of every candidate image",
-              "Utility U<sub>I</sub> (eq. 7) of every candidate image against its frame number; the "
+              "Utility U<sub>I</sub> of every candidate image against its frame number; the "
               "chosen images in orange. Only images with enough road driven after them are candidates.");
   std::vector<int> rank(selection.images.size(), 0);
   for (std::size_t r = 0; r < selection.selected.size(); ++r) rank[selection.selected[r]] = int(r) + 1;
@@ -344,7 +347,7 @@ void WriteSelectionSection(const CalibrationResult& result, const CalibrationOpt
                 "Road segments (green: voted for the vanishing point within " +
                     Fixed(options.selection.analysis.vanishing.rho1_deg, 1) +
                     " deg; blue: the others), the voting window (white), the horizon (yellow) and "
-                    "the vanishing point (red cross), eq. 4-6.",
+                    "the vanishing point (red cross).",
                 drive_note);
     page.Figure(names.road_mask, "road mask, " + frame,
                 "The road mask from the v-disparity road profile, tinted green; the horizon in yellow.",
@@ -447,6 +450,10 @@ void WriteOverlaySection(const CalibrationResult& result, const DriveFigures* fi
     page.Figure(names.edges_final, "edges with the final extrinsic, " + frame,
                 "Calibrated: camera edges (magenta) against LiDAR edges (green)" + edges_final + ".",
                 drive_note);
+    page.Figure(names.zoom_initial, "the initial guess enlarged where the paint is, " + frame,
+                "Initial guess, enlarged where the image shows the most road paint.", drive_note);
+    page.Figure(names.zoom_final, "calibrated, enlarged where the paint is, " + frame,
+                "Calibrated, the same window.", drive_note);
     page.Flicker(names.overlay_initial, names.overlay_final,
                  "the map points with the initial guess and calibrated in turn, " + frame,
                  "The map points with the initial guess and calibrated, in turn.");
@@ -625,7 +632,7 @@ CalibrationReportSummary StageReport(const Drive* drive, const CalibrationResult
 
   html << "<h2 id=\"curves\">Cost curves around the optimum</h2>\n";
   page.Figure(kCostCurves, "cost curves of the six parameters",
-              "Each parameter swept around the optimum with the others fixed (the paper's Fig. 8): "
+              "Each parameter swept around the optimum with the others fixed: "
               "every cost term and f_sum, each scaled to 0 at its lowest and 1 at its highest value "
               "over the sweep (their units differ; the table below gives how far each rose before the "
               "scaling). A clear minimum at 0 means the axis is constrained; a flat or still-falling "

@@ -2,6 +2,7 @@
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
+#include <algorithm>
 #include <stdexcept>
 
 #include "calib/cost/cost_image.h"
@@ -44,7 +45,9 @@ cv::Mat DrawProjection(const cv::Mat& image, const PinholeCamera& camera, const 
     points_cam.push_back(p);
     intensity.push_back(map.points.intensity[visible[i]]);
   }
-  return DrawPointOverlay(image, camera, points_cam, intensity, OverlayOptions{});
+  OverlayOptions overlay;
+  overlay.legend = "LiDAR intensity";
+  return DrawPointOverlay(image, camera, points_cam, intensity, overlay);
 }
 
 // The finest level's camera edges (magenta) and the LiDAR edges of the map rendered with
@@ -68,11 +71,36 @@ cv::Mat DrawEdges(const CostLevelImage& level, const DiscRaycaster& raycaster,
   return scaled;
 }
 
+// The window, a third of the image wide and a quarter high, holding the most of the image's road
+// paint (MarkingMask inside the road mask); the lower middle of the image when it shows none.
+cv::Rect PaintWindow(const cv::Mat& grey, const cv::Mat& road_mask, double cy) {
+  const cv::Size size(std::max(1, grey.cols / 3), std::max(1, grey.rows / 4));
+  cv::Mat paint = cv::Mat::zeros(grey.size(), CV_8U);
+  MarkingMask(grey, cy, CostLevelOptions{}).copyTo(paint, road_mask);
+  cv::Mat sums;
+  cv::integral(paint / 255, sums, CV_32S);
+  cv::Rect best((grey.cols - size.width) / 2, grey.rows - size.height, size.width, size.height);
+  int most = 0;
+  const int step = 8;
+  for (int y = 0; y + size.height <= grey.rows; y += step) {
+    for (int x = 0; x + size.width <= grey.cols; x += step) {
+      const int n = sums.at<int>(y + size.height, x + size.width) - sums.at<int>(y, x + size.width) -
+                    sums.at<int>(y + size.height, x) + sums.at<int>(y, x);
+      if (n > most) {
+        most = n;
+        best = cv::Rect(x, y, size.width, size.height);
+      }
+    }
+  }
+  return best;
+}
+
+
 }  // namespace
 
 std::vector<std::string> ChosenImageFigures::All() const {
   return {vanishing_point, road_mask, v_disparity, overlay_initial, overlay_final, edges_initial,
-          edges_final};
+          edges_final, zoom_initial, zoom_final};
 }
 
 ChosenImageFigures ChosenImageFigureNames(int frame_index) {
@@ -88,6 +116,8 @@ ChosenImageFigures ChosenImageFigureNames(int frame_index) {
   names.overlay_final = PhotoName(s + "overlay_final");
   names.edges_initial = PhotoName(s + "edges_initial");
   names.edges_final = PhotoName(s + "edges_final");
+  names.zoom_initial = PhotoName(s + "zoom_initial");
+  names.zoom_final = PhotoName(s + "zoom_final");
   return names;
 }
 
@@ -139,10 +169,14 @@ DriveFigures WriteDriveFigures(const Drive& input_drive, const CalibrationResult
           drive.trajectory.T_world_vehicle(frame.timestamp_s).inverse();
       const Eigen::Isometry3d initial = result.initial_T_cam_vehicle * T_vehicle_world;
       const Eigen::Isometry3d final = result.T_cam_vehicle * T_vehicle_world;
-      SaveFigure(folder / names.overlay_initial,
-           DrawProjection(stereo.image, camera, map, raycaster, initial, figure_options));
-      SaveFigure(folder / names.overlay_final,
-           DrawProjection(stereo.image, camera, map, raycaster, final, figure_options));
+      const cv::Mat overlay_initial = DrawProjection(stereo.image, camera, map, raycaster, initial, figure_options);
+      const cv::Mat overlay_final = DrawProjection(stereo.image, camera, map, raycaster, final, figure_options);
+      SaveFigure(folder / names.overlay_initial, overlay_initial);
+      SaveFigure(folder / names.overlay_final, overlay_final);
+      const cv::Rect window = PaintWindow(stereo.image, stereo.road_mask, camera.cy);
+      // At the camera's resolution: the page shows a third of the image as wide as the whole.
+      SaveFigure(folder / names.zoom_initial, overlay_initial(window).clone());
+      SaveFigure(folder / names.zoom_final, overlay_final(window).clone());
 
       CostImage cost_image;
       cost_image.frame_index = frame.frame_index;

@@ -1,7 +1,7 @@
 // The report's pictures that need the drive itself (images, scans): for each chosen image the
 // stereo diagnostics (road mask, voting lines and vanishing point, v-disparity with its fitted
 // line), the LiDAR map projected with the initial and with the final extrinsic, and the camera's
-// edges against the LiDAR render's edges; and the 3D view of the map with the trajectory and the
+// edges against the LiDAR render's edges, both overlays enlarged where the paint is; and the 3D view of the map with the trajectory and the
 // camera frusta. File names depend only on the frame number, so a report rebuilt without the
 // drive can find the pictures an earlier run drew.
 #pragma once
@@ -41,6 +41,10 @@ struct ChosenImageFigures {
   std::string overlay_final;    // ... final T_cam_vehicle
   std::string edges_initial;    // camera edges (magenta) and LiDAR edges (green), initial
   std::string edges_final;      // ... final
+  // The overlays' window (a third of the image wide, a quarter high) with the most road paint,
+  // which the page shows as wide as a whole overlay: what a few pixels of misalignment look like.
+  std::string zoom_initial;
+  std::string zoom_final;
   std::vector<std::string> All() const;
 };
 ChosenImageFigures ChosenImageFigureNames(int frame_index);

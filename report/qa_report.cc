@@ -121,9 +121,13 @@ QaView DrawView(const cv::Mat& image, const cv::Mat& road, const PinholeCamera& 
   qa.render_comparison = PhotoName(stem + "_render");
   qa.blend = PhotoName(stem + "_blend");
   OverlayOptions by_intensity;
+  by_intensity.legend = "LiDAR intensity";
   SaveFigure(staging / qa.intensity_overlay, DrawPointOverlay(image, camera, points_cam, intensity, by_intensity));
   OverlayOptions by_depth;
   by_depth.value_max = options.max_depth_m;
+  by_depth.legend = "depth";
+  by_depth.low_label = "0 m";
+  by_depth.high_label = Fixed(options.max_depth_m, 0) + " m";
   SaveFigure(staging / qa.depth_overlay, DrawPointOverlay(image, camera, points_cam, depth, by_depth));
   SaveFigure(staging / qa.render_comparison, RenderComparison(image, view));
   SaveFigure(staging / qa.blend, RenderBlend(image, view));

@@ -22,7 +22,7 @@ struct QaOptions {
   std::vector<int> frames;
   LocalMapOptions map;
   int overlay_point_stride = 8;   // draw every n-th visible map point, so the image stays visible
-  double max_depth_m = 60.0;      // depth colour scale: 0 (red) .. max (blue)
+  double max_depth_m = 60.0;      // depth colour scale: 0 (blue) .. max (red)
   bool Check() const { return max_images > 0 && overlay_point_stride > 0 && max_depth_m > 0 && map.Check(); }
 };
 

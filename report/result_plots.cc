@@ -34,7 +34,7 @@ Eigen::Vector3d StageColour(int level) {
 bool WriteUtilityPlot(const ImageSelection& selection, const std::filesystem::path& png) {
   if (selection.images.empty()) return false;
   plots::LinePlot plot;
-  plot.title = "Utility U_I of every candidate image (eq. 7)";
+  plot.title = "Utility U_I of every candidate image";
   plot.x_label = "frame";
   plot.y_label = "U_I";
   plot.width_px = 960;

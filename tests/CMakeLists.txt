@@ -54,7 +54,7 @@ roadcalib_add_test_program(calib_map_tests
   LIBRARIES roadcalib_calib roadcalib_sim_test_drives opencv_core opencv_imgcodecs opencv_imgproc)
 
 roadcalib_add_test_program(report_tests
-  SOURCES report/qa_report_test.cc
+  SOURCES report/qa_report_test.cc report/browser.cc
   LIBRARIES roadcalib_report roadcalib_calib opencv_imgcodecs opencv_imgproc)
 
 roadcalib_add_test_program(plots_tests

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include "tests/report/report_test_fixture.h"
 #include "tests/test_support.h"
 
@@ -41,8 +43,8 @@ TEST(CalibrationReport, ShowsEverySectionAndFigureOfACalibration) {
   }
   EXPECT_NE(html.find("id=\"verdict-rule\""), std::string::npos);
   EXPECT_NE(html.find("ros2 run tf2_ros static_transform_publisher"), std::string::npos);
-  // Every figure: utility, cost curves, convergence, the map, and seven per chosen image.
-  EXPECT_EQ(summary.figures.size(), 4 + 7 * c.result.frames.size());
+  // Every figure: utility, cost curves, convergence, the map, and nine per chosen image.
+  EXPECT_EQ(summary.figures.size(), 4 + 9 * c.result.frames.size());
   const std::vector<std::string> sources = ImageSources(html);
   EXPECT_EQ(std::set<std::string>(sources.begin(), sources.end()).size(), summary.figures.size());
   EXPECT_TRUE(UnresolvedImages(html, dir).empty());
@@ -121,6 +123,13 @@ TEST(CalibrationReport, ShowsEverySectionAndFigureOfACalibration) {
   const ChosenImageFigures names = ChosenImageFigureNames(c.result.frames.front());
   EXPECT_NE(ReadText(dir / "report_files" / names.overlay_initial),
             ReadText(dir / "report_files" / names.overlay_final));
+  // The window enlarged on the page: a third of the image wide and a quarter high.
+  const cv::Mat zoom = cv::imread((dir / "report_files" / names.zoom_final).string());
+  ASSERT_FALSE(zoom.empty()) << names.zoom_final;
+  EXPECT_EQ(zoom.cols, c.drive->stereo.camera.width / 3);
+  EXPECT_EQ(zoom.rows, c.drive->stereo.camera.height / 4);
+  EXPECT_NE(ReadText(dir / "report_files" / names.zoom_initial),
+            ReadText(dir / "report_files" / names.zoom_final));
   // Photographs (the overlays, edges, vanishing lines, road mask, the map's 3D view) are JPEG,
   // charts PNG: the folder stays light.
   for (const auto& entry : fs::directory_iterator(dir / "report_files")) {

@@ -12,6 +12,8 @@
 #include "calib/stereo/disparity.h"
 #include "render/disc_raycaster.h"
 #include "render/geometry/rigid_transform.h"
+#include "report/overlay.h"
+#include "tests/report/browser.h"
 #include "tests/test_support.h"
 
 namespace roadcalib {
@@ -109,6 +111,14 @@ TEST(QaReport, ComparesTwoExtrinsicsOnTheFramesAskedFor) {
   }
   EXPECT_EQ(flickers, 4u);
   EXPECT_NE(html.find("extrinsic B"), std::string::npos);
+  // In chromium at a laptop's and a desktop's width: every picture loads, A and B side by side,
+  // no horizontal scroll, no console errors.
+  for (const int width : {1280, 1920}) {
+    test::BrowserOptions browser;
+    browser.window_width_px = width;
+    const test::BrowserResult page = test::LoadPage(result.index_html, browser);
+    EXPECT_TRUE(page.Ok()) << width << " px: " << page.Summary();
+  }
 
   const auto empty_dir = test::ScratchDir("qa_uncovered") / "qa";
   OutputFolder empty_out(empty_dir, rule);
@@ -117,6 +127,39 @@ TEST(QaReport, ComparesTwoExtrinsicsOnTheFramesAskedFor) {
   ASSERT_EQ(sky.frames.size(), 1u);
   EXPECT_FALSE(sky.frames[0].covered);
   EXPECT_NE(ReadText(sky.index_html).find("id=\"uncovered\""), std::string::npos);
+}
+
+// The colour bar says what the colours mean: drawn in the top-left corner, blue at its low end
+// and red at its high end, over a darkened box; without a legend the corner is the image's.
+TEST(Overlay, DrawsAColourBarWhereALegendIsGiven) {
+  PinholeCamera camera;
+  camera.width = 640;
+  camera.height = 360;
+  camera.fx = camera.fy = 500;
+  camera.cx = 320;
+  camera.cy = 180;
+  const cv::Mat grey(camera.height, camera.width, CV_8U, cv::Scalar(200));
+  const std::vector<Eigen::Vector3f> points = {{0.0F, 0.0F, 10.0F}};
+  const std::vector<float> values = {0.5F};
+  const cv::Mat plain = DrawPointOverlay(grey, camera, points, values, OverlayOptions{});
+  EXPECT_EQ(plain.at<cv::Vec3b>(5, 5), cv::Vec3b(200, 200, 200));
+  OverlayOptions options;
+  options.legend = "LiDAR intensity";
+  const cv::Mat barred = DrawPointOverlay(grey, camera, points, values, options);
+  EXPECT_LT(barred.at<cv::Vec3b>(2, 2)[0], 100) << "the box is darkened";
+  // Along the bar's row: blue dominates near the left end (turbo starts dark violet), red near
+  // the right end.
+  const int bar = std::min(256, camera.width / 4);
+  bool blue = false, red = false;
+  for (int y = 0; y < 60; ++y) {
+    const cv::Vec3b left = barred.at<cv::Vec3b>(y, 8 + bar / 8);
+    const cv::Vec3b right = barred.at<cv::Vec3b>(y, 8 + bar - bar / 16);
+    blue = blue || (left[0] > left[2] + 60);
+    red = red || (right[2] > right[0] + 60);
+  }
+  EXPECT_TRUE(blue);
+  EXPECT_TRUE(red);
+  EXPECT_EQ(barred.at<cv::Vec3b>(300, 600), cv::Vec3b(200, 200, 200)) << "the rest of the image is untouched";
 }
 
 TEST(QaReport, RefusesAFolderHoldingOtherFiles) {
