@@ -81,6 +81,7 @@ table.numbers td:first-child { text-align: left; }
 .note { background: #fff6d6; padding: 0.4em 0.8em; border-left: 4px solid #d9a400; }
 details { margin: 0.6em 0; }
 .glance { font-size: 1.05em; }
+figure img[src*="_zoom_"] { width: 100%; }  /* the paint's window, shown as wide as an overlay */
 pre.paste { background: #f4f4f4; padding: 0.5em 0.8em; overflow-x: auto; font-size: 0.85em; }
 </style>
 )";
