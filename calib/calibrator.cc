@@ -60,8 +60,8 @@ CostBreakdown CostsAt(const CalibrationProblem& problem, const CalibrationOption
   return objective.Evaluate(PerturbExtrinsic(initial_T_cam_vehicle, delta));
 }
 
-// Each image's alignment with the initial guess and with the result (ImageAlignment); none when
-// the costs render nothing (the plane alone, the geometry alone).
+// Each image's alignment with the initial guess and with the result (ImageAlignment); where the
+// costs render nothing (the plane alone, the geometry alone) each is left not Measured().
 std::vector<ImageAlignment> MeasureAlignment(const CalibrationProblem& problem,
                                              const CalibrationOptions& options,
                                              const Eigen::Isometry3d& initial_T_cam_vehicle,
