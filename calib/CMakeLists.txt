@@ -13,6 +13,7 @@ roadcalib_add_library(roadcalib_calib SOURCES
   cost/nid_cost.cc
   cost/plane_fitting_cost.cc
   cost/geometry_alignment_cost.cc
+  cost/travel_direction_cost.cc
   io/drive.cc
   io/drive_load_options.cc
   io/drive_summary.cc
@@ -54,12 +55,13 @@ roadcalib_add_library(roadcalib_calib SOURCES
   stereo/road_profile.cc
   stereo/stereo_analysis.cc
   stereo/stereo_drawing.cc
+  stereo/stereo_motion.cc
   stereo/stereo_points.cc
   stereo/vanishing_point.cc
 )
 target_link_libraries(roadcalib_calib
   PUBLIC roadcalib_render Eigen3::Eigen opencv_core
-  PRIVATE opencv_imgcodecs opencv_imgproc opencv_calib3d yaml-cpp pcl_common pcl_io pcl_features
+  PRIVATE opencv_imgcodecs opencv_imgproc opencv_calib3d opencv_video yaml-cpp pcl_common pcl_io pcl_features
           pcl_search pcl_kdtree pcl_segmentation pcl_registration TBB::tbb NLopt::nlopt fmt::fmt
           OpenSSL::Crypto
   PUBLIC nlohmann_json::nlohmann_json)

@@ -175,6 +175,11 @@ nlohmann::json OptionsJson(const CalibrationOptions& o, const std::string& confi
             {"use_plane", o.costs.use_plane},
             {"use_geometry", o.costs.use_geometry},
             {"k_geometry", o.costs.k_geometry},
+            {"use_travel", o.costs.use_travel},
+            {"k_travel", o.costs.k_travel},
+            {"travel_truncation_deg", o.costs.travel.truncation_deg},
+            {"travel_frame_gap", o.costs.travel.motion.frame_gap},
+            {"travel_frame_step", o.costs.travel.motion.frame_step},
             {"geometry_truncation_m", o.costs.geometry.truncation_m},
             {"geometry_max_depth_m", o.costs.geometry.points.max_depth_m},
             {"geometry_max_height_m", o.costs.geometry.points.max_height_m},
@@ -421,6 +426,14 @@ CalibrationOptions ReadOptions(const nlohmann::json& c, const Reader& r) {
     o.costs.k_plane = r.GetOr<double>(k, "k_plane", o.costs.k_plane);
     o.costs.use_geometry = r.GetOr<bool>(k, "use_geometry", o.costs.use_geometry);
     o.costs.k_geometry = r.GetOr<double>(k, "k_geometry", o.costs.k_geometry);
+    o.costs.use_travel = r.GetOr<bool>(k, "use_travel", o.costs.use_travel);
+    o.costs.k_travel = r.GetOr<double>(k, "k_travel", o.costs.k_travel);
+    o.costs.travel.truncation_deg =
+        r.GetOr<double>(k, "travel_truncation_deg", o.costs.travel.truncation_deg);
+    o.costs.travel.motion.frame_gap =
+        r.GetOr<int>(k, "travel_frame_gap", o.costs.travel.motion.frame_gap);
+    o.costs.travel.motion.frame_step =
+        r.GetOr<int>(k, "travel_frame_step", o.costs.travel.motion.frame_step);
     o.costs.geometry.truncation_m =
         r.GetOr<double>(k, "geometry_truncation_m", o.costs.geometry.truncation_m);
     o.costs.geometry.points.max_depth_m =

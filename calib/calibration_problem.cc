@@ -10,6 +10,7 @@
 #include "calib/map/local_map.h"
 #include "calib/map/odometry_refinement.h"
 #include "calib/map/road_points.h"
+#include "calib/stereo/stereo_motion.h"
 #include "calib/stereo/stereo_points.h"
 #include "render/common/elapsed.h"
 #include "render/visibility.h"
@@ -38,6 +39,7 @@ CalibrationProblem::CalibrationProblem(const CalibrationProblem& whole,
       road_map_(whole.road_map_),
       road_voxels_world_(whole.road_voxels_world_),
       disc_index_(whole.disc_index_),
+      travel_pairs_(whole.travel_pairs_),
       timings_(whole.timings_),
       scan_registration_(whole.scan_registration_),
       road_levelling_(whole.road_levelling_) {
@@ -112,6 +114,16 @@ void CalibrationProblem::Prepare(const Drive& drive, const CalibrationOptions& o
     ReportProgress(progress, "preparing images", images_.size(), selection_.selected.size());
   }
   timings_.push_back({"image preparation", SecondsSince(start)});
+  if (options.costs.use_travel) {
+    start = SteadyClock::now();
+    travel_pairs_ = MakeTravelPairs(EstimateDriveMotions(drive, options.costs.travel.motion, progress),
+                                    drive.trajectory, options.costs.travel);
+    timings_.push_back({"the camera's motion", SecondsSince(start)});
+    if (travel_pairs_.empty()) {
+      failure_ = "the camera's motion could not be followed between any two images";
+      return;
+    }
+  }
 
   // 2. The local map and its road (paper III-B, IV-B).
   start = SteadyClock::now();
@@ -149,7 +161,7 @@ CalibrationObjective::CalibrationObjective(const CalibrationProblem& problem,
                                            std::vector<std::size_t> image_indices)
     : problem_(&problem),
       options_(&options),
-      cost_(costs, problem.road_voxels_world(), problem.disc_index()),
+      cost_(costs, problem.road_voxels_world(), problem.disc_index(), &problem.travel_pairs()),
       renders_(costs.use_edge || costs.use_nid) {
   if (!problem.usable()) throw std::invalid_argument("CalibrationObjective: " + problem.failure());
   if (image_indices.empty()) {

@@ -50,6 +50,9 @@ class CalibrationProblem {
   const DiscRaycaster& raycaster() const { return *raycaster_; }
   // The whole map's surface for the geometry cost; null unless the options use it.
   const DiscIndex* disc_index() const { return disc_index_.get(); }
+  // The camera's direction of travel against the odometry's over the whole drive, for the
+  // travel cost; empty unless the options use it.
+  const std::vector<TravelPair>& travel_pairs() const { return travel_pairs_; }
   const std::vector<StageTiming>& timings() const { return timings_; }
   // The registration of the scans, when the options ask for it (map.registration): the images'
   // poses and the map then come from the trajectory it corrected.
@@ -75,6 +78,7 @@ class CalibrationProblem {
   std::unique_ptr<EmbreeDevice> device_;
   std::unique_ptr<DiscRaycaster> raycaster_;
   std::shared_ptr<const DiscIndex> disc_index_;  // shared with the subsets
+  std::vector<TravelPair> travel_pairs_;  // the whole drive's, in a subset too
   std::vector<StageTiming> timings_;
   std::optional<ScanRegistrationReport> scan_registration_;
   std::optional<RoadLevellingReport> road_levelling_;

@@ -1,7 +1,7 @@
 # Every dependency comes from a Debian 12 package (scripts/install_dependencies.sh) and is found
 # here once, through its own CMake config; modules link the imported targets they need.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d features2d ximgproc)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d features2d video ximgproc)
 find_package(PCL 1.13 REQUIRED COMPONENTS common io search kdtree features filters sample_consensus
              segmentation)
 find_package(embree 3 REQUIRED CONFIG)

@@ -120,6 +120,7 @@ roadcalib_add_test_program(stereo_tests
     calib/stereo/image_selection_test.cc
     calib/stereo/road_plane_test.cc
     calib/stereo/photometric_plane_test.cc
+    calib/stereo/stereo_motion_test.cc
     calib/stereo/stereo_analysis_test.cc
     calib/stereo/select_command_test.cc
     calib/stereo/stereo_fixtures.cc

@@ -20,14 +20,15 @@ CostOptions CostOptions::Paper() {
 
 bool CostOptions::AnyWeightedTerm() const {
   return (use_edge && k_edge > 0) || (use_nid && k_nid > 0) || (use_plane && k_plane > 0) ||
-         (use_geometry && k_geometry > 0);
+         (use_geometry && k_geometry > 0) || (use_travel && k_travel > 0);
 }
 
 bool CostOptions::Check() const {
-  for (double k : {k_edge, k_nid, k_plane, k_geometry}) {
+  for (double k : {k_edge, k_nid, k_plane, k_geometry, k_travel}) {
     if (!(k >= 0 && k <= kMaxCostWeight)) return false;
   }
-  return AnyWeightedTerm() && edge.Check() && nid.Check() && plane.Check() && geometry.Check();
+  return AnyWeightedTerm() && edge.Check() && nid.Check() && plane.Check() && geometry.Check() &&
+         travel.Check();
 }
 
 const TermValue* CostBreakdown::Find(const std::string& name) const {
@@ -39,7 +40,8 @@ const TermValue* CostBreakdown::Find(const std::string& name) const {
 
 CostFunction::CostFunction(const CostOptions& options,
                            const std::vector<Eigen::Vector3f>& road_voxels_world,
-                           const DiscIndex* disc_index) {
+                           const DiscIndex* disc_index,
+                           const std::vector<TravelPair>* travel_pairs) {
   if (!options.Check()) throw std::invalid_argument("CostFunction: invalid options");
   smoothing_ = options.edge;
   if (options.use_edge) AddTerm(std::make_unique<EdgeAlignmentCost>(options.edge), options.k_edge);
@@ -53,6 +55,14 @@ CostFunction::CostFunction(const CostOptions& options,
     }
     AddTerm(std::make_unique<GeometryAlignmentCost>(*disc_index, options.geometry),
             options.k_geometry);
+  }
+  if (options.use_travel) {
+    if (travel_pairs == nullptr) {
+      throw std::invalid_argument("CostFunction: the travel cost needs the camera's motions");
+    }
+    travel_pairs_ = travel_pairs;
+    travel_weight_ = options.k_travel;
+    travel_ = options.travel;
   }
 }
 
@@ -90,6 +100,12 @@ CostBreakdown CostFunction::Evaluate(const std::vector<CostLevelImage>& images,
       }
     }
     value.value /= static_cast<double>(images.size());
+    breakdown.total += value.weight * value.value;
+    breakdown.terms.push_back(value);
+  }
+  if (travel_pairs_ != nullptr) {
+    TermValue value{"travel", TravelDirectionCost(*travel_pairs_, T_cam_vehicle, travel_),
+                    travel_weight_, 0};
     breakdown.total += value.weight * value.value;
     breakdown.terms.push_back(value);
   }

@@ -19,13 +19,13 @@ inline constexpr double kKittiHdl64ElevationErrorDeg = 0.205;
 // Where a KITTI raw drive's trajectory takes its positions from. The OXTS blends GPS into its
 // published latitude, longitude and altitude; without an RTK fix they wander against its own
 // attitude by tenths of a degree over the seconds between an image and the sweeps that map the
-// road it shows (docs/real-roads.md). Its body-frame velocity, integrated with its attitude,
-// is consistent with that attitude over such spans and drifts only over the drive, but its
-// height can drift by decimetres over a drive of a minute, where the GPS altitude, levelled on
-// the road (calib/map/road_levelling.h), holds.
+// road it shows (docs/real-roads.md). Its velocity (forward and left along the earth's surface,
+// up perpendicular to it), integrated with its heading, is consistent with that attitude over
+// such spans and drifts only over the drive, but its height can drift by decimetres over a drive
+// of a minute, where the GPS altitude, levelled on the road (calib/map/road_levelling.h), holds.
 enum class OxtsPositions {
   kGps,                 // latitude, longitude and altitude, as the devkit reads them
-  kVelocity,            // the body velocity integrated with the attitude, all three axes
+  kVelocity,            // the velocity integrated with the heading, all three axes
   kVelocityHorizontal,  // east and north from the velocity, the height from the altitude
 };
 

@@ -130,11 +130,12 @@ Eigen::Isometry3d RigidFromKeys(const KeyValueFile& calib) {
   return T;
 }
 
-// One OXTS sample: its first six numbers, and its body-frame velocity (vf, vl, vu: the 9th to
-// 11th numbers, m/s) when `with_velocity`.
+// One OXTS sample: its first six numbers, and its velocity in the heading's level frame (vf, vl,
+// vu: the 9th to 11th numbers, m/s; forward and left parallel to the earth's surface, up
+// perpendicular to it, as the devkit's dataformat.txt defines them) when `with_velocity`.
 struct OxtsSample {
   double latitude_deg = 0, longitude_deg = 0, altitude_m = 0, roll = 0, pitch = 0, yaw = 0;
-  Eigen::Vector3d body_velocity = Eigen::Vector3d::Zero();
+  Eigen::Vector3d level_velocity = Eigen::Vector3d::Zero();
 };
 
 OxtsSample ReadOxtsSample(const std::filesystem::path& file, bool with_velocity) {
@@ -157,7 +158,7 @@ OxtsSample ReadOxtsSample(const std::filesystem::path& file, bool with_velocity)
   if (!with_velocity) return sample;
   double skipped = 0.0;
   in >> skipped >> skipped;  // vn, ve
-  Eigen::Vector3d& velocity = sample.body_velocity;
+  Eigen::Vector3d& velocity = sample.level_velocity;
   if (!(in >> velocity.x() >> velocity.y() >> velocity.z()) || !velocity.allFinite()) {
     throw InputError(file, "expected vf vl vu as the 9th to 11th numbers");
   }
@@ -180,24 +181,35 @@ Eigen::Isometry3d MercatorPose(const OxtsSample& sample, double mercator_scale) 
   return T;
 }
 
-// Positions by integrating the OXTS's body-frame velocity with its attitude (trapezoids), from
-// the first pose's position: over the seconds between an image and the sweeps that map its road
-// they agree with the attitude, which the GPS-blended positions do not (docs/real-roads.md).
-// `keep_height` keeps each pose's own height (the altitude) and integrates east and north only.
-void IntegrateBodyVelocity(const std::vector<double>& times,
-                           const std::vector<Eigen::Vector3d>& body_velocities, bool keep_height,
-                           std::vector<Eigen::Isometry3d>* poses) {
+// Positions by integrating the OXTS's velocity (trapezoids), from the first pose's position:
+// over the seconds between an image and the sweeps that map its road they agree with the
+// attitude, which the GPS-blended positions do not (docs/real-roads.md). `world_velocities` are
+// in the trajectory's world (WorldVelocity). `keep_height` keeps each pose's own height (the
+// altitude) and integrates the other two axes only.
+void IntegrateVelocity(const std::vector<double>& times,
+                       const std::vector<Eigen::Vector3d>& world_velocities, bool keep_height,
+                       std::vector<Eigen::Isometry3d>* poses) {
   if (poses->empty()) return;  // the trajectory's own check names the missing samples
   Eigen::Vector3d position = poses->front().translation();
   for (std::size_t i = 1; i < poses->size(); ++i) {
-    const Eigen::Isometry3d& previous = (*poses)[i - 1];
     Eigen::Isometry3d& pose = (*poses)[i];
-    const Eigen::Vector3d mean_velocity =
-        0.5 * (previous.linear() * body_velocities[i - 1] + pose.linear() * body_velocities[i]);
-    position += mean_velocity * (times[i] - times[i - 1]);
+    position += 0.5 * (world_velocities[i - 1] + world_velocities[i]) * (times[i] - times[i - 1]);
     if (keep_height) position.z() = pose.translation().z();
     pose.translation() = position;
   }
+}
+
+// A sample's velocity in the trajectory's world (the first sample's frame, T_mercator_world).
+// vf and vl lie along the earth's surface and vu is perpendicular to it, so the heading alone
+// turns them into the level Mercator frame: turned by the whole attitude, as if they were the
+// body's, the path would climb by the car's pitch less than it does (drive 0013's altitude rises
+// 0.9 m over 136 m with the car pitched 0.26 degree nose down, and such a path is flat), and the
+// camera's own motion then lies half a degree above the odometry's at KITTI's calibration
+// (experiment travel).
+Eigen::Vector3d WorldVelocity(const OxtsSample& sample,
+                              const Eigen::Isometry3d& T_mercator_world) {
+  return T_mercator_world.linear().transpose() *
+         (Eigen::AngleAxisd(sample.yaw, Eigen::Vector3d::UnitZ()) * sample.level_velocity);
 }
 
 }  // namespace
@@ -311,7 +323,7 @@ Drive LoadKittiRawDrive(const std::filesystem::path& drive_folder,
 
   std::vector<double> pose_times;
   std::vector<Eigen::Isometry3d> poses;
-  std::vector<Eigen::Vector3d> body_velocities;
+  std::vector<Eigen::Vector3d> world_velocities;
   const bool with_velocity = options.oxts_positions != OxtsPositions::kGps;
   double mercator_scale = 0.0;
   Eigen::Isometry3d T_mercator_world = Eigen::Isometry3d::Identity();
@@ -327,7 +339,7 @@ Drive LoadKittiRawDrive(const std::filesystem::path& drive_folder,
       }
       pose_times.push_back(TimeOf(oxts_times, i, oxts_times_file, oxts_file));
       poses.push_back(T_mercator_world.inverse() * MercatorPose(sample, mercator_scale));
-      if (with_velocity) body_velocities.push_back(sample.body_velocity);
+      if (with_velocity) world_velocities.push_back(WorldVelocity(sample, T_mercator_world));
     }
     const fs::path image = image_dir / "data" / (name + ".png");
     if (fs::exists(image)) {
@@ -345,8 +357,8 @@ Drive LoadKittiRawDrive(const std::filesystem::path& drive_folder,
   }
   drive.trajectory_file = drive_folder / "oxts" / "data";
   if (with_velocity) {
-    IntegrateBodyVelocity(pose_times, body_velocities,
-                          options.oxts_positions == OxtsPositions::kVelocityHorizontal, &poses);
+    IntegrateVelocity(pose_times, world_velocities,
+                      options.oxts_positions == OxtsPositions::kVelocityHorizontal, &poses);
   }
   try {
     drive.trajectory = Trajectory(std::move(pose_times), std::move(poses));

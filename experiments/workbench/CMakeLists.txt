@@ -14,6 +14,7 @@ roadcalib_add_library(roadcalib_experiments SOURCES
   stereo_consistency.cc
   scan_on_map.cc
   stereo_depth.cc
+  travel_direction.cc
   verdict_rate.cc
   workbench.cc
 )

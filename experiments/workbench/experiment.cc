@@ -84,6 +84,10 @@ const std::vector<ExperimentInfo>& Experiments() {
        "the geometry cost with each image's own scan in place of stereo's points, on a map built "
        "from the rest of the sweeps (a cropped drive whose LiDAR sees what the camera sees)",
        false, RunScanOnMap, nullptr},
+      {"travel",
+       "the camera's direction of travel (its stereo motion) against the odometry's at the "
+       "truth, per pair of images, and the pitch and yaw the travel cost alone prefers",
+       false, RunTravelDirection, nullptr},
       {"ablation-costs", "each cost alone and in pairs, the paper's raw forms, the weights", false,
        RunCostAblation, CostAblationVariants},
       {"ablation-optimiser", "Nelder-Mead, Sbplx, BOBYQA, and a global DIRECT-L first stage", false,

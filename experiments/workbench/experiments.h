@@ -11,6 +11,7 @@ ExperimentOutput RunRepeatability(const ExperimentInput& input);       // Fig. 9
 ExperimentOutput RunStereoConsistency(const ExperimentInput& input);   // Table I
 ExperimentOutput RunStereoDepth(const ExperimentInput& input);         // stereo against the LiDAR
 ExperimentOutput RunScanOnMap(const ExperimentInput& input);           // the map against the scan
+ExperimentOutput RunTravelDirection(const ExperimentInput& input);     // stereo motion, odometry
 ExperimentOutput RunCostAblation(const ExperimentInput& input);        // costs, forms, weights
 ExperimentOutput RunOptimiserAblation(const ExperimentInput& input);   // NLopt algorithms
 ExperimentOutput RunRendererAblation(const ExperimentInput& input);    // splat or ray cast

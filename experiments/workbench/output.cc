@@ -2,6 +2,8 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
+
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -31,6 +33,13 @@ void WriteText(const std::string& text, const std::filesystem::path& file) {
 
 // value + 0.0 turns -0 (a negated zero) into 0, which reads better in a table.
 std::string Number(double value) { return fmt::format("{:.9g}", value + 0.0); }
+
+double Quantile(std::vector<double> values, double fraction) {
+  if (values.empty()) return 0.0;
+  const auto k = static_cast<std::size_t>(fraction * static_cast<double>(values.size() - 1));
+  std::nth_element(values.begin(), values.begin() + static_cast<long>(k), values.end());
+  return values[k];
+}
 
 std::string Fixed(double value, int decimals) {
   return fmt::format("{:.{}f}", value + 0.0, decimals);

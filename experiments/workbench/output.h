@@ -13,6 +13,8 @@ namespace roadcalib::experiments {
 // the smoke tests catch them).
 std::string Number(double value);
 std::string Fixed(double value, int decimals);
+// The value at `fraction` (0..1) of the sorted values, by rank (no interpolation); 0 when empty.
+double Quantile(std::vector<double> values, double fraction);
 
 class CsvTable {
  public:

@@ -209,13 +209,6 @@ plots::LinePlot SlopePlot(const std::vector<RoadSlopes>& slopes) {
   return plot;
 }
 
-double Quantile(std::vector<double> values, double fraction) {
-  if (values.empty()) return 0.0;
-  const auto k = static_cast<std::size_t>(fraction * static_cast<double>(values.size() - 1));
-  std::nth_element(values.begin(), values.begin() + static_cast<long>(k), values.end());
-  return values[k];
-}
-
 }  // namespace
 
 ExperimentOutput RunStereoDepth(const ExperimentInput& input) {

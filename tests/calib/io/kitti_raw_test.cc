@@ -2,12 +2,13 @@
 
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <vector>
-#include <string>
-#include <fstream>
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <opencv2/imgcodecs.hpp>
+#include <string>
+#include <vector>
 
 #include "calib/io/key_value_file.h"
 #include "render/common/angles.h"
@@ -167,6 +168,35 @@ TEST(KittiRaw, PositionsFromTheOxtsVelocityKeepToItsAttitudeOverSeconds) {
   }
   EXPECT_GT(gps_worst_heading, 2.0);
   EXPECT_LT(velocity_worst_heading, 1.5);  // the OXTS's own vl / vf
+}
+
+// The numbers of one OXTS sample of drive 0013 (oxts/data/NNNNNNNNNN.txt).
+std::vector<double> OxtsNumbers0013(std::size_t index) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "%010zu.txt", index);
+  std::ifstream in(test::KittiRawDrive("0013") / "oxts" / "data" / name);
+  std::vector<double> numbers;
+  for (double x = 0; in >> x;) numbers.push_back(x);
+  return numbers;
+}
+
+TEST(KittiRaw, TheVelocitysPathClimbsAsTheOxtsSaysAgainstItsOwnPitch) {
+  // vf and vl lie along the earth's surface and vu is perpendicular to it (dataformat.txt): the
+  // direction of travel, seen from the car, rises by the path's climb atan(vu / |vf, vl|) plus
+  // the car's own nose-down pitch. Turned by the whole attitude as if they were the body's, the
+  // path would rise by the climb alone, 0.26 degree less on drive 0013.
+  const Drive velocity = Drive0013WithPositions(OxtsPositions::kVelocity);
+  std::vector<double> misfits;
+  for (std::size_t i = 0; i + 1 < velocity.trajectory.size(); i += 4) {
+    const std::vector<double> sample = OxtsNumbers0013(i);
+    ASSERT_GE(sample.size(), 11u);
+    const double climb_deg = kRadToDeg * std::atan2(sample[10], std::hypot(sample[8], sample[9]));
+    const double pitch_deg = kRadToDeg * sample[4];  // positive: nose down
+    misfits.push_back(TravelDirectionDeg(velocity.trajectory, i, i + 1).second -
+                      (climb_deg + pitch_deg));
+  }
+  std::sort(misfits.begin(), misfits.end());
+  EXPECT_NEAR(misfits[misfits.size() / 2], 0.0, 0.03);
 }
 
 TEST(KittiRaw, HorizontalPositionsFromTheVelocityKeepTheAltitude) {
