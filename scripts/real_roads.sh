@@ -85,6 +85,28 @@ calibrate "$d02" --no-checks --init-perturb 0,0 --config "$out/short_drive.yaml"
 cat "$out/short_drive.yaml" "$out/pitch_registration.yaml" > "$out/short_drive_pitch_registration.yaml"
 calibrate "$d02" --no-checks --init-perturb 0,0 --config "$out/short_drive_pitch_registration.yaml" \
     --kitti-elevation-correction 0.205 --out "$out/0002_from_truth_elevation_pitch_registration"
+# The camera's direction of travel (its stereo motion) against the odometry's, and calibrations
+# with it as a cost (costs: {use_travel: true}), with the positions from the OXTS's velocity.
+printf 'costs: {use_travel: true}\n' > "$out/travel.yaml"
+printf 'costs: {use_travel: true}\nmap:\n  min_path_ahead_m: 0\n' > "$out/short_travel.yaml"
+for d in 0013 0009 0002; do
+  for positions in velocity velocity-horizontal gps; do
+    run "$bin" experiment travel --drive "$kitti/2011_09_26_drive_${d}_sync" --size full \
+        --kitti-oxts-positions "$positions" --out "$out/${d}_travel_${positions}"
+  done
+done
+for positions in velocity velocity-horizontal; do
+  calibrate "$d13" --lidar-azimuth 90:270 --no-checks --init-perturb 0,0 --kitti-oxts-positions "$positions" \
+      --config "$out/travel.yaml" --out "$out/0013_from_truth_travel_${positions}"
+done
+calibrate "$d09" --lidar-azimuth 90:270 --no-checks --init-perturb 0,0 --kitti-oxts-positions velocity \
+    --config "$out/travel.yaml" --out "$out/0009_from_truth_travel_velocity"
+calibrate "$d02" --no-checks --init-perturb 0,0 --kitti-oxts-positions velocity \
+    --config "$out/short_travel.yaml" --out "$out/0002_from_truth_travel_velocity"
+for s in $(seq 1 "$(( seeds < 3 ? seeds : 3 ))"); do
+  calibrate "$d13" --lidar-azimuth 90:270 --no-checks --init-perturb 0.3,3 --seed "$s" \
+      --kitti-oxts-positions velocity --config "$out/travel.yaml" --out "$out/0013_travel_velocity_seed_$s"
+done
 # The camera's road mask with its surrounded holes filled, from KITTI's calibration and from the
 # seeded starts, and so with the road's paint compared in place of the image's edges.
 printf 'road_mask_fill_holes: 0.02\n' > "$out/filled.yaml"

@@ -101,8 +101,8 @@ def positions_section(out):
     p = print
     p("### Where the trajectory's positions come from")
     p()
-    p("KITTI raw drives with the trajectory's east and north from the OXTS's body velocity "
-      "integrated with its attitude and its height from the altitude (`--kitti-oxts-positions "
+    p("KITTI raw drives with the trajectory's east and north from the OXTS's velocity "
+      "integrated with its heading and its height from the altitude (`--kitti-oxts-positions "
       "velocity-horizontal`, the default), and with the GPS-blended latitude, longitude and altitude "
       "(`gps`, the devkit's way), and all three from the velocity (`velocity`; on 0013 also with "
       "the scanner's elevations raised by 0.205 deg, `_elevation`). The levelling's spread is the road's height difference between "
@@ -239,6 +239,48 @@ def levelling_section(out, rows):
                   f"{float(o['optimum_y_m']):+.3f} | {float(o['optimum_z_m']):+.3f} | "
                   f"{float(o['optimum_roll_deg']):+.2f} | {float(o['optimum_pitch_deg']):+.2f} | "
                   f"{float(o['optimum_yaw_deg']):+.2f} |")
+        p()
+
+
+def travel_section(out):
+    """The travel experiments' agreement at the truth and the calibrations with the travel cost."""
+    readings_rows = []
+    for drive in ("0013", "0009", "0002"):
+        for positions in ("velocity", "velocity-horizontal", "gps"):
+            path = os.path.join(out, f"{drive}_travel_{positions}", "travel_direction.csv")
+            if not os.path.exists(path):
+                continue
+            right, down = [], []
+            with open(path) as f:
+                for row in csv.DictReader(f):
+                    if row["trajectory"] == "as loaded":
+                        right.append(float(row["right_deg"]))
+                        down.append(float(row["down_deg"]))
+            if right:
+                readings_rows.append(f"| {drive} | {positions} | {len(right)} | {median(right):+.3f} | "
+                                     f"{median(down):+.3f} |")
+    names = ["0013_from_truth_travel_velocity", "0013_from_truth_travel_velocity-horizontal",
+             "0009_from_truth_travel_velocity", "0002_from_truth_travel_velocity"]
+    runs = [r for r in (calibration_row(out, n) for n in names) if r]
+    seeded = seeded_rows(out, "0013_travel_velocity_seed_")
+    if not readings_rows and not runs:
+        return
+    p = print
+    p("### The direction of travel")
+    p()
+    p("Per pair of images five frames apart, the camera's own direction of travel (its stereo motion) "
+      "against the odometry's, seen in the camera through KITTI's calibration (`experiment travel`; "
+      "medians over the pairs, the odometry's direction less the camera's, as loaded). Then "
+      "calibrations with it as a cost (`costs: {use_travel: true}`).")
+    p()
+    if readings_rows:
+        p("| drive | positions | pairs | to the right (deg) | below (deg) |")
+        p("|---|---|---|---|---|")
+        for line in readings_rows:
+            p(line)
+        p()
+    if runs or seeded:
+        p(calibration_table(runs + seeded))
         p()
 
 
@@ -456,6 +498,7 @@ def main():
             p()
         rows = rows + [r for r in variants
                        if r["name"] not in ("0013_from_truth", "0009_from_truth", "0002_from_truth")]
+    travel_section(out)
     registrations = [(r["name"], r["registration"]) for r in rows + seed_rows if r["registration"]]
     for name, reg in registrations[:1]:
         p("### Scan registration")

@@ -78,10 +78,10 @@ ExperimentOutput RunTravelDirection(const ExperimentInput& input) {
   CsvTable table({"trajectory", "first_frame", "second_frame", "right_deg", "down_deg",
                   "angle_deg"});
   plots::LinePlot plot;
-  plot.title = "The odometry's direction of travel against the camera's, at " + reference_name;
+  plot.title = "Odometry's direction of travel less the camera's";
   plot.x_label = "first frame of the pair";
   plot.y_label = "odometry - camera [deg]";
-  plot.legend_position = plots::LegendPosition::kTopLeft;
+  plot.legend_position = plots::LegendPosition::kBottomLeft;
   std::vector<std::vector<std::string>> rows;
   const std::vector<std::pair<std::string, const Trajectory*>> trajectories = {
       {"as loaded", &drive.trajectory}, {"refined", &refined.drive.trajectory}};
@@ -89,8 +89,8 @@ ExperimentOutput RunTravelDirection(const ExperimentInput& input) {
     const std::vector<TravelPair> pairs = MakeTravelPairs(motions, *trajectory, travel);
     std::vector<double> right, down;
     plots::Series right_series, down_series;
-    right_series.name = name + ": to the right";
-    down_series.name = name + ": below";
+    right_series.name = "to the right";
+    down_series.name = "below";
     right_series.markers = down_series.markers = true;
     for (const TravelPair& pair : pairs) {
       const TravelResidual r = TravelDirectionResidual(pair, reference);
@@ -104,8 +104,10 @@ ExperimentOutput RunTravelDirection(const ExperimentInput& input) {
       down_series.y.push_back(r.down_deg);
     }
     if (pairs.empty()) continue;
-    plot.series.push_back(right_series);
-    plot.series.push_back(down_series);
+    if (trajectory == &drive.trajectory) {  // the refined one's lie on top of them
+      plot.series.push_back(right_series);
+      plot.series.push_back(down_series);
+    }
     const auto [pitch, yaw] = PreferredPitchYaw(pairs, reference, travel);
     rows.push_back({name, std::to_string(pairs.size()), Fixed(Quantile(right, 0.5), 3),
                     Fixed(Quantile(down, 0.5), 3), Fixed(pitch, 3), Fixed(yaw, 3)});
@@ -136,7 +138,9 @@ ExperimentOutput RunTravelDirection(const ExperimentInput& input) {
               "preferred pitch [deg]", "preferred yaw [deg]"},
              rows);
   if (!plot.series.empty()) {
-    page.Figure(plot_file.filename().string(), "Per pair, the odometry's direction less the camera's");
+    page.Figure(plot_file.filename().string(),
+                "Per pair, the odometry's direction (the trajectory as loaded) less the camera's, at " +
+                    reference_name);
   }
   page.DataFiles(output.csv);
   output.html = input.out / "travel_direction.html";
