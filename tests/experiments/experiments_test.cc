@@ -86,7 +86,7 @@ void ExpectSaneRuns(const ExperimentOutput& output, std::size_t runs, std::size_
 }
 
 TEST(Experiments, EveryNameIsFoundAndUnknownOnesAreNot) {
-  EXPECT_EQ(Experiments().size(), 12u);
+  EXPECT_EQ(Experiments().size(), 13u);
   for (const ExperimentInfo& info : Experiments()) EXPECT_EQ(FindExperiment(info.name), &info);
   EXPECT_EQ(FindExperiment("no-such-experiment"), nullptr);
   EXPECT_THROW(ParseExperimentSize("medium"), std::invalid_argument);
@@ -275,6 +275,34 @@ TEST(Experiments, StereoWithoutThePartnerDriveIsRefused) {
   input.drive = &drive;
   input.out = roadcalib::test::ScratchDir("experiment_stereo_no_partner");
   EXPECT_THROW(FindExperiment("stereo")->run(input), std::invalid_argument);
+}
+
+TEST(Experiments, TravelOnDrive0009FindsTheCameraMovingAsTheOdometryAcrossTheRoad) {
+  // Drive 0009's camera, followed by its own stereo motion, moves as the OXTS's velocity says at
+  // KITTI's calibration: across the road within a tenth of a degree (median over the pairs).
+  const Drive drive = LoadKittiRawDrive(roadcalib::test::KittiRawDrive("0009"), DriveLoadOptions{});
+  ExperimentInput input;
+  input.drive = &drive;
+  input.size = ExperimentSize::kFull;
+  input.out = roadcalib::test::ScratchDir("experiment_travel");
+  const ExperimentOutput output = FindExperiment("travel")->run(input);
+  ASSERT_EQ(output.csv.size(), 1u);
+  const Csv pairs = ReadCsv(output.csv[0]);
+  ASSERT_TRUE(NumbersAreFinite(pairs, {"right_deg", "down_deg", "angle_deg"}));
+  std::vector<double> right;
+  std::size_t refined = 0;
+  for (const auto& row : pairs.rows) {
+    if (row[pairs.Column("trajectory")] == "as loaded") {
+      right.push_back(std::stod(row[pairs.Column("right_deg")]));
+    } else {
+      ++refined;
+    }
+  }
+  ASSERT_GE(right.size(), 15u);
+  EXPECT_EQ(refined, right.size());  // the same pairs with the refined trajectory
+  std::sort(right.begin(), right.end());
+  EXPECT_NEAR(right[right.size() / 2], 0.0, 0.1);
+  EXPECT_TRUE(PageShowsOutputs(output));
 }
 
 TEST(Experiments, StereoDepthOnDrive0002AgreesWithTheLidarWithinAFewPerCent) {
