@@ -5,6 +5,7 @@ roadcalib_add_library(roadcalib_report SOURCES
   drive_figures.cc
   figure_file.cc
   html.cc
+  alignment_text.cc
   overlay.cc
   qa_report.cc
   result_plots.cc

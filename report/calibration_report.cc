@@ -12,6 +12,7 @@
 #include "render/common/angles.h"
 #include "render/common/elapsed.h"
 #include "render/geometry/rigid_transform.h"
+#include "report/alignment_text.h"
 #include "report/html.h"
 #include "report/result_plots.h"
 #include "report/self_check_section.h"

@@ -4,7 +4,6 @@
 
 #include <string>
 
-#include "calib/cost/edge_alignment_cost.h"
 
 namespace roadcalib {
 
@@ -28,8 +27,5 @@ std::string FlickerFigureHtml(const std::string& first, const std::string& secon
                               const std::string& alt, const std::string& caption);
 // The rules for FlickerFigureHtml and for .grid2 (pairs side by side, one column under 900 px).
 const char* PairAndFlickerCss();
-
-// "3.2 px", "at least 50 px" where clipped, or why the alignment was not measured.
-std::string PaintDistanceText(const PaintDistance& distance);
 
 }  // namespace roadcalib

@@ -15,6 +15,7 @@
 #include "render/disc_raycaster.h"
 #include "render/geometry/rigid_transform.h"
 #include "report/figure_file.h"
+#include "report/alignment_text.h"
 #include "report/html.h"
 #include "report/overlay.h"
 
