@@ -98,6 +98,11 @@ bool WriteCostCurves(const std::vector<CostSweep>& sweeps, const std::filesystem
     plot.marker_x = 0.0;
     plot.marker_label = "optimum";
     plot.legend_position = plots::LegendPosition::kTopCenter;
+    // The curves fill 0..1; the room above them holds the legend of the first cell, which would
+    // otherwise cover the curves near the optimum. Every cell alike, so that they compare.
+    plot.y_range = std::make_pair(0.0, 1.6);
+    const double margin = 0.04 * (x.back() - x.front());
+    plot.x_range = std::make_pair(x.front() - margin, x.back() + margin);
     plot.show_legend = grid.empty();  // one legend for the grid: the series are the same
     grid.push_back(plot);
   }
