@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <opencv2/imgproc.hpp>
 
 namespace roadcalib {
@@ -30,6 +31,35 @@ void DrawHorizon(const RoadProfile& profile, cv::Mat* canvas) {
   cv::line(*canvas, cv::Point(0, v), cv::Point(canvas->cols - 1, v), kYellow, 1, cv::LINE_AA);
 }
 
+// The plot inside a white frame with axes: ticks and labels of the disparity (x, `column_scale`
+// canvas pixels per disparity pixel) below it and of the image row (y) to its left.
+cv::Mat WithVDisparityAxes(const cv::Mat& plot, int column_scale) {
+  constexpr int kLeft = 40, kBottom = 40, kTop = 24, kRight = 20;
+  const cv::Scalar black(0, 0, 0);
+  cv::Mat framed;
+  cv::copyMakeBorder(plot, framed, kTop, kBottom, kLeft, kRight, cv::BORDER_CONSTANT, kWhite);
+  const int font = cv::FONT_HERSHEY_SIMPLEX;
+  const double scale = 0.4;
+  const int disparity_step = plot.cols / column_scale > 200 ? 50 : 20;
+  for (int d = 0; d * column_scale + 16 < plot.cols + kRight; d += disparity_step) {
+    const int x = kLeft + d * column_scale;
+    cv::line(framed, cv::Point(x, kTop + plot.rows), cv::Point(x, kTop + plot.rows + 4), black);
+    cv::putText(framed, std::to_string(d), cv::Point(x - 8, kTop + plot.rows + 17), font, scale,
+                black, 1, cv::LINE_AA);
+  }
+  cv::putText(framed, "disparity [px]", cv::Point(kLeft + plot.cols / 2 - 45, framed.rows - 6),
+              font, scale, black, 1, cv::LINE_AA);
+  for (int v = 0; v < plot.rows; v += 100) {
+    cv::line(framed, cv::Point(kLeft - 4, kTop + v), cv::Point(kLeft, kTop + v), black);
+    cv::putText(framed, std::to_string(v), cv::Point(kLeft - 30, kTop + v + 4), font, scale,
+                black, 1, cv::LINE_AA);
+  }
+  cv::putText(framed, "image row v [px]", cv::Point(4, kTop - 10), font, scale, black, 1,
+              cv::LINE_AA);
+  cv::rectangle(framed, cv::Rect(kLeft - 1, kTop - 1, plot.cols + 2, plot.rows + 2), black);
+  return framed;
+}
+
 }  // namespace
 
 cv::Mat DrawVDisparity(const cv::Mat& v_disparity, const RoadProfile& profile, int column_scale) {
@@ -52,7 +82,7 @@ cv::Mat DrawVDisparity(const cv::Mat& v_disparity, const RoadProfile& profile, i
     };
     cv::line(canvas, at(v0), at(v1), kRed, 1, cv::LINE_AA);
   }
-  return canvas;
+  return WithVDisparityAxes(canvas, column_scale);
 }
 
 cv::Mat DrawRoadMask(const cv::Mat& image, const cv::Mat& road_mask, const RoadProfile& profile) {

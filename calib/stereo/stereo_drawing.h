@@ -9,7 +9,8 @@
 namespace roadcalib {
 
 // The v-disparity image (log of the counts, disparity to the right, rows down) with pi in red
-// and the horizon row in yellow. Scaled up `column_scale` times horizontally for legibility.
+// and the horizon row in yellow. Scaled up `column_scale` times horizontally for legibility, in a
+// white frame with the disparity's and the row's axes.
 cv::Mat DrawVDisparity(const cv::Mat& v_disparity, const RoadProfile& profile,
                        int column_scale = 2);
 
