@@ -95,25 +95,23 @@ const RealDrive& Drive0013() {
   return real;
 }
 
-TEST(TravelDirection, OnARealDriveTheCameraMovesAsTheOdometryAtKittisCalibration) {
+// One test for both, as the pairs of a real drive take about 20 s to find (ctest runs each test
+// in a process of its own).
+TEST(TravelDirection, OnARealDriveTheCameraMovesAsTheOdometryAndFixesPitchAndYawButNotRoll) {
   const RealDrive& real = Drive0013();
   ASSERT_GE(real.pairs.size(), 40u);
+  const Eigen::Isometry3d& truth = *real.drive.ground_truth_T_cam_vehicle;
+  // At KITTI's calibration the camera moves as the OXTS's velocity says (medians over the pairs).
   std::vector<double> right, down;
   for (const TravelPair& pair : real.pairs) {
-    const TravelResidual residual =
-        TravelDirectionResidual(pair, *real.drive.ground_truth_T_cam_vehicle);
+    const TravelResidual residual = TravelDirectionResidual(pair, truth);
     right.push_back(residual.right_deg);
     down.push_back(residual.down_deg);
   }
   EXPECT_NEAR(Median(right), 0.0, 0.15);
   EXPECT_NEAR(Median(down), 0.0, 0.1);
-}
 
-TEST(TravelDirection, FixesPitchAndYawButNotRoll) {
-  const RealDrive& real = Drive0013();
   const TravelDirectionOptions options;
-  ASSERT_FALSE(real.pairs.empty());
-  const Eigen::Isometry3d& truth = *real.drive.ground_truth_T_cam_vehicle;
   const double at_truth = TravelDirectionCost(real.pairs, truth, options);
   auto cost_turned = [&](int axis, double degrees) {
     Vector6d delta = Vector6d::Zero();
